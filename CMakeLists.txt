@@ -1,0 +1,67 @@
+# SliceCast: a VTK volume mapper that renders by object-order ray casting with 2D resampling.
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: Debian's VTK exports VTK::mpi, which needs MPI::MPI_C.
+project(SliceCast VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(SLICECAST_BUILD_TESTING "Build the unit and image tests" ON)
+option(SLICECAST_BUILD_EXAMPLES "Build the slicecast command-line tool" ON)
+
+include(GNUInstallDirs)
+find_package(glm REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
+  CommonMisc IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
+
+# The engine (Module/) knows nothing of VTK.
+add_subdirectory(Module)
+
+# The VTK module. vtk_module_build adds the folder that holds vtk.module as a subdirectory;
+# ours is the root, so after the scan the module's file is pointed at Rendering/, where the
+# module's CMakeLists.txt and sources live (only the folder of that path is used).
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module"
+  REQUEST_MODULES VTK::RenderingSliceCast
+  PROVIDES_MODULES slicecast_modules
+  ENABLE_TESTS OFF)
+set_property(GLOBAL PROPERTY "_vtk_module_VTK::RenderingSliceCast_file"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
+vtk_module_build(
+  MODULES ${slicecast_modules}
+  INSTALL_EXPORT SliceCast
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/SliceCast"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "${PROJECT_VERSION_MAJOR}")
+
+# The CMake package: find_package(SliceCast) gives VTK::RenderingSliceCast.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/SliceCastConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/SliceCastConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast")
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/SliceCastConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/SliceCastConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/SliceCastConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast")
+
+if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING)
+  find_package(PkgConfig REQUIRED)
+  # OpenImageIO's own CMake config is unreliable on Debian 12; its pkg-config module is not.
+  pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+endif ()
+if (SLICECAST_BUILD_EXAMPLES)
+  add_subdirectory(Examples)
+endif ()
+if (SLICECAST_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,35 @@
+# The engine: C++17 and GLM only. An object library, so that its code goes into the VTK
+# module's shared library and, unchanged, into the unit tests and tools that need no VTK.
+set(engine_sources
+  Image.cpp
+  MinMaxOctree.cpp
+  ObjectOrderRenderer.cpp
+  OpaqueRuns.cpp
+  PerRayRenderer.cpp
+  RangeTree2D.cpp
+  Scalars.cpp
+  TransferFunction.cpp
+  ViewSetup.cpp
+  Volume.cpp
+  VolumeScene.cpp)
+set(engine_headers
+  Image.h
+  MinMaxOctree.h
+  OpaqueRuns.h
+  RangeTree2D.h
+  Renderer.h
+  Scalars.h
+  SliceResampler.h
+  TransferFunction.h
+  ViewSetup.h
+  Volume.h)
+
+add_library(SliceCastEngine OBJECT ${engine_sources})
+set_target_properties(SliceCastEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(SliceCastEngine PUBLIC cxx_std_17)
+target_include_directories(SliceCastEngine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/SliceCast/Engine>)
+target_link_libraries(SliceCastEngine PUBLIC glm::glm)
+
+install(FILES ${engine_headers} DESTINATION include/SliceCast/Engine COMPONENT development)

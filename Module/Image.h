@@ -1,0 +1,33 @@
+// The frame the renderers write: premultiplied RGBA in float, row 0 at the bottom.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace slicecast
+{
+
+/// Premultiplied RGBA, one glm::vec4 a pixel, rows bottom to top (VTK's display order).
+struct RGBAImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<glm::vec4> Pixels;
+
+  /// Resizes and clears to transparent black; keeps the memory when the size does not grow.
+  void Reset(int width, int height)
+  {
+    this->Width = width;
+    this->Height = height;
+    this->Pixels.assign(std::size_t(width) * height, glm::vec4(0.0f));
+  }
+  glm::vec4& At(int s, int t) { return this->Pixels[std::size_t(t) * this->Width + s]; }
+  const glm::vec4& At(int s, int t) const { return this->Pixels[std::size_t(t) * this->Width + s]; }
+
+  /// 8-bit premultiplied RGBA, rows bottom to top, rounded to nearest.
+  void ToBytes(std::vector<std::uint8_t>& out) const;
+};
+
+} // namespace slicecast

@@ -1,0 +1,60 @@
+// The min-max octree: per node, the range of table entries its samples can take.
+#pragma once
+
+#include "Volume.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace slicecast
+{
+
+/// Range of classification-table entries, inclusive.
+struct EntryRange
+{
+  std::uint16_t Lo = 0;
+  std::uint16_t Hi = 0;
+};
+
+/// A complete min-max pyramid over the volume.
+///
+/// Memory layout: one flat array of EntryRange per level, x fastest. Level 0 holds the
+/// leaves, blocks of LeafSize^3 voxel cells; level l + 1 halves each dimension of level l
+/// (rounding up), up to a single root. A node of level l covers the half-open voxel-index
+/// box [i, i + 1) * (LeafSize << l) per axis, clipped to the volume. Since the principal
+/// axis changes with the view, a sample of a leaf may interpolate any voxel of the closed box
+/// [i, i + 1] * LeafSize on every axis: the leaf's range covers those (LeafSize + 1)^3
+/// voxels, so it bounds every sample its interpolation stencil can touch, bilinear or
+/// nearest. Ranges are stored as table entries (4 bytes a node), widened by one entry each
+/// way so that float round-off in interpolation can never take a sample outside its node's
+/// range. NaN voxels are left out (their samples are transparent).
+class MinMaxOctree
+{
+public:
+  /// Builds the pyramid; `leafSize` is 2, 4 or 8.
+  void Build(const Volume& volume, const ScalarMapping& mapping, int leafSize);
+
+  int LeafSize() const { return this->Leaf; }
+  int LevelCount() const { return static_cast<int>(this->Levels.size()); }
+  const std::array<int, 3>& LevelDimensions(int level) const { return this->Levels[level].Dims; }
+  const EntryRange& Node(int level, int i, int j, int k) const
+  {
+    const Level& l = this->Levels[level];
+    return l.Ranges[(std::size_t(k) * l.Dims[1] + j) * l.Dims[0] + i];
+  }
+  /// Edge of a level-l node in voxels.
+  int NodeSize(int level) const { return this->Leaf << level; }
+  std::size_t MemoryBytes() const;
+
+private:
+  struct Level
+  {
+    std::array<int, 3> Dims = { 0, 0, 0 };
+    std::vector<EntryRange> Ranges;
+  };
+  int Leaf = 4;
+  std::vector<Level> Levels;
+};
+
+} // namespace slicecast

@@ -1,0 +1,252 @@
+// The object-order traversal of the paper's Figure 5.
+#include "Renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slicecast
+{
+
+/// One frame's walk, specialised on scalar type, interpolation and projection.
+template <class T, Interpolation I, bool Perspective>
+class Traversal
+{
+public:
+  Traversal(ObjectOrderRenderer& r, const VolumeScene& scene, const RenderSettings& settings,
+    RGBAImage& image)
+    : R(r)
+    , View(r.Setup)
+    , Scene(scene)
+    , Tree(scene.Octree())
+    , Settings(settings)
+    , Image(image)
+    , Lookup(scene.Mapping())
+    , Resampler(scene.GetVolume().Stride(r.Setup.AxisU()), scene.GetVolume().Stride(r.Setup.AxisV()),
+        scene.GetVolume().Dimensions[r.Setup.AxisU()], scene.GetVolume().Dimensions[r.Setup.AxisV()])
+    , Data(static_cast<const T*>(scene.GetVolume().Scalars))
+    , Dims(scene.GetVolume().Dimensions)
+    , SliceStride(scene.GetVolume().Stride(r.Setup.Axis()))
+  {
+  }
+
+  void Run()
+  {
+    const int top = this->Tree.LevelCount() - 1;
+    this->Visit(top, 0, 0, 0);
+  }
+
+private:
+  // OSRayCasting(node, level): skip empty nodes, stop at opaque footprints, recurse front
+  // to back, render leaves.
+  void Visit(int level, int i, int j, int k)
+  {
+    FrameCounters& count = this->R.Count;
+    ++count.NodesVisited;
+    const EntryRange& range = this->Tree.Node(level, i, j, k);
+    if (this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi))
+    {
+      ++count.NodesSkippedEmpty;
+      return;
+    }
+    const int size = this->Tree.NodeSize(level);
+    const glm::ivec3 lo(i * size, j * size, k * size);
+    if (level == 0)
+    {
+      this->RenderLeaf(lo);
+      return;
+    }
+    IndexBox box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Lo[a] = lo[a];
+      box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
+    }
+    const PixelRect footprint = this->View.Footprint(box);
+    if (footprint.IsEmpty())
+    {
+      ++count.NodesCulled;
+      return;
+    }
+    if (this->Settings.EarlyTermination)
+    {
+      ++count.RangeQueries;
+      if (this->R.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
+      {
+        ++count.NodesSkippedOpaque; // line (B)
+        return;
+      }
+    }
+    // Children front to back: per axis, the side of the split the rays enter first.
+    const int half = size / 2;
+    const std::array<int, 3>& childDims = this->Tree.LevelDimensions(level - 1);
+    int first[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = this->View.LowerFirst(a, lo[a] + half) ? 0 : 1;
+    }
+    for (int dz = 0; dz < 2; ++dz)
+    {
+      const int ck = 2 * k + (dz ^ first[2]);
+      if (ck >= childDims[2])
+        continue;
+      for (int dy = 0; dy < 2; ++dy)
+      {
+        const int cj = 2 * j + (dy ^ first[1]);
+        if (cj >= childDims[1])
+          continue;
+        for (int dx = 0; dx < 2; ++dx)
+        {
+          const int ci = 2 * i + (dx ^ first[0]);
+          if (ci < childDims[0])
+          {
+            this->Visit(level - 1, ci, cj, ck);
+          }
+        }
+      }
+    }
+  }
+
+  // A leaf's slice segments, front to back. For perspective the slices on the far side of
+  // the eye plane go outward from it in both directions; each ray meets only one side.
+  void RenderLeaf(const glm::ivec3& lo)
+  {
+    ++this->R.Count.LeavesRendered;
+    const int L = this->Tree.LeafSize();
+    const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
+    const double u0 = lo[au], u1 = std::min(lo[au] + L, this->Dims[au] - 1);
+    const double v0 = lo[av], v1 = std::min(lo[av] + L, this->Dims[av] - 1);
+    if (!(u0 < u1 && v0 < v1))
+    {
+      return;
+    }
+    const int c0 = lo[a], c1 = std::min(lo[a] + L, this->Dims[a]); // slices [c0, c1)
+    if (!Perspective)
+    {
+      if (this->View.Direction()[a] > 0.0)
+        for (int c = c0; c < c1; ++c)
+          this->RenderSegment(c, u0, u1, v0, v1);
+      else
+        for (int c = c1 - 1; c >= c0; --c)
+          this->RenderSegment(c, u0, u1, v0, v1);
+      return;
+    }
+    const double eye = this->View.Eye()[a];
+    const int split = std::clamp(static_cast<int>(std::ceil(eye)), c0, c1); // first slice >= eye
+    for (int c = split; c < c1; ++c)
+      this->RenderSegment(c, u0, u1, v0, v1);
+    for (int c = split - 1; c >= c0; --c)
+      this->RenderSegment(c, u0, u1, v0, v1);
+  }
+
+  // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1).
+  void RenderSegment(int c, double u0, double u1, double v0, double v1)
+  {
+    FrameCounters& count = this->R.Count;
+    ++count.SliceSegments;
+    int t0, t1;
+    this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    const SliceMap& slice = this->View.Slice(c);
+    const T* plane = this->Data + c * this->SliceStride;
+    const int width = this->View.Width();
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    const ClassificationTable& table = this->R.Table;
+    for (int t = t0; t < t1; ++t)
+    {
+      const ScanlineMap row = slice.Row(t);
+      int s0, s1;
+      ScanlineInterval<Perspective>(row, width, u0, u1, v0, v1, s0, s1);
+      glm::vec4* pixels = &this->Image.At(0, t);
+      const float* units = Perspective ? &this->R.PixelUnits[std::size_t(t) * width] : nullptr;
+      int s = terminate ? this->R.Runs.NextOpen(s0, t) : s0;
+      while (s < s1)
+      {
+        double u, v;
+        if (ResamplingPoint<Perspective>(row, s, u, v))
+        {
+          ++count.Samples;
+          const int e = this->Lookup.template operator()<T>(this->Resampler.Sample(plane, u, v));
+          if (e >= 0)
+          {
+            const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
+            if (sample.a > 0.0f)
+            {
+              glm::vec4& p = pixels[s];
+              CompositeFrontToBack(p, sample);
+              if (terminate && p.a >= threshold)
+              {
+                ++count.PixelsTerminated;
+                this->R.Opaque.MarkOpaque(s, t);
+                this->R.Runs.MarkOpaque(s, t);
+              }
+            }
+          }
+        }
+        s = terminate ? this->R.Runs.NextOpen(s + 1, t) : s + 1;
+      }
+    }
+  }
+
+  ObjectOrderRenderer& R;
+  const ViewSetup& View;
+  const VolumeScene& Scene;
+  const MinMaxOctree& Tree;
+  const RenderSettings& Settings;
+  RGBAImage& Image;
+  const EntryLookup Lookup;
+  const SliceResampler<T, I> Resampler;
+  const T* Data;
+  const std::array<int, 3> Dims;
+  const std::ptrdiff_t SliceStride;
+};
+
+bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
+  const RenderSettings& settings, RGBAImage& image)
+{
+  this->Count = FrameCounters{};
+  image.Reset(std::max(camera.Width, 0), std::max(camera.Height, 0));
+  if (!scene.IsReady() || !this->Setup.Compute(scene.GetVolume(), camera))
+  {
+    return false;
+  }
+  const int w = camera.Width, h = camera.Height;
+  if (settings.EarlyTermination)
+  {
+    this->Opaque.Reset(w, h);
+    this->Runs.Reset(w, h);
+  }
+  const double unit = scene.Transfer().UnitDistance;
+  if (camera.Parallel)
+  {
+    this->Table.Build(scene.Transfer(), this->Setup.ParallelSpacing());
+  }
+  else
+  {
+    this->Table.Build(scene.Transfer(), unit);
+    this->PixelUnits.resize(std::size_t(w) * h);
+    for (int t = 0; t < h; ++t)
+      for (int s = 0; s < w; ++s)
+        this->PixelUnits[std::size_t(t) * w + s] = static_cast<float>(this->Setup.SampleSpacing(s, t) / unit);
+  }
+  DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
+    using T = decltype(tag);
+    const bool linear = settings.Interpolate == Interpolation::Linear;
+    if (camera.Parallel)
+    {
+      if (linear)
+        Traversal<T, Interpolation::Linear, false>(*this, scene, settings, image).Run();
+      else
+        Traversal<T, Interpolation::Nearest, false>(*this, scene, settings, image).Run();
+    }
+    else
+    {
+      if (linear)
+        Traversal<T, Interpolation::Linear, true>(*this, scene, settings, image).Run();
+      else
+        Traversal<T, Interpolation::Nearest, true>(*this, scene, settings, image).Run();
+    }
+  });
+  return true;
+}
+
+} // namespace slicecast

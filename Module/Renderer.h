@@ -1,0 +1,110 @@
+// The engine's entry points: a scene (volume, octree, transfer function) and the renderers
+// that draw it into an RGBA buffer without any window or graphics library.
+#pragma once
+
+#include "Image.h"
+#include "MinMaxOctree.h"
+#include "OpaqueRuns.h"
+#include "RangeTree2D.h"
+#include "SliceResampler.h"
+#include "TransferFunction.h"
+#include "ViewSetup.h"
+#include "Volume.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace slicecast
+{
+
+struct RenderSettings
+{
+  Interpolation Interpolate = Interpolation::Linear;
+  bool EarlyTermination = true;
+  /// A ray stops once its opacity reaches this.
+  float TerminationOpacity = DefaultTerminationOpacity;
+};
+
+/// What the accelerators did in the last frame.
+struct FrameCounters
+{
+  std::uint64_t NodesVisited = 0;       // octree nodes entered
+  std::uint64_t NodesSkippedEmpty = 0;  // transparent over their whole entry range
+  std::uint64_t NodesSkippedOpaque = 0; // footprint already opaque (range-tree query, line B)
+  std::uint64_t NodesCulled = 0;        // footprint outside the image
+  std::uint64_t RangeQueries = 0;       // 2D range-tree queries
+  std::uint64_t LeavesRendered = 0;
+  std::uint64_t SliceSegments = 0;
+  std::uint64_t Samples = 0;            // resampling points interpolated
+  std::uint64_t PixelsTerminated = 0;   // rays stopped early
+
+  std::string ToString() const;
+};
+
+/// The data a frame reads and that outlives it: the volume (borrowed), the map from its
+/// scalars to table entries, the min-max octree (rebuilt when the data change) and the
+/// transfer function with its emptiness table (rebuilt when the transfer function changes,
+/// leaving the octree as it is).
+class VolumeScene
+{
+public:
+  static constexpr int DefaultLeafSize = 4;
+
+  /// Returns false with a reason when the volume cannot be rendered.
+  bool SetVolume(const Volume& volume, int leafSize, std::string* why = nullptr);
+  /// The transfer function must be sampled at Mapping()'s entries (Mapping().TableSize).
+  bool SetTransferFunction(const TransferFunction& tf, std::string* why = nullptr);
+
+  bool IsReady() const;
+  const Volume& GetVolume() const { return this->Data; }
+  const ScalarMapping& Mapping() const { return this->Map; }
+  const MinMaxOctree& Octree() const { return this->Tree; }
+  const TransferFunction& Transfer() const { return this->Function; }
+  const OpacityRangeTable& Emptiness() const { return this->Empty; }
+
+private:
+  Volume Data;
+  ScalarMapping Map;
+  MinMaxOctree Tree;
+  TransferFunction Function;
+  OpacityRangeTable Empty;
+};
+
+/// Object-order ray casting with 2D resampling (Lee and Ihm 2000): walks the octree once,
+/// front to back; at each leaf visits its slice segments front to back, finds per scanline
+/// the pixels whose rays cross the segment, resamples them in 2D and composites. Early ray
+/// termination is kept in object order by a 2D range tree of opaque pixels, queried with
+/// each internal node's footprint, and by skipping opaque runs along scanlines.
+///
+/// Not thread-safe: one renderer per thread. Memory per frame is reused (no allocation in
+/// steady state).
+class ObjectOrderRenderer
+{
+public:
+  /// Renders the scene into `image` (resized to the camera's size). Returns false, leaving
+  /// the image transparent, when the scene is not ready or the camera is degenerate.
+  bool Render(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
+    RGBAImage& image);
+  const FrameCounters& Counters() const { return this->Count; }
+  const ViewSetup& View() const { return this->Setup; }
+
+private:
+  template <class T, Interpolation I, bool Perspective>
+  friend class Traversal;
+
+  ViewSetup Setup;
+  RangeTree2D Opaque;
+  OpaqueRuns Runs;
+  ClassificationTable Table;
+  std::vector<float> PixelUnits; // perspective: spacing of each pixel's ray in unit distances
+  FrameCounters Count;
+};
+
+/// The straightforward per-ray walk over the same sample points: for every pixel, every
+/// slice front to back, the same 2D interpolation, classification and compositing, no
+/// octree. The object-order renderer must match it to floating-point round-off.
+bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
+  RGBAImage& image);
+
+} // namespace slicecast

@@ -1,0 +1,120 @@
+// 2D resampling on a slice, classification and front-to-back compositing: the per-sample
+// work every renderer of the engine shares, so that they take identical samples.
+#pragma once
+
+#include "Scalars.h"
+#include "TransferFunction.h"
+#include "Volume.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+namespace slicecast
+{
+
+enum class Interpolation
+{
+  Nearest,
+  Linear
+};
+
+/// Samples one slice of a volume at in-slice points (u, v): bilinear in the four voxels
+/// around the point, or the nearest voxel. The slice is given by a pointer to its voxel
+/// (0, 0) and the strides of the two in-slice axes; indices are clamped to the slice so that
+/// a point on its far edge, or a hair past it by round-off, reads no memory outside it.
+template <class T, Interpolation I>
+class SliceResampler
+{
+public:
+  SliceResampler(std::ptrdiff_t strideU, std::ptrdiff_t strideV, int sizeU, int sizeV)
+    : StrideU(strideU)
+    , StrideV(strideV)
+    , LastU(sizeU - 1)
+    , LastV(sizeV - 1)
+  {
+  }
+
+  float Sample(const T* slice, double u, double v) const
+  {
+    if (I == Interpolation::Nearest)
+    {
+      const int iu = Clamp(static_cast<int>(u + 0.5), this->LastU);
+      const int iv = Clamp(static_cast<int>(v + 0.5), this->LastV);
+      return static_cast<float>(slice[iu * this->StrideU + iv * this->StrideV]);
+    }
+    const int iu = Clamp(static_cast<int>(u), this->LastU - 1);
+    const int iv = Clamp(static_cast<int>(v), this->LastV - 1);
+    const float fu = static_cast<float>(u - iu), fv = static_cast<float>(v - iv);
+    const T* p = slice + iu * this->StrideU + iv * this->StrideV;
+    const float a = static_cast<float>(p[0]), b = static_cast<float>(p[this->StrideU]);
+    const float c = static_cast<float>(p[this->StrideV]);
+    const float d = static_cast<float>(p[this->StrideU + this->StrideV]);
+    const float lower = a + fu * (b - a), upper = c + fu * (d - c);
+    return lower + fv * (upper - lower);
+  }
+
+private:
+  static int Clamp(int i, int last) { return i < 0 ? 0 : (i > last ? last : i); }
+  std::ptrdiff_t StrideU, StrideV;
+  int LastU, LastV;
+};
+
+/// Scalar -> classification-table entry, the float twin of ScalarMapping::IndexOf. Returns
+/// -1 for NaN, whose samples are transparent.
+class EntryLookup
+{
+public:
+  explicit EntryLookup(const ScalarMapping& m)
+    : Scale(static_cast<float>(m.Scale))
+    , Bias(static_cast<float>(0.5 - m.Minimum * m.Scale))
+    , Last(m.TableSize - 1)
+  {
+  }
+  template <class T>
+  int operator()(float value) const
+  {
+    if (std::is_floating_point<T>::value && value != value)
+    {
+      return -1;
+    }
+    const float x = value * this->Scale + this->Bias;
+    return x <= 0.0f ? 0 : (x >= static_cast<float>(this->Last) ? this->Last : static_cast<int>(x));
+  }
+
+private:
+  float Scale, Bias;
+  int Last;
+};
+
+/// Front-to-back "over": C += (1 - A) c alpha, A += (1 - A) alpha, with c alpha premultiplied.
+inline void CompositeFrontToBack(glm::vec4& pixel, const glm::vec4& premultiplied)
+{
+  const float remaining = 1.0f - pixel.a;
+  pixel += remaining * premultiplied;
+}
+
+/// The premultiplied contribution of table entry `e` at `units` unit distances of spacing.
+template <bool Perspective>
+inline glm::vec4 Classify(const ClassificationTable& table, int e, float units)
+{
+  if (!Perspective)
+  {
+    return table.Corrected[e];
+  }
+  const float logT = table.LogTransparency[e];
+  if (logT == 0.0f)
+  {
+    return glm::vec4(0.0f);
+  }
+  const float alpha = CorrectedOpacity(logT, units);
+  return glm::vec4(table.Color[e] * alpha, alpha);
+}
+
+/// The default early-termination threshold: vtkFixedPointVolumeRayCastMapper stops a ray
+/// once its remaining transparency drops below 255 / 32767.
+constexpr float DefaultTerminationOpacity = 1.0f - 255.0f / 32767.0f;
+
+} // namespace slicecast

@@ -1,0 +1,223 @@
+#include "ViewSetup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace slicecast
+{
+namespace
+{
+
+glm::dvec4 Row(const glm::dmat4& m, int r)
+{
+  return { m[0][r], m[1][r], m[2][r], m[3][r] };
+}
+
+// The vector e with a.e = b.e = c.e = 0: signed 3x3 minors of the 3x4 matrix [a; b; c].
+glm::dvec4 NullVector(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c)
+{
+  auto minor = [&](int i, int j, int k) {
+    return glm::determinant(
+      glm::dmat3(glm::dvec3(a[i], b[i], c[i]), glm::dvec3(a[j], b[j], c[j]), glm::dvec3(a[k], b[k], c[k])));
+  };
+  return { minor(1, 2, 3), -minor(0, 2, 3), minor(0, 1, 3), -minor(0, 1, 2) };
+}
+
+int Floor(double x, int lo, int hi)
+{
+  if (!(x > lo))
+  {
+    return lo;
+  }
+  return x >= hi ? hi : static_cast<int>(std::floor(x));
+}
+
+} // namespace
+
+bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
+{
+  this->W = camera.Width;
+  this->H = camera.Height;
+  this->Parallel = camera.Parallel;
+  this->Slices.clear();
+
+  // Index -> homogeneous display coordinates: X / W and Y / W in pixels, Z / W in NDC.
+  glm::dmat4 viewport(1.0);
+  viewport[0][0] = viewport[3][0] = 0.5 * this->W;
+  viewport[1][1] = viewport[3][1] = 0.5 * this->H;
+  const glm::dmat4 indexToWorld = volume.DataToWorld * volume.IndexToData;
+  this->P = viewport * camera.WorldToClip * indexToWorld;
+  this->IndexToDataLinear = glm::dmat3(volume.IndexToData);
+
+  const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rz = Row(this->P, 2), rw = Row(this->P, 3);
+  const glm::dvec4 e = NullVector(rx, ry, rw); // the eye, a point at infinity when parallel
+  const glm::dvec3 centre =
+    (glm::dvec3(volume.Dimensions[0], volume.Dimensions[1], volume.Dimensions[2]) - 1.0) * 0.5;
+  if (this->Parallel)
+  {
+    this->Dir = glm::dvec3(e);
+    if (glm::dot(glm::dvec3(rz), this->Dir) < 0.0) // rays run from the near plane to the far one
+    {
+      this->Dir = -this->Dir;
+    }
+  }
+  else
+  {
+    if (e.w == 0.0)
+    {
+      return false;
+    }
+    this->EyeIndex = glm::dvec3(e) / e.w;
+    this->Dir = centre - this->EyeIndex;
+  }
+  if (!(glm::length(this->Dir) > 0.0) || this->W <= 0 || this->H <= 0)
+  {
+    return false;
+  }
+
+  // Principal axis: the largest component of the view direction in index space.
+  const glm::dvec3 ad = glm::abs(this->Dir);
+  this->Principal = ad.x >= ad.y && ad.x >= ad.z ? 0 : (ad.y >= ad.z ? 1 : 2);
+  const int a = this->Principal, u = this->AxisU(), v = this->AxisV();
+
+  // One map per slice: invert the projection restricted to the slice plane.
+  const int n = volume.Dimensions[a];
+  this->Slices.resize(std::max(n, 0));
+  for (int c = 0; c < n; ++c)
+  {
+    const glm::dmat3 h(glm::dvec3(this->P[u][0], this->P[u][1], this->P[u][3]),
+      glm::dvec3(this->P[v][0], this->P[v][1], this->P[v][3]),
+      glm::dvec3(this->P[a][0] * c + this->P[3][0], this->P[a][1] * c + this->P[3][1],
+        this->P[a][3] * c + this->P[3][3]));
+    glm::dmat3 g;
+    if (this->Parallel)
+    {
+      // Affine: [A b; 0 1]^-1 = [A^-1, -A^-1 b; 0 1], keeping Q exactly 1.
+      const glm::dmat2 ai = glm::inverse(glm::dmat2(h[0][0], h[0][1], h[1][0], h[1][1]));
+      const glm::dvec2 t = -(ai * glm::dvec2(h[2][0], h[2][1]));
+      g = glm::dmat3(glm::dvec3(ai[0][0], ai[0][1], 0.0), glm::dvec3(ai[1][0], ai[1][1], 0.0),
+        glm::dvec3(t.x, t.y, 1.0));
+    }
+    else
+    {
+      g = glm::inverse(h);
+    }
+    SliceMap& m = this->Slices[c];
+    m.U = { g[0][0], g[1][0], g[2][0] };
+    m.V = { g[0][1], g[1][1], g[2][1] };
+    m.Q = { g[0][2], g[1][2], g[2][2] };
+    // Depth: z_ndc = Zrow . (U, V, Q), since Wrow . (U, V, Q) = 1 by construction.
+    const glm::dvec3 zr(this->P[u][2], this->P[v][2], this->P[a][2] * c + this->P[3][2]);
+    m.Z = { glm::dot(zr, glm::dvec3(m.U.S, m.V.S, m.Q.S)), glm::dot(zr, glm::dvec3(m.U.T, m.V.T, m.Q.T)),
+      glm::dot(zr, glm::dvec3(m.U.C, m.V.C, m.Q.C)) };
+  }
+  this->Spacing = this->SampleSpacing(0, 0);
+  return std::isfinite(this->Spacing);
+}
+
+double ViewSetup::SampleSpacing(int s, int t) const
+{
+  // The ray of a pixel is the intersection of the planes X = s' W and Y = t' W.
+  const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rw = Row(this->P, 3);
+  const double sp = s + 0.5, tp = t + 0.5;
+  const glm::dvec3 d = glm::cross(glm::dvec3(rx - sp * rw), glm::dvec3(ry - tp * rw));
+  const double along = std::abs(d[this->Principal]);
+  return along > 0.0 ? glm::length(this->IndexToDataLinear * d) / along
+                     : std::numeric_limits<double>::infinity();
+}
+
+PixelRect ViewSetup::Footprint(const IndexBox& box) const
+{
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 q((corner & 1) ? box.Hi.x : box.Lo.x, (corner & 2) ? box.Hi.y : box.Lo.y,
+      (corner & 4) ? box.Hi.z : box.Lo.z, 1.0);
+    const glm::dvec4 p = this->P * q;
+    if (!(p.w > 0.0))
+    {
+      return { 0, 0, this->W, this->H }; // part of the box is behind the eye
+    }
+    const double x = p.x / p.w, y = p.y / p.w;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  // Pixel s is covered when its centre s + 1/2 lies in [x0, x1]; one pixel of margin.
+  return { Floor(x0 - 0.5, 0, this->W), Floor(y0 - 0.5, 0, this->H), Floor(x1 + 1.5, 0, this->W),
+    Floor(y1 + 1.5, 0, this->H) };
+}
+
+void ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
+{
+  IndexBox box;
+  box.Lo[this->Principal] = box.Hi[this->Principal] = c;
+  box.Lo[this->AxisU()] = u0;
+  box.Hi[this->AxisU()] = u1;
+  box.Lo[this->AxisV()] = v0;
+  box.Hi[this->AxisV()] = v1;
+  const PixelRect r = this->Footprint(box);
+  t0 = r.Y0;
+  t1 = r.Y1;
+}
+
+template <bool Perspective>
+void ScanlineInterval(const ScanlineMap& m, int width, double u0, double u1, double v0, double v1,
+  int& s0, int& s1)
+{
+  // Every condition is linear in s once multiplied by Q > 0: alpha + beta s >= 0.
+  double lo = -1.0, hi = width + 1.0;
+  bool empty = false;
+  auto constrain = [&](double alpha, double beta) {
+    if (beta > 0.0)
+    {
+      lo = std::max(lo, -alpha / beta);
+    }
+    else if (beta < 0.0)
+    {
+      hi = std::min(hi, -alpha / beta);
+    }
+    else if (alpha < 0.0)
+    {
+      empty = true;
+    }
+  };
+  const ScanlineForm &U = m.U, &V = m.V, &Q = m.Q, &Z = m.Z;
+  constrain(Z.At0 + 1.0, Z.PerPixel);
+  constrain(1.0 - Z.At0, -Z.PerPixel);
+  if (Perspective)
+  {
+    constrain(Q.At0, Q.PerPixel);
+  }
+  constrain(U.At0 - u0 * Q.At0, U.PerPixel - u0 * Q.PerPixel);
+  constrain(u1 * Q.At0 - U.At0, u1 * Q.PerPixel - U.PerPixel);
+  constrain(V.At0 - v0 * Q.At0, V.PerPixel - v0 * Q.PerPixel);
+  constrain(v1 * Q.At0 - V.At0, v1 * Q.PerPixel - V.PerPixel);
+  if (empty || !(lo <= hi))
+  {
+    s0 = s1 = 0;
+    return;
+  }
+  // Widen by a pixel against round-off, then settle both ends on the exact test.
+  s0 = Floor(lo - 1.0, 0, width);
+  s1 = Floor(hi + 2.0, 0, width);
+  auto inside = [&](int s) {
+    double u, v;
+    return ResamplingPoint<Perspective>(m, s, u, v) && u >= u0 && u < u1 && v >= v0 && v < v1;
+  };
+  while (s0 < s1 && !inside(s0))
+  {
+    ++s0;
+  }
+  while (s1 > s0 && !inside(s1 - 1))
+  {
+    --s1;
+  }
+}
+
+template void ScanlineInterval<false>(const ScanlineMap&, int, double, double, double, double, int&, int&);
+template void ScanlineInterval<true>(const ScanlineMap&, int, double, double, double, double, int&, int&);
+
+} // namespace slicecast

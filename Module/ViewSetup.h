@@ -1,0 +1,170 @@
+// View setup: the principal axis, the slices and how each maps pixels to resampling points.
+#pragma once
+
+#include "Volume.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <vector>
+
+namespace slicecast
+{
+
+/// The camera as the engine needs it: VTK's composite projection (world -> clip coordinates,
+/// normalized device coordinates in [-1, 1]^3 after the divide) and the image size. Pixel
+/// (s, t) covers [s, s + 1] x [t, t + 1] of the image, t upward, and its ray goes through the
+/// pixel centre, as in vtkFixedPointVolumeRayCastMapper.
+struct Camera
+{
+  glm::dmat4 WorldToClip{ 1.0 };
+  int Width = 0;
+  int Height = 0;
+  bool Parallel = false;
+};
+
+/// Half-open rectangle of pixels.
+struct PixelRect
+{
+  int X0 = 0, Y0 = 0, X1 = 0, Y1 = 0;
+  bool IsEmpty() const { return this->X0 >= this->X1 || this->Y0 >= this->Y1; }
+};
+
+/// Index-space box, closed: [Lo, Hi] per axis.
+struct IndexBox
+{
+  glm::dvec3 Lo{ 0.0 }, Hi{ 0.0 };
+};
+
+/// A quantity that is linear along a scanline: value(s) = At0 + s * PerPixel.
+struct ScanlineForm
+{
+  double At0 = 0.0, PerPixel = 0.0;
+  double At(int s) const { return this->At0 + s * this->PerPixel; }
+};
+
+/// One scanline of one slice: the homogeneous in-slice coordinates (U, V, Q) of the ray
+/// through pixel s, and its depth Z in normalized device coordinates. The resampling point
+/// is (U / Q, V / Q) on the slice; Q > 0 means it lies in front of the eye. For a parallel
+/// projection Q is exactly 1 and the map is the paper's affine one, R + s S + t T.
+struct ScanlineMap
+{
+  ScanlineForm U, V, Q, Z;
+};
+
+/// How one slice (a plane of voxels perpendicular to the principal axis) maps pixel centres
+/// to resampling points: each of U, V, Q, Z is linear in the pixel centre (s + 1/2, t + 1/2).
+struct SliceMap
+{
+  struct Form
+  {
+    double S = 0.0, T = 0.0, C = 0.0;
+    ScanlineForm Row(int t) const { return { this->T * (t + 0.5) + this->S * 0.5 + this->C, this->S }; }
+  };
+  Form U, V, Q, Z;
+
+  ScanlineMap Row(int t) const { return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) }; }
+};
+
+/// The resampling point of pixel s on a scanline, computed the one way every renderer of
+/// the engine computes it, so that the object-order renderer and the per-ray reference take
+/// bit-identical samples. Returns false when the ray's point on this slice lies behind the
+/// eye or outside the near and far planes.
+template <bool Perspective>
+inline bool ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
+{
+  const double z = m.Z.At(s);
+  if (!(z >= -1.0 && z <= 1.0))
+  {
+    return false;
+  }
+  if (Perspective)
+  {
+    const double q = m.Q.At(s);
+    if (!(q > 0.0))
+    {
+      return false;
+    }
+    const double r = 1.0 / q; // the one division per sample
+    u = m.U.At(s) * r;
+    v = m.V.At(s) * r;
+  }
+  else
+  {
+    u = m.U.At(s);
+    v = m.V.At(s);
+  }
+  return true;
+}
+
+/// Everything about a view that does not change from node to node: computed once a frame.
+///
+/// Principal axis: the voxel axis most parallel to the view direction in index space (for
+/// perspective, the direction from the eye to the volume's centre). Slices are the voxel
+/// planes perpendicular to it; U and V are the in-slice axes, (Axis + 1) % 3 and
+/// (Axis + 2) % 3. Samples lie on the slices, so the spacing along a ray is the distance
+/// between slices along it; it is constant along each ray (parallel planes), and for a
+/// parallel projection the same for every ray.
+class ViewSetup
+{
+public:
+  /// Returns false (and leaves the view empty) when the camera matrix is degenerate.
+  bool Compute(const Volume& volume, const Camera& camera);
+
+  int Width() const { return this->W; }
+  int Height() const { return this->H; }
+  bool IsParallel() const { return this->Parallel; }
+  int Axis() const { return this->Principal; }
+  int AxisU() const { return (this->Principal + 1) % 3; }
+  int AxisV() const { return (this->Principal + 2) % 3; }
+  int SliceCount() const { return static_cast<int>(this->Slices.size()); }
+  const SliceMap& Slice(int c) const { return this->Slices[c]; }
+
+  /// Index-space eye (perspective) and direction of projection (parallel: the rays' common
+  /// direction; perspective: eye to volume centre).
+  const glm::dvec3& Eye() const { return this->EyeIndex; }
+  const glm::dvec3& Direction() const { return this->Dir; }
+
+  /// Front-to-back order for a split of `axis` at index `split`: true when the lower side
+  /// (index < split) comes first. Valid for every ray: for perspective it is the side of the
+  /// eye, for parallel the side the rays enter from.
+  bool LowerFirst(int axis, double split) const
+  {
+    return this->Parallel ? this->Dir[axis] > 0.0 : this->EyeIndex[axis] < split;
+  }
+
+  /// Data-space distance between consecutive samples of the ray of pixel (s, t).
+  double SampleSpacing(int s, int t) const;
+  /// The same for parallel views, where it is one number.
+  double ParallelSpacing() const { return this->Spacing; }
+
+  /// Pixels whose rays may meet the box: its projected bounding rectangle, widened by one
+  /// pixel against round-off, clipped to the image. The whole image when part of the box
+  /// lies behind the eye.
+  PixelRect Footprint(const IndexBox& box) const;
+
+  /// Rows of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1].
+  void SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
+
+  const glm::dmat4& IndexToDisplay() const { return this->P; }
+
+private:
+  int W = 0, H = 0;
+  bool Parallel = false;
+  int Principal = 2;
+  glm::dmat4 P{ 1.0 }; // index -> homogeneous display (pixels), depth in NDC
+  glm::dmat3 IndexToDataLinear{ 1.0 };
+  glm::dvec3 EyeIndex{ 0.0 }, Dir{ 0.0, 0.0, 1.0 };
+  double Spacing = 1.0;
+  std::vector<SliceMap> Slices;
+};
+
+/// The pixel interval [s0, s1) of scanline `row` whose resampling points on the slice fall in
+/// the half-open rectangle [u0, u1) x [v0, v1): exactly the pixels s for which
+/// ResamplingPoint succeeds with u0 <= u < u1 and v0 <= v < v1, found from the scanline's
+/// linear constraints and settled at both ends by evaluating ResamplingPoint itself.
+template <bool Perspective>
+void ScanlineInterval(const ScanlineMap& row, int width, double u0, double u1, double v0,
+  double v1, int& s0, int& s1);
+
+} // namespace slicecast

@@ -1,0 +1,26 @@
+#include "Volume.h"
+
+#include <limits>
+
+namespace slicecast
+{
+
+std::array<double, 2> ScalarRange(const Volume& volume)
+{
+  return DispatchScalarType(volume.Type, [&](auto tag) {
+    using T = decltype(tag);
+    const T* data = static_cast<const T*>(volume.Scalars);
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    const std::size_t n = data ? volume.VoxelCount() : 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double v = static_cast<double>(data[i]);
+      lo = v < lo ? v : lo; // NaN compares false both ways and is skipped
+      hi = v > hi ? v : hi;
+    }
+    return lo <= hi ? std::array<double, 2>{ lo, hi } : std::array<double, 2>{ 0.0, 0.0 };
+  });
+}
+
+} // namespace slicecast

@@ -1,0 +1,78 @@
+#include "Renderer.h"
+
+#include <sstream>
+
+namespace slicecast
+{
+
+bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why)
+{
+  auto fail = [&](const char* reason) {
+    if (why)
+    {
+      *why = reason;
+    }
+    this->Data = Volume{};
+    return false;
+  };
+  if (!volume.Scalars)
+  {
+    return fail("the volume has no scalars");
+  }
+  if (!volume.IsRenderable())
+  {
+    return fail("the volume needs at least 2 voxels along each axis");
+  }
+  if (leafSize != 2 && leafSize != 4 && leafSize != 8)
+  {
+    return fail("the octree leaf size must be 2, 4 or 8");
+  }
+  this->Data = volume;
+  const std::array<double, 2> range = ScalarRange(volume);
+  this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
+  this->Tree.Build(volume, this->Map, leafSize);
+  this->Function = TransferFunction{};
+  return true;
+}
+
+bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* why)
+{
+  if (tf.Size() != this->Map.TableSize || tf.Color.size() != tf.Opacity.size())
+  {
+    if (why)
+    {
+      *why = "the transfer function is not sampled at the scalar mapping's entries";
+    }
+    return false;
+  }
+  if (!(tf.UnitDistance > 0.0))
+  {
+    if (why)
+    {
+      *why = "the scalar opacity unit distance must be positive";
+    }
+    return false;
+  }
+  this->Function = tf;
+  this->Empty.Build(tf);
+  return true;
+}
+
+bool VolumeScene::IsReady() const
+{
+  return this->Data.IsRenderable() && this->Function.Size() == this->Map.TableSize &&
+    this->Function.Size() > 0;
+}
+
+std::string FrameCounters::ToString() const
+{
+  std::ostringstream os;
+  os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
+     << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled
+     << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
+     << " slice_segments=" << this->SliceSegments << " samples=" << this->Samples
+     << " pixels_terminated=" << this->PixelsTerminated;
+  return os.str();
+}
+
+} // namespace slicecast

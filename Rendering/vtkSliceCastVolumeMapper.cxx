@@ -1,0 +1,337 @@
+#include "vtkSliceCastVolumeMapper.h"
+
+#include "vtkAutoInit.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "Renderer.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+// The display helper is an abstract VTK class whose OpenGL implementation registers itself
+// through an object factory; make sure that factory is there for every program that links us.
+VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
+
+vtkStandardNewMacro(vtkSliceCastVolumeMapper);
+
+namespace
+{
+
+bool ToScalarType(int vtkType, slicecast::ScalarType& type)
+{
+  using slicecast::ScalarType;
+  switch (vtkType)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR: type = ScalarType::Int8; return true;
+    case VTK_UNSIGNED_CHAR: type = ScalarType::UInt8; return true;
+    case VTK_SHORT: type = ScalarType::Int16; return true;
+    case VTK_UNSIGNED_SHORT: type = ScalarType::UInt16; return true;
+    case VTK_INT: type = ScalarType::Int32; return true;
+    case VTK_UNSIGNED_INT: type = ScalarType::UInt32; return true;
+    case VTK_LONG:
+      type = sizeof(long) == 8 ? ScalarType::Int64 : ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_LONG:
+      type = sizeof(unsigned long) == 8 ? ScalarType::UInt64 : ScalarType::UInt32;
+      return true;
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE: type = ScalarType::Int64; return true;
+    case VTK_UNSIGNED_LONG_LONG: type = ScalarType::UInt64; return true;
+    case VTK_FLOAT: type = ScalarType::Float32; return true;
+    case VTK_DOUBLE: type = ScalarType::Float64; return true;
+    default: return false;
+  }
+}
+
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g(1.0);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      g[c][r] = m->GetElement(r, c);
+  return g;
+}
+
+// The property's transfer functions sampled at the mapping's table entries, the way
+// vtkFixedPointVolumeRayCastMapper samples them (GetTable over the data range).
+slicecast::TransferFunction SampleTransferFunction(
+  vtkVolumeProperty* property, const slicecast::ScalarMapping& mapping)
+{
+  const int n = mapping.TableSize;
+  const double lo = mapping.Minimum, hi = mapping.Maximum;
+  slicecast::TransferFunction tf;
+  tf.Opacity.resize(n);
+  tf.Color.resize(n);
+  property->GetScalarOpacity(0)->GetTable(lo, hi, n, tf.Opacity.data());
+  if (property->GetColorChannels(0) == 1)
+  {
+    std::vector<float> gray(n);
+    property->GetGrayTransferFunction(0)->GetTable(lo, hi, n, gray.data());
+    for (int i = 0; i < n; ++i)
+      tf.Color[i] = glm::vec3(gray[i]);
+  }
+  else
+  {
+    property->GetRGBTransferFunction(0)->GetTable(lo, hi, n, &tf.Color[0].x);
+  }
+  tf.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  return tf;
+}
+
+} // namespace
+
+// Caches keyed on MTime: the scene's volume and octree on the data, its transfer function
+// on the property; per-frame buffers reused.
+struct vtkSliceCastVolumeMapper::Internals
+{
+  slicecast::VolumeScene Scene;
+  slicecast::ObjectOrderRenderer Renderer;
+  slicecast::RGBAImage Image;
+  std::vector<unsigned char> Bytes;
+
+  vtkMTimeType VolumeTime = 0;
+  vtkDataArray* VolumeArray = nullptr;
+  int VolumeLeafSize = 0;
+  bool VolumeValid = false;
+  vtkMTimeType PropertyTime = 0;
+  vtkVolumeProperty* PropertyUsed = nullptr;
+  vtkMTimeType WarnedPropertyTime = 0;
+};
+
+vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
+  : TerminationOpacity(slicecast::DefaultTerminationOpacity)
+  , Internal(new Internals)
+{
+  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->PreMultipliedColorsOn();
+  }
+}
+
+vtkSliceCastVolumeMapper::~vtkSliceCastVolumeMapper()
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->Delete();
+  }
+}
+
+vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastNodesVisited()
+{
+  return this->Internal->Renderer.Counters().NodesVisited;
+}
+vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastNodesSkippedEmpty()
+{
+  return this->Internal->Renderer.Counters().NodesSkippedEmpty;
+}
+vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastNodesSkippedOpaque()
+{
+  return this->Internal->Renderer.Counters().NodesSkippedOpaque;
+}
+vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastSampleCount()
+{
+  return this->Internal->Renderer.Counters().Samples;
+}
+vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastPixelsTerminated()
+{
+  return this->Internal->Renderer.Counters().PixelsTerminated;
+}
+
+void vtkSliceCastVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->ReleaseGraphicsResources(window);
+  }
+}
+
+void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  this->Timer->StartTimer();
+  this->TimeToDraw = 0.0;
+
+  // 1. The input: bring the pipeline up to date, then check what we can render.
+  if (this->GetNumberOfInputConnections(0) < 1 || !this->GetInputAlgorithm())
+  {
+    vtkErrorMacro("No input: connect a vtkImageData with one-component point scalars.");
+    return;
+  }
+  this->GetInputAlgorithm()->UpdateWholeExtent();
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    vtkErrorMacro("The input is not a vtkImageData.");
+    return;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro("The input has no scalars to render.");
+    return;
+  }
+  if (cellFlag)
+  {
+    vtkErrorMacro("Cell scalars are not supported yet; convert them to point data first.");
+    return;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("Only one-component scalars are supported; the input has "
+      << scalars->GetNumberOfComponents() << " components.");
+    return;
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("Only the composite blend mode is supported yet.");
+    return;
+  }
+  slicecast::ScalarType type;
+  if (!ToScalarType(scalars->GetDataType(), type))
+  {
+    vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+    return;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 ||
+    scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1] * dims[2])
+  {
+    vtkErrorMacro("The input's extent is empty.");
+    return;
+  }
+
+  // 2. Caches: the octree on the data, the transfer function on the property.
+  const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
+  if (!in.VolumeValid || dataTime != in.VolumeTime || scalars != in.VolumeArray ||
+    this->LeafSize != in.VolumeLeafSize)
+  {
+    slicecast::Volume volume;
+    volume.Scalars = scalars->GetVoidPointer(0);
+    volume.Type = type;
+    volume.Dimensions = { dims[0], dims[1], dims[2] };
+    const int* extent = input->GetExtent();
+    glm::dmat4 firstPoint(1.0);
+    firstPoint[3] = glm::dvec4(extent[0], extent[2], extent[4], 1.0);
+    volume.IndexToData = ToGlm(input->GetIndexToPhysicalMatrix()) * firstPoint;
+    std::string why;
+    in.VolumeValid = in.Scene.SetVolume(volume, this->LeafSize, &why);
+    in.VolumeTime = dataTime;
+    in.VolumeArray = scalars;
+    in.VolumeLeafSize = this->LeafSize;
+    in.PropertyUsed = nullptr; // the table size follows the data range
+    if (!in.VolumeValid)
+    {
+      vtkErrorMacro("Cannot render this volume: " << why << ".");
+    }
+  }
+  if (!in.VolumeValid)
+  {
+    return;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
+  {
+    std::string why;
+    if (!in.Scene.SetTransferFunction(SampleTransferFunction(property, in.Scene.Mapping()), &why))
+    {
+      vtkErrorMacro("Cannot use this volume property: " << why << ".");
+      return;
+    }
+    in.PropertyUsed = property;
+    in.PropertyTime = property->GetMTime();
+  }
+  const vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
+  if (settingsTime != in.WarnedPropertyTime)
+  {
+    in.WarnedPropertyTime = settingsTime;
+    if (property->GetShade(0))
+    {
+      vtkWarningMacro("Shading is not supported yet; rendering unshaded.");
+    }
+    if (!property->GetDisableGradientOpacity(0) && property->GetStoredGradientOpacity(0))
+    {
+      vtkWarningMacro("Gradient opacity is not supported yet; it is ignored.");
+    }
+    if (this->Cropping)
+    {
+      vtkWarningMacro("Cropping is not supported yet; it is ignored.");
+    }
+    if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0)
+    {
+      vtkWarningMacro("Clipping planes are not supported yet; they are ignored.");
+    }
+  }
+
+  // 3. The view: VTK's camera and viewport in the engine's terms.
+  int width = 0, height = 0;
+  ren->GetTiledSize(&width, &height);
+  slicecast::Camera camera;
+  camera.Width = static_cast<int>(width / this->ImageSampleDistance);
+  camera.Height = static_cast<int>(height / this->ImageSampleDistance);
+  if (camera.Width < 1 || camera.Height < 1)
+  {
+    return; // nothing to draw into
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  camera.Parallel = cam->GetParallelProjection() != 0;
+  camera.WorldToClip =
+    ToGlm(cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0));
+  slicecast::Volume& volume = const_cast<slicecast::Volume&>(in.Scene.GetVolume());
+  volume.DataToWorld = ToGlm(vol->GetMatrix());
+
+  // 4. Render and hand the premultiplied image to the display helper.
+  slicecast::RenderSettings settings;
+  settings.Interpolate = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? slicecast::Interpolation::Nearest
+    : slicecast::Interpolation::Linear;
+  settings.EarlyTermination = this->EarlyRayTermination != 0;
+  settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
+  if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
+  {
+    vtkErrorMacro("The camera cannot see the volume (degenerate view).");
+    return;
+  }
+  if (!this->ImageDisplayHelper)
+  {
+    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available.");
+    return;
+  }
+  in.Image.ToBytes(in.Bytes);
+  int size[2] = { camera.Width, camera.Height };
+  int origin[2] = { 0, 0 };
+  this->ImageDisplayHelper->RenderTexture(vol, ren, size, size, size, origin, -1.0f, in.Bytes.data());
+
+  this->Timer->StopTimer();
+  this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
+}
+
+void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "EarlyRayTermination: " << (this->EarlyRayTermination ? "On" : "Off") << "\n";
+  os << indent << "TerminationOpacity: " << this->TerminationOpacity << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
+  os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
+}

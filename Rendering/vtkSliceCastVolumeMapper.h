@@ -1,0 +1,129 @@
+/**
+ * @class   vtkSliceCastVolumeMapper
+ * @brief   CPU volume mapper: object-order ray casting with 2D resampling
+ *
+ * vtkSliceCastVolumeMapper is a drop-in replacement for vtkFixedPointVolumeRayCastMapper.
+ * It takes the same input (point scalars of a vtkImageData), the same vtkVolumeProperty and
+ * the same camera, and renders by the method of Lee and Ihm (2000): a min-max octree
+ * walked once per frame front to back, samples taken on the volume's slices (the voxel
+ * planes perpendicular to the principal axis) with 2D interpolation, and early ray
+ * termination kept in object order by a 2D range tree over the image's opaque pixels.
+ *
+ * What it honours: one-component point scalars of every VTK type from char to double;
+ * the property's colour transfer function (RGB, or gray when the property has one colour
+ * channel), scalar opacity, ScalarOpacityUnitDistance and interpolation type (nearest or
+ * linear: linear is bilinear on the slice); parallel and perspective cameras; the
+ * vtkVolume's matrix; the image's origin, spacing and direction matrix (the fixed-point
+ * mapper ignores the direction); any viewport size; ImageSampleDistance.
+ *
+ * Sampling: samples lie on the slices, so the spacing along a ray is the distance between
+ * slices along it (one slice spacing divided by the cosine of the ray's angle to the
+ * principal axis), not SampleDistance; opacity is corrected for it, as the fixed-point
+ * mapper corrects for SampleDistance, in the data's coordinates (without the prop's matrix).
+ * The classification tables follow the fixed-point mapper's (one entry per integer value
+ * for integer data spanning at most 32768 values, 32768 entries over the data range
+ * otherwise), but a sample takes the nearest entry rather than truncating.
+ *
+ * Not supported yet (each gives one warning or error, never a crash): more than one
+ * component (error, nothing drawn); cell scalars (error); blend modes other than composite
+ * (error); shading and gradient opacity (warning, drawn unshaded without gradient
+ * opacity); cropping and clipping planes (warning, ignored); intermixed geometry (the
+ * image is drawn over the scene without depth); a volume with fewer than two voxels along
+ * an axis (error).
+ *
+ * Precision and threads: accumulation in float; one thread. The image does not depend on
+ * anything but the input, property, camera and settings.
+ *
+ * @sa vtkFixedPointVolumeRayCastMapper
+ */
+#ifndef vtkSliceCastVolumeMapper_h
+#define vtkSliceCastVolumeMapper_h
+
+#include "vtkRenderingSliceCastModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkRayCastImageDisplayHelper;
+
+class VTKRENDERINGSLICECAST_EXPORT vtkSliceCastVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkSliceCastVolumeMapper* New();
+  vtkTypeMacro(vtkSliceCastVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Edge of the octree's leaf blocks in voxels: 2, 4 (default) or 8. Changing it rebuilds
+   * the octree on the next render.
+   */
+  vtkSetMacro(LeafSize, int);
+  vtkGetMacro(LeafSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Early ray termination: a ray stops once its accumulated opacity reaches
+   * TerminationOpacity. The default, 1 - 255/32767 (about 0.9922), is where
+   * vtkFixedPointVolumeRayCastMapper stops.
+   */
+  vtkSetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkGetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
+  vtkSetClampMacro(TerminationOpacity, double, 0.0, 1.0);
+  vtkGetMacro(TerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Image sample distance, as in vtkFixedPointVolumeRayCastMapper: the image is computed
+   * at (viewport size / ImageSampleDistance) pixels and stretched over the viewport.
+   * Default 1.
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * What the accelerators did in the last frame: octree nodes entered, nodes skipped as
+   * transparent, nodes skipped because their footprint was already opaque, resampling
+   * points taken, rays terminated early.
+   */
+  vtkTypeUInt64 GetLastNodesVisited();
+  vtkTypeUInt64 GetLastNodesSkippedEmpty();
+  vtkTypeUInt64 GetLastNodesSkippedOpaque();
+  vtkTypeUInt64 GetLastSampleCount();
+  vtkTypeUInt64 GetLastPixelsTerminated();
+  ///@}
+
+  /**
+   * Renders the volume into the renderer's viewport. Called by vtkVolume.
+   */
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /**
+   * Releases the display helper's texture.
+   */
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+protected:
+  vtkSliceCastVolumeMapper();
+  ~vtkSliceCastVolumeMapper() override;
+
+  int LeafSize = 4;
+  vtkTypeBool EarlyRayTermination = 1;
+  double TerminationOpacity;
+  double ImageSampleDistance = 1.0;
+  vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
+
+private:
+  vtkSliceCastVolumeMapper(const vtkSliceCastVolumeMapper&) = delete;
+  void operator=(const vtkSliceCastVolumeMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,11 @@
+# Engine unit tests: GoogleTest, no VTK, one binary.
+add_executable(SliceCastEngineTests
+  EngineTestData.cpp
+  MinMaxOctreeTest.cpp
+  OpaqueRunsTest.cpp
+  RangeTree2DTest.cpp
+  RendererTest.cpp
+  ViewSetupTest.cpp)
+target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(SliceCastEngineTests DISCOVERY_TIMEOUT 60)

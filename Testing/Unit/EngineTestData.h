@@ -1,0 +1,42 @@
+// Procedural volumes, transfer functions and cameras for the engine tests.
+#pragma once
+
+#include "Renderer.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace slicecast
+{
+namespace testing
+{
+
+/// A volume that owns its scalars (the engine's Volume only borrows them).
+struct OwnedVolume
+{
+  std::vector<std::uint8_t> Bytes;
+  Volume View;
+};
+
+/// Random-ish smooth data of the given type: a blob in the middle, noise, empty corners,
+/// and for floating types a few NaN voxels when `withNaN`.
+OwnedVolume MakeVolume(ScalarType type, std::array<int, 3> dims, std::uint32_t seed, bool withNaN = false);
+
+/// A transfer function over `mapping` with transparent stretches, colour ramps and an
+/// opaque band; `opaque` raises opacities so that rays terminate.
+TransferFunction MakeTransferFunction(const ScalarMapping& mapping, std::uint32_t seed, bool opaque);
+
+/// A camera looking at `centre` from direction `from` (world units), parallel or perspective.
+Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double distance, bool parallel,
+  int width, int height, double viewAngleDegrees = 30.0);
+
+/// Largest absolute difference of any channel of two images of one size.
+float MaxDifference(const RGBAImage& a, const RGBAImage& b);
+/// Number of pixels with any non-zero channel.
+int CoveredPixels(const RGBAImage& image);
+
+} // namespace testing
+} // namespace slicecast

@@ -1,0 +1,207 @@
+// The min-max octree and the transfer-function emptiness test, against brute force.
+#include "EngineTestData.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace slicecast;
+using namespace slicecast::testing;
+
+namespace
+{
+
+const ScalarType AllTypes[] = { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16,
+  ScalarType::UInt16, ScalarType::Int32, ScalarType::UInt32, ScalarType::Int64, ScalarType::UInt64,
+  ScalarType::Float32, ScalarType::Float64 };
+
+double Voxel(const Volume& v, int i, int j, int k)
+{
+  return DispatchScalarType(v.Type, [&](auto tag) {
+    using T = decltype(tag);
+    return static_cast<double>(static_cast<const T*>(v.Scalars)[(std::size_t(k) * v.Dimensions[1] + j) * v.Dimensions[0] + i]);
+  });
+}
+
+// Brute-force table-entry range of the closed voxel box a node's samples may touch.
+bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, int i, int j, int k,
+  int& lo, int& hi)
+{
+  const int size = leaf << level;
+  const int idx[3] = { i, j, k };
+  int b0[3], b1[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    b0[a] = idx[a] * size;
+    b1[a] = std::min(b0[a] + size, v.Dimensions[a] - 1);
+  }
+  double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+  for (int z = b0[2]; z <= b1[2]; ++z)
+    for (int y = b0[1]; y <= b1[1]; ++y)
+      for (int x = b0[0]; x <= b1[0]; ++x)
+      {
+        const double s = Voxel(v, x, y, z);
+        if (s == s)
+        {
+          mn = std::min(mn, s);
+          mx = std::max(mx, s);
+        }
+      }
+  if (!(mn <= mx))
+    return false;
+  lo = m.IndexOf(mn);
+  hi = m.IndexOf(mx);
+  return true;
+}
+
+} // namespace
+
+// A node's range must contain every voxel its interpolation stencil can reach, at every
+// level, for every scalar type, with NaN voxels left out.
+TEST(MinMaxOctree, BoundsCoverStencilForEveryScalarType)
+{
+  for (ScalarType type : AllTypes)
+  {
+    for (int leaf : { 2, 4, 8 })
+    {
+      const OwnedVolume vol = MakeVolume(type, { 19, 11, 14 }, 7u + leaf, true);
+      const auto range = ScalarRange(vol.View);
+      const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
+      MinMaxOctree tree;
+      tree.Build(vol.View, m, leaf);
+      ASSERT_EQ(tree.LevelDimensions(tree.LevelCount() - 1), (std::array<int, 3>{ 1, 1, 1 }));
+      for (int level = 0; level < tree.LevelCount(); ++level)
+      {
+        const auto& d = tree.LevelDimensions(level);
+        for (int k = 0; k < d[2]; ++k)
+          for (int j = 0; j < d[1]; ++j)
+            for (int i = 0; i < d[0]; ++i)
+            {
+              int lo, hi;
+              const EntryRange& r = tree.Node(level, i, j, k);
+              if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi))
+              {
+                EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
+                continue;
+              }
+              // Exactly the stencil's entries, widened by one against round-off.
+              EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
+              EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
+            }
+      }
+    }
+  }
+}
+
+// Every bilinear or nearest sample inside a leaf classifies to an entry within the leaf's range.
+TEST(MinMaxOctree, SamplesFallInsideTheirLeafRange)
+{
+  std::mt19937 rng(3);
+  for (ScalarType type : AllTypes)
+  {
+    const OwnedVolume vol = MakeVolume(type, { 17, 13, 10 }, 11u);
+    const auto range = ScalarRange(vol.View);
+    const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
+    MinMaxOctree tree;
+    tree.Build(vol.View, m, 4);
+    const EntryLookup lookup(m);
+    DispatchScalarType(type, [&](auto tag) {
+      using T = decltype(tag);
+      const T* data = static_cast<const T*>(vol.View.Scalars);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const int au = (axis + 1) % 3, av = (axis + 2) % 3;
+        const auto& n = vol.View.Dimensions;
+        SliceResampler<T, Interpolation::Linear> linear(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
+        SliceResampler<T, Interpolation::Nearest> nearest(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
+        for (int trial = 0; trial < 2000; ++trial)
+        {
+          const int c = int(rng() % n[axis]);
+          const double u = std::uniform_real_distribution<double>(0.0, n[au] - 1.0)(rng);
+          const double v = std::uniform_real_distribution<double>(0.0, n[av] - 1.0)(rng);
+          glm::ivec3 p;
+          p[axis] = c / 4;
+          p[au] = int(u) / 4;
+          p[av] = int(v) / 4;
+          const EntryRange& r = tree.Node(0, p.x, p.y, p.z);
+          const T* slice = data + c * vol.View.Stride(axis);
+          for (int e : { lookup.template operator()<T>(linear.Sample(slice, u, v)),
+                 lookup.template operator()<T>(nearest.Sample(slice, u, v)) })
+          {
+            EXPECT_GE(e, r.Lo);
+            EXPECT_LE(e, r.Hi);
+          }
+        }
+      }
+    });
+  }
+}
+
+// The O(1) emptiness test equals a full scan of the entries, and skipping a node never
+// hides a voxel whose opacity is non-zero.
+TEST(OpacityRangeTable, SkipDecisionEqualsFullScan)
+{
+  std::mt19937 rng(5);
+  for (ScalarType type : { ScalarType::UInt8, ScalarType::Int16, ScalarType::Float32 })
+  {
+    const OwnedVolume vol = MakeVolume(type, { 21, 18, 15 }, 2u);
+    const auto range = ScalarRange(vol.View);
+    const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
+    MinMaxOctree tree;
+    tree.Build(vol.View, m, 2);
+    for (int seed = 0; seed < 6; ++seed)
+    {
+      TransferFunction tf = MakeTransferFunction(m, seed, false);
+      // Random transparent holes make the decision non-trivial.
+      for (int h = 0; h < 4; ++h)
+      {
+        const int a = int(rng() % m.TableSize), b = std::min(m.TableSize, a + int(rng() % (m.TableSize / 3 + 1)));
+        std::fill(tf.Opacity.begin() + a, tf.Opacity.begin() + b, 0.0f);
+      }
+      OpacityRangeTable table;
+      table.Build(tf);
+      int skipped = 0, kept = 0;
+      for (int level = 0; level < tree.LevelCount(); ++level)
+      {
+        const auto& d = tree.LevelDimensions(level);
+        for (int k = 0; k < d[2]; ++k)
+          for (int j = 0; j < d[1]; ++j)
+            for (int i = 0; i < d[0]; ++i)
+            {
+              const EntryRange& r = tree.Node(level, i, j, k);
+              bool anyVisible = false;
+              for (int e = r.Lo; e <= r.Hi; ++e)
+                anyVisible = anyVisible || tf.Opacity[e] > 0.0f;
+              const bool skip = table.IsTransparent(r.Lo, r.Hi);
+              EXPECT_EQ(skip, !anyVisible);
+              (skip ? skipped : kept)++;
+              int lo, hi;
+              if (skip && StencilRange(vol.View, m, level, 2, i, j, k, lo, hi))
+                for (int e = lo; e <= hi; ++e)
+                  EXPECT_EQ(tf.Opacity[e], 0.0f) << "a skipped node holds a visible entry";
+            }
+      }
+      EXPECT_GT(skipped, 0);
+      EXPECT_GT(kept, 0);
+    }
+  }
+}
+
+// Integer data of a narrow range gets one entry per value; wide and float data 32768.
+TEST(ScalarMapping, FollowsTheFixedPointMappersTables)
+{
+  const ScalarMapping u8 = ScalarMapping::ForRange(ScalarType::UInt8, 3, 250);
+  EXPECT_EQ(u8.TableSize, 248);
+  EXPECT_EQ(u8.IndexOf(3.0), 0);
+  EXPECT_EQ(u8.IndexOf(10.4), 7);
+  EXPECT_EQ(u8.IndexOf(10.6), 8);
+  const ScalarMapping f = ScalarMapping::ForRange(ScalarType::Float32, -1.0, 1.0);
+  EXPECT_EQ(f.TableSize, 32768);
+  EXPECT_EQ(f.IndexOf(1.0), 32767);
+  EXPECT_EQ(f.IndexOf(-1.0), 0);
+  EXPECT_EQ(f.IndexOf(std::nan("")), 0);
+  const ScalarMapping wide = ScalarMapping::ForRange(ScalarType::Int32, 0, 100000);
+  EXPECT_EQ(wide.TableSize, 32768);
+}

@@ -1,0 +1,188 @@
+// The object-order renderer against the per-ray walk over the same sample points.
+#include "EngineTestData.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace slicecast;
+using namespace slicecast::testing;
+
+namespace
+{
+
+glm::dvec3 WorldCentre(const Volume& v)
+{
+  return glm::dvec3(v.DataToWorld * v.IndexToData * glm::dvec4((glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5, 1.0));
+}
+
+struct Case
+{
+  ScalarType Type;
+  bool Parallel;
+  bool Terminate;
+  Interpolation Interp;
+};
+
+// Renders one view both ways and checks they agree to round-off, and that the view shows
+// something (so that an empty image cannot pass).
+void ExpectSameImage(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
+  const std::string& what, FrameCounters* counters = nullptr)
+{
+  RGBAImage objectOrder, perRay;
+  ObjectOrderRenderer renderer;
+  ASSERT_TRUE(renderer.Render(scene, camera, settings, objectOrder)) << what;
+  ASSERT_TRUE(RenderPerRay(scene, camera, settings, perRay)) << what;
+  EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
+  EXPECT_GT(CoveredPixels(perRay), camera.Width * camera.Height / 20) << what;
+  if (counters)
+    *counters = renderer.Counters();
+}
+
+} // namespace
+
+// All six principal-axis cases, parallel and perspective, with and without early
+// termination, both interpolations, several scalar types.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkForAllPrincipalAxes)
+{
+  const Case cases[] = { { ScalarType::UInt8, true, true, Interpolation::Linear },
+    { ScalarType::Int16, false, true, Interpolation::Linear },
+    { ScalarType::Float32, true, false, Interpolation::Nearest },
+    { ScalarType::UInt16, false, false, Interpolation::Linear },
+    { ScalarType::Float64, false, true, Interpolation::Nearest },
+    { ScalarType::Int8, true, true, Interpolation::Linear } };
+  for (const Case& k : cases)
+  {
+    const OwnedVolume vol = MakeVolume(k.Type, { 23, 19, 17 }, 9u);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 1u, k.Terminate)));
+    RenderSettings settings;
+    settings.EarlyTermination = k.Terminate;
+    settings.Interpolate = k.Interp;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : { -1.0, 1.0 })
+      {
+        glm::dvec3 from(0.3, -0.2, 0.25);
+        from[axis] = sign;
+        const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
+        ExpectSameImage(scene, cam, settings,
+          std::string(ScalarTypeName(k.Type)) + (k.Parallel ? " parallel" : " perspective") + " axis " +
+            std::to_string(axis) + (sign > 0 ? "+" : "-"));
+      }
+  }
+}
+
+// Random cameras, near and far, with a leaf size of 2 and 8 as well.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
+{
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 26, 21, 18 }, 4u);
+  for (int leaf : { 2, 4, 8 })
+  {
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, leaf));
+    ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 3u, leaf != 4)));
+    for (int trial = 0; trial < 8; ++trial)
+    {
+      RenderSettings settings;
+      settings.EarlyTermination = trial % 3 != 0;
+      settings.Interpolate = trial % 4 == 1 ? Interpolation::Nearest : Interpolation::Linear;
+      const bool parallel = trial % 2 == 0;
+      const double distance = std::uniform_real_distribution<double>(28.0, 90.0)(rng);
+      const Camera cam = MakeCamera(WorldCentre(vol.View), { d(rng), d(rng), d(rng) }, distance, parallel, 33, 40);
+      ExpectSameImage(scene, cam, settings, "leaf " + std::to_string(leaf) + " trial " + std::to_string(trial));
+    }
+  }
+}
+
+// The eye inside the volume: only what lies beyond the near plane is drawn, both ways alike.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 30, 28, 26 }, 8u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, false)));
+  for (const glm::dvec3& from : { glm::dvec3(1, 0.2, 0.1), glm::dvec3(-0.3, 1, 0.2), glm::dvec3(0.1, 0.3, -1) })
+  {
+    // The eye 3 units from the centre: well inside the volume.
+    const Camera cam = MakeCamera(WorldCentre(vol.View), from, 3.0, false, 35, 31, 60.0);
+    RenderSettings settings;
+    ExpectSameImage(scene, cam, settings, "eye inside");
+  }
+}
+
+// The accelerators do their work: empty nodes are skipped, opaque footprints cut off
+// subtrees, and early termination takes fewer samples than none.
+TEST(ObjectOrderRenderer, CountersShowSkippingAndTermination)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 40, 40, 40 }, 6u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 5u, true)));
+  const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.2, 1.0, 0.3 }, 80.0, true, 64, 64);
+  RenderSettings on, off;
+  off.EarlyTermination = false;
+  FrameCounters withTermination, without;
+  ExpectSameImage(scene, cam, on, "termination on", &withTermination);
+  ExpectSameImage(scene, cam, off, "termination off", &without);
+  EXPECT_GT(withTermination.NodesSkippedEmpty, 0u);
+  EXPECT_GT(withTermination.NodesSkippedOpaque, 0u);
+  EXPECT_GT(withTermination.PixelsTerminated, 0u);
+  EXPECT_GT(withTermination.RangeQueries, 0u);
+  EXPECT_LT(withTermination.Samples, without.Samples / 2);
+  EXPECT_EQ(without.PixelsTerminated, 0u);
+}
+
+// Independent of the shared sampling code: a constant, uniformly translucent block seen
+// along an axis gives alpha = 1 - (1 - a)^(length / unit distance) through its slices.
+TEST(ObjectOrderRenderer, UniformBlockFollowsBeerLambert)
+{
+  std::vector<std::uint8_t> data(10 * 10 * 10, 7);
+  Volume v;
+  v.Scalars = data.data();
+  v.Dimensions = { 10, 10, 10 };
+  v.IndexToData[2][2] = 0.5; // slices 0.5 apart along z
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(v, 4));
+  TransferFunction tf;
+  tf.Color = { glm::vec3(1.0f, 0.5f, 0.25f) };
+  tf.Opacity = { 0.2f };
+  tf.UnitDistance = 2.0;
+  ASSERT_EQ(scene.Mapping().TableSize, 1);
+  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  const Camera cam = MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+  RGBAImage image;
+  ObjectOrderRenderer renderer;
+  RenderSettings settings;
+  settings.EarlyTermination = false;
+  ASSERT_TRUE(renderer.Render(scene, cam, settings, image));
+  // 10 slices 0.5 apart: 10 samples of spacing 0.5 = 5 data units = 2.5 unit distances.
+  const float expected = 1.0f - std::pow(0.8f, 2.5f);
+  const glm::vec4 centre = image.At(8, 8);
+  EXPECT_NEAR(centre.a, expected, 1e-5f);
+  EXPECT_NEAR(centre.r, expected * 1.0f, 1e-5f);
+  EXPECT_NEAR(centre.g, expected * 0.5f, 1e-5f);
+  EXPECT_EQ(renderer.Counters().PixelsTerminated, 0u);
+}
+
+// Volumes too thin to interpolate, and scenes without a transfer function, are refused.
+TEST(VolumeScene, RefusesVolumesItCannotRender)
+{
+  std::vector<std::uint8_t> data(10 * 10, 1);
+  Volume v;
+  v.Scalars = data.data();
+  v.Dimensions = { 10, 10, 1 };
+  VolumeScene scene;
+  std::string why;
+  EXPECT_FALSE(scene.SetVolume(v, 4, &why));
+  EXPECT_NE(why.find("2 voxels"), std::string::npos);
+  v.Dimensions = { 10, 5, 2 };
+  EXPECT_TRUE(scene.SetVolume(v, 4, &why));
+  EXPECT_FALSE(scene.IsReady());
+  EXPECT_FALSE(scene.SetVolume(v, 3, &why));
+  RGBAImage image;
+  ObjectOrderRenderer renderer;
+  EXPECT_FALSE(renderer.Render(scene, Camera{}, RenderSettings{}, image));
+}
