@@ -22,7 +22,8 @@ public:
     , Image(image)
     , Lookup(scene.Mapping())
     , Resampler(scene.GetVolume().Stride(r.Setup.AxisU()), scene.GetVolume().Stride(r.Setup.AxisV()),
-        scene.GetVolume().Dimensions[r.Setup.AxisU()], scene.GetVolume().Dimensions[r.Setup.AxisV()])
+        scene.GetVolume().Dimensions[r.Setup.AxisU()], scene.GetVolume().Dimensions[r.Setup.AxisV()],
+        settings.Nearest)
     , Data(static_cast<const T*>(scene.GetVolume().Scalars))
     , Dims(scene.GetVolume().Dimensions)
     , SliceStride(scene.GetVolume().Stride(r.Setup.Axis()))

@@ -16,7 +16,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
   const Volume& volume = scene.GetVolume();
   const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
   const SliceResampler<T, I> resampler(
-    volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av]);
+    volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
   const T* data = static_cast<const T*>(volume.Scalars);
   const double uMax = volume.Dimensions[au] - 1, vMax = volume.Dimensions[av] - 1;

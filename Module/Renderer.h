@@ -21,6 +21,7 @@ namespace slicecast
 struct RenderSettings
 {
   Interpolation Interpolate = Interpolation::Linear;
+  NearestVoxel Nearest = NearestVoxel::LowerCorner;
   bool EarlyTermination = true;
   /// A ray stops once its opacity reaches this.
   float TerminationOpacity = DefaultTerminationOpacity;
@@ -56,9 +57,14 @@ public:
   /// The transfer function must be sampled at Mapping()'s entries (Mapping().TableSize).
   bool SetTransferFunction(const TransferFunction& tf, std::string* why = nullptr);
 
+  /// The prop's matrix, which may change every frame without touching the octree.
+  void SetDataToWorld(const glm::dmat4& m) { this->Data.DataToWorld = m; }
+
   bool IsReady() const;
   const Volume& GetVolume() const { return this->Data; }
   const ScalarMapping& Mapping() const { return this->Map; }
+  /// NaN voxels of the volume; their samples are transparent.
+  std::size_t NaNVoxels() const { return this->NaNs; }
   const MinMaxOctree& Octree() const { return this->Tree; }
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
@@ -66,6 +72,7 @@ public:
 private:
   Volume Data;
   ScalarMapping Map;
+  std::size_t NaNs = 0;
   MinMaxOctree Tree;
   TransferFunction Function;
   OpacityRangeTable Empty;

@@ -21,6 +21,16 @@ enum class Interpolation
   Linear
 };
 
+/// Which voxel nearest-neighbour sampling takes. vtkFixedPointVolumeRayCastMapper truncates
+/// the sample position, taking the voxel at the lower corner of the cell (an image shifted
+/// by half a voxel); LowerCorner does the same so that the two mappers' images match.
+/// Closest takes the truly nearest voxel, as vtkGPUVolumeRayCastMapper does.
+enum class NearestVoxel
+{
+  LowerCorner,
+  Closest
+};
+
 /// Samples one slice of a volume at in-slice points (u, v): bilinear in the four voxels
 /// around the point, or the nearest voxel. The slice is given by a pointer to its voxel
 /// (0, 0) and the strides of the two in-slice axes; indices are clamped to the slice so that
@@ -29,8 +39,10 @@ template <class T, Interpolation I>
 class SliceResampler
 {
 public:
-  SliceResampler(std::ptrdiff_t strideU, std::ptrdiff_t strideV, int sizeU, int sizeV)
-    : StrideU(strideU)
+  SliceResampler(std::ptrdiff_t strideU, std::ptrdiff_t strideV, int sizeU, int sizeV,
+    NearestVoxel nearest = NearestVoxel::LowerCorner)
+    : NearestShift(nearest == NearestVoxel::Closest ? 0.5 : 0.0)
+    , StrideU(strideU)
     , StrideV(strideV)
     , LastU(sizeU - 1)
     , LastV(sizeV - 1)
@@ -41,8 +53,8 @@ public:
   {
     if (I == Interpolation::Nearest)
     {
-      const int iu = Clamp(static_cast<int>(u + 0.5), this->LastU);
-      const int iv = Clamp(static_cast<int>(v + 0.5), this->LastV);
+      const int iu = Clamp(static_cast<int>(u + this->NearestShift), this->LastU);
+      const int iv = Clamp(static_cast<int>(v + this->NearestShift), this->LastV);
       return static_cast<float>(slice[iu * this->StrideU + iv * this->StrideV]);
     }
     const int iu = Clamp(static_cast<int>(u), this->LastU - 1);
@@ -58,6 +70,7 @@ public:
 
 private:
   static int Clamp(int i, int last) { return i < 0 ? 0 : (i > last ? last : i); }
+  double NearestShift;
   std::ptrdiff_t StrideU, StrideV;
   int LastU, LastV;
 };

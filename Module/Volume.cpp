@@ -23,4 +23,22 @@ std::array<double, 2> ScalarRange(const Volume& volume)
   });
 }
 
+std::size_t CountNaN(const Volume& volume)
+{
+  if (!IsFloatingPoint(volume.Type) || !volume.Scalars)
+  {
+    return 0;
+  }
+  return DispatchScalarType(volume.Type, [&](auto tag) {
+    using T = decltype(tag);
+    const T* data = static_cast<const T*>(volume.Scalars);
+    std::size_t count = 0;
+    for (std::size_t i = 0, n = volume.VoxelCount(); i < n; ++i)
+    {
+      count += data[i] != data[i];
+    }
+    return count;
+  });
+}
+
 } // namespace slicecast

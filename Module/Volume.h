@@ -48,4 +48,7 @@ struct Volume
 /// The smallest and largest non-NaN scalar of the volume; {0, 0} when it has none.
 std::array<double, 2> ScalarRange(const Volume& volume);
 
+/// Number of NaN voxels (always 0 for integer types). Samples that touch them are transparent.
+std::size_t CountNaN(const Volume& volume);
+
 } // namespace slicecast

@@ -30,6 +30,7 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
   this->Data = volume;
   const std::array<double, 2> range = ScalarRange(volume);
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
+  this->NaNs = CountNaN(volume);
   this->Tree.Build(volume, this->Map, leafSize);
   this->Function = TransferFunction{};
   return true;

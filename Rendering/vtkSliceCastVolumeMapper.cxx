@@ -94,6 +94,26 @@ slicecast::TransferFunction SampleTransferFunction(
   return tf;
 }
 
+// True when a gradient opacity function has no effect: absent, or 1 everywhere (the
+// default that vtkVolumeProperty creates on first use).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  if (!f)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 // Caches keyed on MTime: the scene's volume and octree on the data, its transfer function
@@ -162,24 +182,22 @@ void vtkSliceCastVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
 }
 
-void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
 {
   Internals& in = *this->Internal;
-  this->Timer->StartTimer();
-  this->TimeToDraw = 0.0;
 
   // 1. The input: bring the pipeline up to date, then check what we can render.
   if (this->GetNumberOfInputConnections(0) < 1 || !this->GetInputAlgorithm())
   {
     vtkErrorMacro("No input: connect a vtkImageData with one-component point scalars.");
-    return;
+    return false;
   }
   this->GetInputAlgorithm()->UpdateWholeExtent();
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   if (!input)
   {
     vtkErrorMacro("The input is not a vtkImageData.");
-    return;
+    return false;
   }
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
@@ -187,29 +205,29 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!scalars)
   {
     vtkErrorMacro("The input has no scalars to render.");
-    return;
+    return false;
   }
   if (cellFlag)
   {
     vtkErrorMacro("Cell scalars are not supported yet; convert them to point data first.");
-    return;
+    return false;
   }
   if (scalars->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro("Only one-component scalars are supported; the input has "
       << scalars->GetNumberOfComponents() << " components.");
-    return;
+    return false;
   }
   if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     vtkErrorMacro("Only the composite blend mode is supported yet.");
-    return;
+    return false;
   }
   slicecast::ScalarType type;
   if (!ToScalarType(scalars->GetDataType(), type))
   {
     vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
-    return;
+    return false;
   }
   int dims[3];
   input->GetDimensions(dims);
@@ -217,7 +235,7 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1] * dims[2])
   {
     vtkErrorMacro("The input's extent is empty.");
-    return;
+    return false;
   }
 
   // 2. Caches: the octree on the data, the transfer function on the property.
@@ -243,10 +261,15 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       vtkErrorMacro("Cannot render this volume: " << why << ".");
     }
+    else if (in.Scene.NaNVoxels() > 0)
+    {
+      vtkWarningMacro("The input has " << in.Scene.NaNVoxels()
+                                       << " NaN scalars; samples that touch them are transparent.");
+    }
   }
   if (!in.VolumeValid)
   {
-    return;
+    return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();
   if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
@@ -255,7 +278,7 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (!in.Scene.SetTransferFunction(SampleTransferFunction(property, in.Scene.Mapping()), &why))
     {
       vtkErrorMacro("Cannot use this volume property: " << why << ".");
-      return;
+      return false;
     }
     in.PropertyUsed = property;
     in.PropertyTime = property->GetMTime();
@@ -268,7 +291,7 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       vtkWarningMacro("Shading is not supported yet; rendering unshaded.");
     }
-    if (!property->GetDisableGradientOpacity(0) && property->GetStoredGradientOpacity(0))
+    if (!property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetStoredGradientOpacity(0)))
     {
       vtkWarningMacro("Gradient opacity is not supported yet; it is ignored.");
     }
@@ -282,33 +305,46 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // 3. The view: VTK's camera and viewport in the engine's terms.
-  int width = 0, height = 0;
-  ren->GetTiledSize(&width, &height);
+  // 3. The view: VTK's camera and image size in the engine's terms.
   slicecast::Camera camera;
-  camera.Width = static_cast<int>(width / this->ImageSampleDistance);
-  camera.Height = static_cast<int>(height / this->ImageSampleDistance);
-  if (camera.Width < 1 || camera.Height < 1)
-  {
-    return; // nothing to draw into
-  }
-  vtkCamera* cam = ren->GetActiveCamera();
+  camera.Width = width;
+  camera.Height = height;
   camera.Parallel = cam->GetParallelProjection() != 0;
-  camera.WorldToClip =
-    ToGlm(cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0));
-  slicecast::Volume& volume = const_cast<slicecast::Volume&>(in.Scene.GetVolume());
-  volume.DataToWorld = ToGlm(vol->GetMatrix());
+  camera.WorldToClip = ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  in.Scene.SetDataToWorld(ToGlm(vol->GetMatrix()));
 
-  // 4. Render and hand the premultiplied image to the display helper.
+  // 4. Render into the engine's premultiplied RGBA image.
   slicecast::RenderSettings settings;
   settings.Interpolate = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
     ? slicecast::Interpolation::Nearest
     : slicecast::Interpolation::Linear;
+  settings.Nearest = this->FixedPointNearest ? slicecast::NearestVoxel::LowerCorner
+                                             : slicecast::NearestVoxel::Closest;
   settings.EarlyTermination = this->EarlyRayTermination != 0;
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
   {
     vtkErrorMacro("The camera cannot see the volume (degenerate view).");
+    return false;
+  }
+  in.Image.ToBytes(in.Bytes);
+  return true;
+}
+
+void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  this->Timer->StartTimer();
+  this->TimeToDraw = 0.0;
+  int width = 0, height = 0;
+  ren->GetTiledSize(&width, &height);
+  const int w = static_cast<int>(width / this->ImageSampleDistance);
+  const int h = static_cast<int>(height / this->ImageSampleDistance);
+  if (w < 1 || h < 1)
+  {
+    return; // a zero-sized viewport: nothing to draw into
+  }
+  if (!this->RenderFrame(vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio()))
+  {
     return;
   }
   if (!this->ImageDisplayHelper)
@@ -316,13 +352,34 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available.");
     return;
   }
-  in.Image.ToBytes(in.Bytes);
-  int size[2] = { camera.Width, camera.Height };
+  int size[2] = { w, h };
   int origin[2] = { 0, 0 };
-  this->ImageDisplayHelper->RenderTexture(vol, ren, size, size, size, origin, -1.0f, in.Bytes.data());
-
+  this->ImageDisplayHelper->RenderTexture(
+    vol, ren, size, size, size, origin, -1.0f, this->Internal->Bytes.data());
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
+}
+
+bool vtkSliceCastVolumeMapper::RenderImage(
+  vtkVolume* vol, vtkCamera* camera, int width, int height, vtkImageData* output)
+{
+  if (!vol || !camera || !output || width < 1 || height < 1)
+  {
+    vtkErrorMacro("RenderImage needs a volume, a camera, an output image and a size of at least 1x1.");
+    return false;
+  }
+  this->Timer->StartTimer();
+  if (!this->RenderFrame(vol, camera, width, height, static_cast<double>(width) / height))
+  {
+    return false;
+  }
+  output->SetDimensions(width, height, 1);
+  output->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* out = static_cast<unsigned char*>(output->GetScalarPointer());
+  std::copy(this->Internal->Bytes.begin(), this->Internal->Bytes.end(), out);
+  this->Timer->StopTimer();
+  this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
+  return true;
 }
 
 void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
@@ -332,6 +389,7 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTermination: " << (this->EarlyRayTermination ? "On" : "Off") << "\n";
   os << indent << "TerminationOpacity: " << this->TerminationOpacity << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

@@ -44,6 +44,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkCamera;
+class vtkImageData;
 class vtkRayCastImageDisplayHelper;
 
 class VTKRENDERINGSLICECAST_EXPORT vtkSliceCastVolumeMapper : public vtkVolumeMapper
@@ -77,6 +79,18 @@ public:
 
   ///@{
   /**
+   * Which voxel nearest-neighbour interpolation takes. On (default): the voxel at the lower
+   * corner of the sample's cell, as vtkFixedPointVolumeRayCastMapper does (it truncates the
+   * position, which shifts the image by half a voxel), so that the two mappers match. Off:
+   * the truly nearest voxel, as vtkGPUVolumeRayCastMapper does.
+   */
+  vtkSetMacro(FixedPointNearest, vtkTypeBool);
+  vtkGetMacro(FixedPointNearest, vtkTypeBool);
+  vtkBooleanMacro(FixedPointNearest, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Image sample distance, as in vtkFixedPointVolumeRayCastMapper: the image is computed
    * at (viewport size / ImageSampleDistance) pixels and stretched over the viewport.
    * Default 1.
@@ -104,6 +118,14 @@ public:
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
   /**
+   * Renders the volume as `camera` sees it into `output`, without any window or OpenGL:
+   * width x height pixels of premultiplied RGBA unsigned char, rows bottom to top. For
+   * servers and batch jobs with no display. Returns false (with an error) when the input,
+   * property or view cannot be rendered.
+   */
+  bool RenderImage(vtkVolume* vol, vtkCamera* camera, int width, int height, vtkImageData* output);
+
+  /**
    * Releases the display helper's texture.
    */
   void ReleaseGraphicsResources(vtkWindow*) override;
@@ -116,11 +138,15 @@ protected:
   vtkTypeBool EarlyRayTermination = 1;
   double TerminationOpacity;
   double ImageSampleDistance = 1.0;
+  vtkTypeBool FixedPointNearest = 1;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
 private:
   vtkSliceCastVolumeMapper(const vtkSliceCastVolumeMapper&) = delete;
   void operator=(const vtkSliceCastVolumeMapper&) = delete;
+
+  // Checks the input, updates the caches and renders into Internal's byte image.
+  bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,2 +1,4 @@
 find_package(GTest REQUIRED)
 add_subdirectory(Unit)
+add_subdirectory(Rendering)
+add_subdirectory(IO)

@@ -115,7 +115,7 @@ TEST(MinMaxOctree, SamplesFallInsideTheirLeafRange)
         const int au = (axis + 1) % 3, av = (axis + 2) % 3;
         const auto& n = vol.View.Dimensions;
         SliceResampler<T, Interpolation::Linear> linear(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
-        SliceResampler<T, Interpolation::Nearest> nearest(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
+        SliceResampler<T, Interpolation::Nearest> nearest(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av], NearestVoxel::Closest);
         for (int trial = 0; trial < 2000; ++trial)
         {
           const int c = int(rng() % n[axis]);

@@ -89,6 +89,9 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
       RenderSettings settings;
       settings.EarlyTermination = trial % 3 != 0;
       settings.Interpolate = trial % 4 == 1 ? Interpolation::Nearest : Interpolation::Linear;
+      settings.Nearest = trial % 8 == 5 ? NearestVoxel::Closest : NearestVoxel::LowerCorner;
+      if (trial % 8 == 5)
+        settings.Interpolate = Interpolation::Nearest;
       const bool parallel = trial % 2 == 0;
       const double distance = std::uniform_real_distribution<double>(28.0, 90.0)(rng);
       const Camera cam = MakeCamera(WorldCentre(vol.View), { d(rng), d(rng), d(rng) }, distance, parallel, 33, 40);

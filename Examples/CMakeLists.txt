@@ -1,0 +1,2 @@
+# The slicecast command-line tool.
+add_subdirectory(slicecast)

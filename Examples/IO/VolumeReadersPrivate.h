@@ -1,0 +1,51 @@
+// Format readers behind slicecast::ReadVolume. Not installed; each returns
+// nullptr and sets `error` to one line on failure, like ReadVolume itself.
+#ifndef SliceCast_VolumeReadersPrivate_h
+#define SliceCast_VolumeReadersPrivate_h
+
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <string>
+
+namespace slicecast
+{
+
+// Catches the errors a VTK object reports (vtkErrorMacro and friends), so they
+// become the one-line `error` of a failed read instead of console output.
+// Keeps the first message, without its "ERROR: In file, line" preamble and
+// "vtkClass (0x...): " prefix.
+class ErrorCapture : public vtkCommand
+{
+public:
+  vtkTypeMacro(ErrorCapture, vtkCommand);
+  static ErrorCapture* New();
+
+  // Observes ErrorEvent on `object` and, for an algorithm, on its executive.
+  void Watch(vtkObject* object);
+  void Execute(vtkObject* caller, unsigned long eventId, void* callData) override;
+
+  std::string FirstMessage;
+
+protected:
+  ErrorCapture() = default;
+};
+
+// VolPack .den density file (DenReader.cxx).
+vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error);
+
+// InVesalius 3 .inv3 project (InVesaliusReader.cxx).
+vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error);
+
+// Whether the data behind a MetaImage or NRRD header (raw encoding) holds the
+// `imageBytes` its reader needed; VTK 9.1 does not report short data for
+// these two (PayloadCheck.cxx). Sets `error` when it does not.
+bool MetaImagePayloadIsComplete(
+  const std::string& header, std::uint64_t imageBytes, std::string& error);
+bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, std::string& error);
+
+} // namespace slicecast
+
+#endif

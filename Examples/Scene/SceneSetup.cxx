@@ -1,0 +1,176 @@
+#include "SceneSetup.h"
+
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+
+namespace slicecast
+{
+
+bool ParsePreset(const std::string& name, Preset& preset)
+{
+  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone })
+  {
+    if (name == PresetName(p))
+    {
+      preset = p;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* PresetName(Preset preset)
+{
+  switch (preset)
+  {
+    case Preset::MRISkin: return "mri-skin";
+    case Preset::CTSkin: return "ct-skin";
+    case Preset::CTBone: return "ct-bone";
+  }
+  return "mri-skin";
+}
+
+Preset DefaultPreset(vtkImageData* image)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (scalars && scalars->GetRange(0)[0] < -500.0)
+  {
+    return Preset::CTSkin;
+  }
+  return Preset::MRISkin;
+}
+
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(Preset preset, bool linear)
+{
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  switch (preset)
+  {
+    case Preset::MRISkin: // T1 MRI: scalp and skin above about 40
+      opacity->AddPoint(0, 0.0);
+      opacity->AddPoint(35, 0.0);
+      opacity->AddPoint(60, 0.12);
+      opacity->AddPoint(110, 0.35);
+      opacity->AddPoint(255, 0.6);
+      color->AddRGBPoint(0, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(40, 0.55, 0.3, 0.2);
+      color->AddRGBPoint(80, 0.9, 0.65, 0.5);
+      color->AddRGBPoint(140, 1.0, 0.9, 0.8);
+      color->AddRGBPoint(255, 1.0, 1.0, 1.0);
+      break;
+    case Preset::CTSkin: // Hounsfield units: skin over air, bone faintly
+      opacity->AddPoint(-1024, 0.0);
+      opacity->AddPoint(-600, 0.0);
+      opacity->AddPoint(-400, 0.08);
+      opacity->AddPoint(0, 0.15);
+      opacity->AddPoint(500, 0.3);
+      opacity->AddPoint(1500, 0.6);
+      opacity->AddPoint(3071, 0.6);
+      color->AddRGBPoint(-1024, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(-500, 0.6, 0.35, 0.25);
+      color->AddRGBPoint(0, 0.95, 0.7, 0.55);
+      color->AddRGBPoint(500, 1.0, 0.95, 0.85);
+      color->AddRGBPoint(3071, 1.0, 1.0, 1.0);
+      break;
+    case Preset::CTBone: // Hounsfield units: bone only
+      opacity->AddPoint(-1024, 0.0);
+      opacity->AddPoint(150, 0.0);
+      opacity->AddPoint(700, 0.25);
+      opacity->AddPoint(1500, 0.6);
+      opacity->AddPoint(3071, 0.6);
+      color->AddRGBPoint(-1024, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(150, 0.7, 0.55, 0.4);
+      color->AddRGBPoint(400, 0.95, 0.9, 0.8);
+      color->AddRGBPoint(3071, 1.0, 1.0, 1.0);
+      break;
+  }
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
+  property->ShadeOff();
+  return property;
+}
+
+bool ParseMapper(const std::string& name, MapperKind& kind)
+{
+  if (name == "slicecast")
+    kind = MapperKind::SliceCast;
+  else if (name == "fixedpoint")
+    kind = MapperKind::FixedPoint;
+  else
+    return false;
+  return true;
+}
+
+const char* MapperName(MapperKind kind)
+{
+  return kind == MapperKind::SliceCast ? "slicecast" : "fixedpoint";
+}
+
+vtkSmartPointer<vtkVolumeMapper> MakeMapper(MapperKind kind)
+{
+  if (kind == MapperKind::SliceCast)
+  {
+    return vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  }
+  auto fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  fixed->SetSampleDistance(1.0);
+  fixed->AutoAdjustSampleDistancesOff();
+  fixed->SetImageSampleDistance(1.0);
+  return fixed;
+}
+
+void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, double elevation,
+  bool parallel, double zoom)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1] + 1.0, centre[2]);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetParallelProjection(parallel);
+  renderer->ResetCamera(bounds);
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(zoom);
+  renderer->ResetCameraClippingRange(bounds);
+}
+
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkVolume* volume, int width, int height, bool offscreen)
+{
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  renderer->AddVolume(volume);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(offscreen ? 1 : 0);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  return window;
+}
+
+std::vector<unsigned char> ReadPixels(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  auto data = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, data);
+  const unsigned char* p = data->GetPointer(0);
+  return std::vector<unsigned char>(p, p + std::size_t(size[0]) * size[1] * 3);
+}
+
+} // namespace slicecast

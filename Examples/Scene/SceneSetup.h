@@ -1,0 +1,63 @@
+// What the tool, the image tests and the benchmarks share: transfer-function presets,
+// mappers by name, cameras by azimuth and elevation, and rendering a scene to pixels.
+#ifndef SliceCast_SceneSetup_h
+#define SliceCast_SceneSetup_h
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolumeMapper.h>
+#include <vtkVolumeProperty.h>
+
+#include <string>
+#include <vector>
+
+class vtkRenderer;
+class vtkRenderWindow;
+class vtkVolume;
+
+namespace slicecast
+{
+
+/// Transfer-function presets, in the data's own units: MRI T1 intensities (0-255) for the
+/// skin preset, Hounsfield units for the CT ones.
+enum class Preset
+{
+  MRISkin,
+  CTSkin,
+  CTBone
+};
+bool ParsePreset(const std::string& name, Preset& preset);
+const char* PresetName(Preset preset);
+/// The preset a volume most likely wants: CT skin for signed data reaching below -500
+/// (Hounsfield units), MRI skin otherwise.
+Preset DefaultPreset(vtkImageData* image);
+
+/// A property for `preset`, with linear or nearest interpolation, unshaded.
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(Preset preset, bool linear);
+
+enum class MapperKind
+{
+  SliceCast,
+  FixedPoint
+};
+bool ParseMapper(const std::string& name, MapperKind& kind);
+const char* MapperName(MapperKind kind);
+/// vtkSliceCastVolumeMapper, or vtkFixedPointVolumeRayCastMapper with SampleDistance 1
+/// and AutoAdjustSampleDistances off, as the comparisons need.
+vtkSmartPointer<vtkVolumeMapper> MakeMapper(MapperKind kind);
+
+/// The camera: reset to frame the volume (from +y, looking along -y at the face of a head in RAS order, z up), then
+/// turned by azimuth and elevation in degrees, parallel or perspective, zoomed by `zoom`.
+void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, double elevation,
+  bool parallel, double zoom = 1.0);
+
+/// A render window of the given size (offscreen when asked) with one renderer, black
+/// background, holding `volume`.
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkVolume* volume, int width, int height, bool offscreen);
+
+/// Reads the window's colour buffer: RGB bytes, rows bottom to top.
+std::vector<unsigned char> ReadPixels(vtkRenderWindow* window);
+
+} // namespace slicecast
+
+#endif

@@ -1,0 +1,297 @@
+#include "RenderCommand.h"
+
+#include "VolumeReaders.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+namespace slicecast
+{
+namespace
+{
+
+bool ParseSize(const std::string& text, int& width, int& height)
+{
+  int w = 0, h = 0;
+  char x = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h);
+  if (n == 1)
+    h = w;
+  else if (n != 3 || (x != 'x' && x != 'X'))
+    return false;
+  if (w < 1 || h < 1 || w > 16384 || h > 16384)
+    return false;
+  width = w;
+  height = h;
+  return true;
+}
+
+bool ParseNumber(const std::string& text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end && *end == '\0' && !text.empty();
+}
+
+// RGB bytes, rows bottom to top, as a PNG.
+bool WritePNG(const std::string& path, const unsigned char* rgb, int width, int height, int channels)
+{
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+  if (!out)
+    return false;
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  if (!out->open(path, spec))
+    return false;
+  // Keep the first three channels; write the bottom row last.
+  std::vector<unsigned char> rows(std::size_t(width) * height * 3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c)
+        rows[(std::size_t(height - 1 - y) * width + x) * 3 + c] =
+          rgb[(std::size_t(y) * width + x) * channels + c];
+  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rows.data());
+  return out->close() && ok;
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+} // namespace
+
+const char* RenderUsage()
+{
+  return "usage: slicecast render INPUT -o OUT.png [options]\n"
+         "  --size WxH | N           image size (default 512x512)\n"
+         "  --azimuth DEG            camera azimuth about the volume (default 0: the face)\n"
+         "  --elevation DEG          camera elevation (default 0)\n"
+         "  --zoom Z                 camera zoom (default 1)\n"
+         "  --parallel               parallel projection (default perspective)\n"
+         "  --preset NAME            mri-skin | ct-skin | ct-bone (default: by data range)\n"
+         "  --interpolation KIND     linear | nearest (default linear)\n"
+         "  --mapper NAME            slicecast | fixedpoint (default slicecast)\n"
+         "  --frames N               render an orbit of N frames (azimuth steps of 360/N);\n"
+         "                           the first frame is written\n"
+         "  --leaf-size N            octree leaf size 2, 4 or 8 (default 4)\n"
+         "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
+         "Prints the milliseconds of each frame and their median.";
+}
+
+bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& error)
+{
+  for (int i = 0; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc)
+      {
+        error = "missing value after " + arg;
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    double number = 0.0;
+    if (arg == "-o" || arg == "--output")
+    {
+      if (!value(o.Output))
+        return false;
+    }
+    else if (arg == "--size")
+    {
+      if (!value(v))
+        return false;
+      if (!ParseSize(v, o.Width, o.Height))
+      {
+        error = "bad size '" + v + "' (WxH or N, 1 to 16384)";
+        return false;
+      }
+    }
+    else if (arg == "--azimuth" || arg == "--elevation" || arg == "--zoom")
+    {
+      if (!value(v))
+        return false;
+      if (!ParseNumber(v, number) || (arg == "--zoom" && !(number > 0.0)))
+      {
+        error = "bad number '" + v + "' for " + arg;
+        return false;
+      }
+      (arg == "--azimuth" ? o.Azimuth : arg == "--elevation" ? o.Elevation : o.Zoom) = number;
+    }
+    else if (arg == "--parallel")
+      o.Parallel = true;
+    else if (arg == "--no-gl")
+      o.NoGL = true;
+    else if (arg == "--preset")
+    {
+      if (!value(v))
+        return false;
+      if (!ParsePreset(v, o.TransferFunction))
+      {
+        error = "unknown preset '" + v + "'";
+        return false;
+      }
+      o.PresetGiven = true;
+    }
+    else if (arg == "--interpolation")
+    {
+      if (!value(v))
+        return false;
+      if (v != "linear" && v != "nearest")
+      {
+        error = "interpolation must be linear or nearest";
+        return false;
+      }
+      o.Linear = v == "linear";
+    }
+    else if (arg == "--mapper")
+    {
+      if (!value(v))
+        return false;
+      if (!ParseMapper(v, o.Mapper))
+      {
+        error = "unknown mapper '" + v + "'";
+        return false;
+      }
+    }
+    else if (arg == "--frames" || arg == "--leaf-size")
+    {
+      if (!value(v))
+        return false;
+      const int n = std::atoi(v.c_str());
+      if (arg == "--frames" ? (n < 1 || n > 100000) : (n != 2 && n != 4 && n != 8))
+      {
+        error = "bad value '" + v + "' for " + arg;
+        return false;
+      }
+      (arg == "--frames" ? o.Frames : o.LeafSize) = n;
+    }
+    else if (!arg.empty() && arg[0] == '-')
+    {
+      error = "unknown option " + arg;
+      return false;
+    }
+    else if (o.Input.empty())
+      o.Input = arg;
+    else
+    {
+      error = "more than one input: " + arg;
+      return false;
+    }
+  }
+  if (o.Input.empty())
+  {
+    error = "no input given";
+    return false;
+  }
+  if (o.NoGL && o.Mapper != MapperKind::SliceCast)
+  {
+    error = "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
+    return false;
+  }
+  return true;
+}
+
+int RunRender(const RenderOptions& o)
+{
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = ReadVolume(o.Input, error);
+  if (!image)
+  {
+    std::fprintf(stderr, "slicecast: cannot read %s: %s\n", o.Input.c_str(), error.c_str());
+    return 1;
+  }
+  const Preset preset = o.PresetGiven ? o.TransferFunction : DefaultPreset(image);
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetProperty(MakeProperty(preset, o.Linear));
+  vtkSmartPointer<vtkVolumeMapper> mapper = MakeMapper(o.Mapper);
+  if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
+    ours->SetLeafSize(o.LeafSize);
+  mapper->SetInputData(image);
+  volume->SetMapper(mapper);
+  int dims[3];
+  image->GetDimensions(dims);
+  std::printf("%s: %dx%dx%d %s, preset %s, mapper %s%s, %dx%d %s\n", o.Input.c_str(), dims[0],
+    dims[1], dims[2], image->GetScalarTypeAsString(), PresetName(preset), MapperName(o.Mapper),
+    o.NoGL ? " (no GL)" : "", o.Width, o.Height, o.Parallel ? "parallel" : "perspective");
+
+  std::vector<double> times;
+  std::vector<unsigned char> first;
+  int channels = 3;
+  vtkSmartPointer<vtkRenderWindow> window;
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  auto output = vtkSmartPointer<vtkImageData>::New();
+  if (o.NoGL)
+  {
+    renderer->AddVolume(volume);
+    renderer->SetAspect(double(o.Width) / o.Height, 1.0); // no window to take it from
+  }
+  else
+  {
+    window = MakeWindow(volume, o.Width, o.Height, true);
+    renderer = window->GetRenderers()->GetFirstRenderer();
+  }
+  for (int f = 0; f < o.Frames; ++f)
+  {
+    SetupCamera(renderer, volume, o.Azimuth + f * 360.0 / o.Frames, o.Elevation, o.Parallel, o.Zoom);
+    const auto start = std::chrono::steady_clock::now();
+    if (o.NoGL)
+    {
+      if (!vtkSliceCastVolumeMapper::SafeDownCast(mapper)->RenderImage(
+            volume, renderer->GetActiveCamera(), o.Width, o.Height, output))
+      {
+        std::fprintf(stderr, "slicecast: rendering failed\n");
+        return 1;
+      }
+    }
+    else
+    {
+      window->Render();
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    times.push_back(ms);
+    std::printf("frame %d azimuth %.1f: %.2f ms\n", f, o.Azimuth + f * 360.0 / o.Frames, ms);
+    if (f == 0)
+    {
+      if (o.NoGL)
+      {
+        const auto* p = static_cast<const unsigned char*>(output->GetScalarPointer());
+        first.assign(p, p + std::size_t(o.Width) * o.Height * 4);
+        channels = 4;
+      }
+      else
+      {
+        first = ReadPixels(window);
+      }
+    }
+  }
+  std::printf("median %.2f ms per frame over %d frame%s\n", Median(times), o.Frames, o.Frames > 1 ? "s" : "");
+  if (!WritePNG(o.Output, first.data(), o.Width, o.Height, channels))
+  {
+    std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), OIIO::geterror().c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", o.Output.c_str());
+  return 0;
+}
+
+} // namespace slicecast

@@ -1,0 +1,40 @@
+// `slicecast render`: one volume, one or more views, to a PNG, with the time per frame.
+#ifndef SliceCast_RenderCommand_h
+#define SliceCast_RenderCommand_h
+
+#include "SceneSetup.h"
+
+#include <string>
+
+namespace slicecast
+{
+
+struct RenderOptions
+{
+  std::string Input;
+  std::string Output = "slicecast.png";
+  int Width = 512;
+  int Height = 512;
+  double Azimuth = 0.0;
+  double Elevation = 0.0;
+  double Zoom = 1.0;
+  bool Parallel = false;
+  bool PresetGiven = false;
+  Preset TransferFunction = Preset::MRISkin;
+  bool Linear = true;
+  MapperKind Mapper = MapperKind::SliceCast;
+  int Frames = 1;
+  bool NoGL = false;
+  int LeafSize = 4;
+};
+
+/// Parses the arguments after `render`. Returns false with a message in `error`.
+bool ParseRenderOptions(int argc, char* argv[], RenderOptions& options, std::string& error);
+const char* RenderUsage();
+
+/// Runs the command; returns the process exit code.
+int RunRender(const RenderOptions& options);
+
+} // namespace slicecast
+
+#endif

@@ -1,0 +1,18 @@
+# SliceCastReadersTest: slicecast::ReadVolume against procedural volumes of
+# every format, the real data sets of DATA.md when installed, and bad input.
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+if(NOT TARGET ZLIB::ZLIB)
+  find_package(ZLIB REQUIRED)
+endif()
+
+add_executable(SliceCastReadersTest ReadersTest.cxx)
+target_link_libraries(SliceCastReadersTest PRIVATE
+  SliceCastIO
+  GTest::gtest_main
+  VTK::IOImage
+  VTK::IOXML
+  ZLIB::ZLIB
+)
+add_test(NAME SliceCastReadersTest COMMAND SliceCastReadersTest)

@@ -1,0 +1,8 @@
+# VTK image tests: run under Xvfb (see Testing/CMakeLists.txt).
+add_library(SliceCastImageComparison STATIC ImageComparison.cxx)
+target_include_directories(SliceCastImageComparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO)
+
+add_executable(TestSliceCastMatchesFixedPoint TestSliceCastMatchesFixedPoint.cxx)
+target_link_libraries(TestSliceCastMatchesFixedPoint PRIVATE SliceCastScene SliceCastIO SliceCastImageComparison)
+vtk_module_autoinit(TARGETS TestSliceCastMatchesFixedPoint MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
