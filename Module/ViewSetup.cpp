@@ -52,8 +52,6 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
 
   const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rz = Row(this->P, 2), rw = Row(this->P, 3);
   const glm::dvec4 e = NullVector(rx, ry, rw); // the eye, a point at infinity when parallel
-  const glm::dvec3 centre =
-    (glm::dvec3(volume.Dimensions[0], volume.Dimensions[1], volume.Dimensions[2]) - 1.0) * 0.5;
   if (this->Parallel)
   {
     this->Dir = glm::dvec3(e);
@@ -69,7 +67,13 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
       return false;
     }
     this->EyeIndex = glm::dvec3(e) / e.w;
-    this->Dir = centre - this->EyeIndex;
+    // The ray through the image centre: the intersection of the planes X = W/2 w and
+    // Y = H/2 w, pointing away from the eye (clip w grows along it).
+    this->Dir = glm::cross(glm::dvec3(rx - 0.5 * this->W * rw), glm::dvec3(ry - 0.5 * this->H * rw));
+    if (glm::dot(glm::dvec3(rw), this->Dir) < 0.0)
+    {
+      this->Dir = -this->Dir;
+    }
   }
   if (!(glm::length(this->Dir) > 0.0) || this->W <= 0 || this->H <= 0)
   {

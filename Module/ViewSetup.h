@@ -100,7 +100,8 @@ inline bool ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
 /// Everything about a view that does not change from node to node: computed once a frame.
 ///
 /// Principal axis: the voxel axis most parallel to the view direction in index space (for
-/// perspective, the direction from the eye to the volume's centre). Slices are the voxel
+/// perspective, the direction of the ray through the image centre, so that a camera inside
+/// the volume still gets slices facing it). Slices are the voxel
 /// planes perpendicular to it; U and V are the in-slice axes, (Axis + 1) % 3 and
 /// (Axis + 2) % 3. Samples lie on the slices, so the spacing along a ray is the distance
 /// between slices along it; it is constant along each ray (parallel planes), and for a
@@ -121,7 +122,7 @@ public:
   const SliceMap& Slice(int c) const { return this->Slices[c]; }
 
   /// Index-space eye (perspective) and direction of projection (parallel: the rays' common
-  /// direction; perspective: eye to volume centre).
+  /// direction; perspective: the ray through the image centre).
   const glm::dvec3& Eye() const { return this->EyeIndex; }
   const glm::dvec3& Direction() const { return this->Dir; }
 

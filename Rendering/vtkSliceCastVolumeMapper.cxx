@@ -114,6 +114,27 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
   return true;
 }
 
+// Where the display helper draws the image: the normalized depth of the volume's nearest
+// bounding-box corner, clamped to [0.001, 0.999] as vtkFixedPointVolumeRayCastMapper clamps
+// it, so that the image is never clipped away by the near plane (a camera inside the
+// volume) and sits in front of everything behind the volume.
+float ImageDepth(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkMatrix4x4* m =
+    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  const double* b = vol->GetBounds();
+  double nearest = 1.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[4] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)], 1.0 };
+    double q[4];
+    m->MultiplyPoint(p, q);
+    const double depth = q[3] > 0.0 ? 0.5 * (q[2] / q[3] + 1.0) : 0.0;
+    nearest = std::min(nearest, depth);
+  }
+  return static_cast<float>(std::clamp(nearest, 0.001, 0.999));
+}
+
 } // namespace
 
 // Caches keyed on MTime: the scene's volume and octree on the data, its transfer function
@@ -355,7 +376,7 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   int size[2] = { w, h };
   int origin[2] = { 0, 0 };
   this->ImageDisplayHelper->RenderTexture(
-    vol, ren, size, size, size, origin, -1.0f, this->Internal->Bytes.data());
+    vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }

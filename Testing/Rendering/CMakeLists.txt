@@ -1,8 +1,59 @@
-# VTK image tests: run under Xvfb (see Testing/CMakeLists.txt).
+# VTK image tests. They open VTK windows: run ctest under Xvfb (scripts/test.sh does).
+set(SLICECAST_COLIN27 "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
+  "Colin27 T1 MRI head (Debian mricron-data)")
+set(SLICECAST_CRANIUM "/usr/share/doc/invesalius-examples/examples/Cranium.inv3" CACHE FILEPATH
+  "InVesalius CT head (Debian invesalius-examples)")
+
 add_library(SliceCastImageComparison STATIC ImageComparison.cxx)
 target_include_directories(SliceCastImageComparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO)
 
-add_executable(TestSliceCastMatchesFixedPoint TestSliceCastMatchesFixedPoint.cxx)
-target_link_libraries(TestSliceCastMatchesFixedPoint PRIVATE SliceCastScene SliceCastIO SliceCastImageComparison)
-vtk_module_autoinit(TARGETS TestSliceCastMatchesFixedPoint MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+function(slicecast_image_test name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE SliceCastScene SliceCastIO SliceCastImageComparison
+    VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::IOImage)
+  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+endfunction()
+
+slicecast_image_test(TestSliceCastMatchesFixedPoint)
+slicecast_image_test(TestSliceCastBadInput)
+slicecast_image_test(TestSliceCastBaseline)
+slicecast_image_test(TestSliceCastNoGLMatchesWindow)
+
+# Views: azimuth,elevation,p|o. 44/46 degrees of azimuth straddle the change of principal
+# axis between x and y, 44/46 of elevation the change between y and z; both projections.
+set(views 0,0,p 30,15,o 44,0,p 46,0,p 44,0,o 46,0,o 0,44,p 0,46,o 120,-30,p 200,60,o)
+set(cases
+  "Colin27.Linear.512|${SLICECAST_COLIN27}|mri-skin|512|512|linear|35"
+  "Colin27.Linear.301x300|${SLICECAST_COLIN27}|mri-skin|301|300|linear|35"
+  "Colin27.Nearest.512|${SLICECAST_COLIN27}|mri-skin|512|512|nearest|30"
+  "Colin27.Nearest.301x300|${SLICECAST_COLIN27}|mri-skin|301|300|nearest|30"
+  "CTSkin.Linear.512|${SLICECAST_CRANIUM}|ct-skin|512|512|linear|35"
+  "CTSkin.Linear.301x300|${SLICECAST_CRANIUM}|ct-skin|301|300|linear|35"
+  "CTBone.Linear.512|${SLICECAST_CRANIUM}|ct-bone|512|512|linear|35"
+  "CTBone.Nearest.301x300|${SLICECAST_CRANIUM}|ct-bone|301|300|nearest|30")
+foreach (case IN LISTS cases)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 label)
+  list(GET fields 1 data)
+  list(GET fields 2 preset)
+  list(GET fields 3 width)
+  list(GET fields 4 height)
+  list(GET fields 5 interpolation)
+  list(GET fields 6 floor)
+  add_test(NAME SliceCast.MatchesFixedPoint.${label}
+    COMMAND TestSliceCastMatchesFixedPoint ${data} ${preset} ${width} ${height} ${interpolation}
+      ${floor} ${views})
+endforeach ()
+
+add_test(NAME SliceCast.BadInput COMMAND TestSliceCastBadInput ${SLICECAST_COLIN27})
+
+set(baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+foreach (view IN ITEMS colin27-front colin27-oblique-parallel cranium-bone-side)
+  add_test(NAME SliceCast.Baseline.${view}
+    COMMAND TestSliceCastBaseline ${view} ${SLICECAST_COLIN27} ${SLICECAST_CRANIUM}
+      -V "${baselines}/TestSliceCastBaseline_${view}.png" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+endforeach ()
+
+add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})

@@ -2,6 +2,7 @@
 #ifndef SliceCast_ImageComparison_h
 #define SliceCast_ImageComparison_h
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,17 @@ namespace testing
 /// PSNR in dB between two RGB byte images of one size (OpenImageIO's ImageBufAlgo::compare
 /// on values scaled to [0, 1]); infinity when they are identical.
 double PSNR(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height);
+
+/// The same over the pixels where `mask` is zero only (`mask`: one byte a pixel): the
+/// masked pixels are copied from `a` into `b` before OpenImageIO compares them, and the
+/// mean squared error is rescaled to the pixels compared.
+double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char> b,
+  const std::vector<unsigned char>& mask, int width, int height);
+
+/// Marks (1) the pixels whose centres lie within `band` pixels of the boundary of the
+/// convex hull of `points` (display coordinates, x right, y up).
+std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double, 2>>& points,
+  int width, int height, double band);
 
 /// Writes RGB bytes, rows bottom to top, as a PNG (top row first, as PNG wants).
 bool WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);

@@ -2,6 +2,12 @@
 // vtkFixedPointVolumeRayCastMapper (SampleDistance 1, AutoAdjustSampleDistances off) in
 // the same window, and requires the PSNR between them to reach a floor.
 //
+// The fixed-point mapper leaves the outermost pixels of the volume's projected bounding box
+// unrendered (its ComputeRowBounds trims each row's span by one to two pixels at the box's
+// silhouette), which shows wherever the data reach the volume's boundary, as at Colin27's
+// neck cut. The floor therefore applies to the PSNR outside a band of 2.5 pixels around the
+// silhouette of the bounding box; the PSNR over the whole image is printed beside it.
+//
 // Usage: TestSliceCastMatchesFixedPoint DATA PRESET WIDTH HEIGHT linear|nearest MIN_PSNR
 //        VIEW... [--save DIR]
 // where each VIEW is azimuth,elevation,p|o (perspective or orthographic).
@@ -15,6 +21,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -82,14 +89,26 @@ int main(int argc, char* argv[])
     volume->SetMapper(ours);
     window->Render();
     const std::vector<unsigned char> candidate = slicecast::ReadPixels(window);
-    const double psnr = slicecast::testing::PSNR(reference, candidate, width, height);
+    const double whole = slicecast::testing::PSNR(reference, candidate, width, height);
+    std::vector<std::array<double, 2>> corners;
+    const double* b = volume->GetBounds();
+    for (int c = 0; c < 8; ++c)
+    {
+      renderer->SetWorldPoint(b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0);
+      renderer->WorldToDisplay();
+      const double* d = renderer->GetDisplayPoint();
+      corners.push_back({ d[0], d[1] });
+    }
+    const std::vector<unsigned char> band = slicecast::testing::HullBoundaryBand(corners, width, height, 2.5);
+    const double psnr = slicecast::testing::MaskedPSNR(reference, candidate, band, width, height);
     long lit = 0;
     for (unsigned char c : reference)
       lit += c > 8;
     const bool ok = psnr >= minPSNR && lit > long(width) * height / 20;
-    std::printf("%s %s %dx%d %s view %s: PSNR %.2f dB (floor %.1f), %ld lit channels %s\n",
+    std::printf("%s %s %dx%d %s view %s: PSNR %.2f dB off the box silhouette (floor %.1f), "
+                "%.2f dB whole image, %ld lit channels %s\n",
       path.c_str(), argv[2], width, height, linear ? "linear" : "nearest", view.c_str(), psnr,
-      minPSNR, lit, ok ? "ok" : "FAIL");
+      minPSNR, whole, lit, ok ? "ok" : "FAIL");
     if (!saveDir.empty())
     {
       std::ostringstream name;

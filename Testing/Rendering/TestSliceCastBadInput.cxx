@@ -1,0 +1,255 @@
+// Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
+// extent, a volume one voxel thick, NaN scalars, three components, cell scalars, another
+// blend mode, a 1x1 viewport, a zero-sized viewport and a camera inside the volume.
+//
+// Usage: TestSliceCastBadInput COLIN27
+#include "ImageComparison.h"
+#include "SceneSetup.h"
+#include "VolumeReaders.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+int failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  failures += ok ? 0 : 1;
+}
+
+// Collects the mapper's errors and warnings instead of printing them.
+struct Messages
+{
+  std::vector<std::string> Errors, Warnings;
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+  bool ErrorHas(const std::string& text) const
+  {
+    for (const std::string& e : this->Errors)
+      if (e.find(text) != std::string::npos)
+        return true;
+    return false;
+  }
+  bool WarningHas(const std::string& text) const
+  {
+    for (const std::string& w : this->Warnings)
+      if (w.find(text) != std::string::npos)
+        return true;
+    return false;
+  }
+};
+
+void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* m = static_cast<Messages*>(clientData);
+  const std::string text = callData ? static_cast<const char*>(callData) : "";
+  (event == vtkCommand::ErrorEvent ? m->Errors : m->Warnings).push_back(text);
+}
+
+vtkSmartPointer<vtkImageData> Sphere(int n, int type, int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(type, components);
+  vtkDataArray* s = image->GetPointData()->GetScalars();
+  const double c = 0.5 * (n - 1);
+  for (int k = 0, id = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i, ++id)
+      {
+        const double r = std::sqrt((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c));
+        for (int comp = 0; comp < components; ++comp)
+          s->SetComponent(id, comp, r < 0.35 * n ? 200.0 - 2.0 * r : 0.0);
+      }
+  return image;
+}
+
+std::vector<unsigned char> Pixels(vtkImageData* rgba)
+{
+  const auto* p = static_cast<const unsigned char*>(rgba->GetScalarPointer());
+  const int* d = rgba->GetDimensions();
+  return std::vector<unsigned char>(p, p + std::size_t(d[0]) * d[1] * 4);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s COLIN27\n", argv[0]);
+    return 2;
+  }
+  Messages messages;
+  auto collect = vtkSmartPointer<vtkCallbackCommand>::New();
+  collect->SetCallback(Collect);
+  collect->SetClientData(&messages);
+  auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  mapper->AddObserver(vtkCommand::ErrorEvent, collect);
+  mapper->AddObserver(vtkCommand::WarningEvent, collect);
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
+  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(volume, 64, 64, true);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  auto output = vtkSmartPointer<vtkImageData>::New();
+  auto renderImage = [&](int w, int h) {
+    messages.Clear();
+    return mapper->RenderImage(volume, renderer->GetActiveCamera(), w, h, output);
+  };
+
+  // No input.
+  Check(!renderImage(32, 32) && messages.ErrorHas("No input"), "no input: error 'No input'");
+  window->Render();
+  Check(messages.ErrorHas("No input"), "no input in a window: error, no crash");
+
+  // An empty extent.
+  auto empty = vtkSmartPointer<vtkImageData>::New();
+  empty->SetExtent(0, -1, 0, -1, 0, -1);
+  empty->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  mapper->SetInputData(empty);
+  Check(!renderImage(32, 32) && (messages.ErrorHas("empty") || messages.ErrorHas("no scalars")),
+    "empty extent: error");
+  window->Render();
+
+  // One voxel thick.
+  auto thin = vtkSmartPointer<vtkImageData>::New();
+  thin->SetDimensions(20, 20, 1);
+  thin->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  thin->GetPointData()->GetScalars()->Fill(100);
+  mapper->SetInputData(thin);
+  Check(!renderImage(32, 32) && messages.ErrorHas("at least 2 voxels"), "one voxel thick: error");
+  window->Render();
+
+  // Three components, cell scalars, a blend mode we do not do.
+  mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 3));
+  Check(!renderImage(32, 32) && messages.ErrorHas("one-component"), "3 components: error");
+  auto cells = vtkSmartPointer<vtkImageData>::New();
+  cells->SetDimensions(9, 9, 9);
+  auto cellScalars = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  cellScalars->SetNumberOfTuples(8 * 8 * 8);
+  cellScalars->Fill(100);
+  cells->GetCellData()->SetScalars(cellScalars);
+  mapper->SetInputData(cells);
+  Check(!renderImage(32, 32) && messages.ErrorHas("Cell scalars"), "cell scalars: error");
+  mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 1));
+  mapper->SetBlendModeToMaximumIntensity();
+  Check(!renderImage(32, 32) && messages.ErrorHas("composite"), "maximum intensity: error");
+  mapper->SetBlendModeToComposite();
+
+  // NaN scalars in an empty corner: a warning, and the same image as zeros there.
+  vtkSmartPointer<vtkImageData> clean = Sphere(40, VTK_FLOAT, 1);
+  vtkSmartPointer<vtkImageData> withNaN = Sphere(40, VTK_FLOAT, 1);
+  auto* f = vtkFloatArray::SafeDownCast(withNaN->GetPointData()->GetScalars());
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 5; ++i)
+        f->SetValue((k * 40 + j) * 40 + i, std::numeric_limits<float>::quiet_NaN());
+  mapper->SetInputData(clean);
+  slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
+  const bool cleanOk = renderImage(64, 64);
+  const std::vector<unsigned char> cleanPixels = Pixels(output);
+  mapper->SetInputData(withNaN);
+  const bool nanOk = renderImage(64, 64);
+  Check(cleanOk && nanOk && messages.WarningHas("NaN") && messages.Errors.empty(),
+    "NaN scalars: warning, no error");
+  Check(cleanPixels == Pixels(output), "NaN scalars: the image of the same volume without them");
+  long lit = 0;
+  for (unsigned char c : cleanPixels)
+    lit += c > 0;
+  Check(lit > 1000, "NaN scalars: the sphere is visible");
+
+  // A 1x1 image: its one ray is the centre ray of an odd-sized image of the same view.
+  vtkSmartPointer<vtkImageData> sphere = Sphere(40, VTK_UNSIGNED_CHAR, 1);
+  mapper->SetInputData(sphere);
+  Check(renderImage(65, 65), "65x65 image");
+  const std::vector<unsigned char> big = Pixels(output);
+  Check(renderImage(1, 1) && messages.Errors.empty(), "1x1 image: no error");
+  const std::vector<unsigned char> one = Pixels(output);
+  bool same = true;
+  for (int c = 0; c < 4; ++c)
+    same = same && std::abs(int(one[c]) - int(big[(32 * 65 + 32) * 4 + c])) <= 1;
+  Check(same && one[3] > 0, "1x1 image: the centre pixel of the 65x65 image");
+  window->SetSize(1, 1);
+  messages.Clear();
+  window->Render();
+  Check(messages.Errors.empty(), "1x1 window: no error");
+  window->SetSize(64, 64);
+
+  // A zero-sized viewport: nothing drawn, nothing said.
+  renderer->SetViewport(0.25, 0.25, 0.25, 0.25);
+  messages.Clear();
+  window->Render();
+  Check(messages.Errors.empty(), "zero-sized viewport: no error, no crash");
+  renderer->SetViewport(0.0, 0.0, 1.0, 1.0);
+  Check(!renderImage(0, 10) && messages.ErrorHas("1x1"), "RenderImage of 0x10: error");
+
+  // The camera inside the Colin27 head, looking at the face from within: our image and the
+  // fixed-point mapper's, both clipped at the near plane.
+  std::string error;
+  vtkSmartPointer<vtkImageData> head = slicecast::ReadVolume(argv[1], error);
+  Check(head != nullptr, "read " + std::string(argv[1]) + " " + error);
+  if (head)
+  {
+    window->SetSize(128, 128);
+    mapper->SetInputData(head);
+    volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
+    double b[6];
+    head->GetBounds(b);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetParallelProjection(0);
+    camera->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
+    camera->SetPosition(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+    camera->SetViewUp(0, 0, 1);
+    camera->SetViewAngle(60.0);
+    camera->SetClippingRange(1.0, 400.0);
+    messages.Clear();
+    window->Render();
+    const std::vector<unsigned char> ours = slicecast::ReadPixels(window);
+    Check(messages.Errors.empty(), "camera inside: no error");
+    vtkSmartPointer<vtkVolumeMapper> fixed = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+    fixed->SetInputData(head);
+    volume->SetMapper(fixed);
+    window->Render();
+    const std::vector<unsigned char> theirs = slicecast::ReadPixels(window);
+    const double psnr = slicecast::testing::PSNR(ours, theirs, 128, 128);
+    if (std::getenv("SLICECAST_SAVE"))
+    {
+      slicecast::testing::WritePNG(std::string(std::getenv("SLICECAST_SAVE")) + "/inside_slicecast.png", ours, 128, 128);
+      slicecast::testing::WritePNG(std::string(std::getenv("SLICECAST_SAVE")) + "/inside_fixedpoint.png", theirs, 128, 128);
+    }
+    long seen = 0;
+    for (unsigned char c : theirs)
+      seen += c > 8;
+    std::printf("camera inside: PSNR %.2f dB against the fixed-point mapper, %ld lit channels\n", psnr, seen);
+    Check(psnr >= 30.0 && seen > 128 * 128 / 10, "camera inside: matches the fixed-point mapper (PSNR >= 30)");
+  }
+  std::printf("%d failure%s\n", failures, failures == 1 ? "" : "s");
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,110 @@
+// The GL-free path (vtkSliceCastVolumeMapper::RenderImage, what `slicecast render --no-gl`
+// uses) and the window path give the same image. The window path goes through VTK's
+// vtkOpenGLRayCastImageDisplayHelper, which draws the image as a linearly filtered texture
+// whose coordinates run from the first texel centre to the last: each screen pixel x
+// samples the image at (x + 1/2)(N - 1)/N texels. The test applies the same resampling to
+// the GL-free image and then requires near equality (8-bit rounding in the texture unit),
+// and also prints the raw PSNR.
+//
+// Usage: TestSliceCastNoGLMatchesWindow COLIN27
+#include "ImageComparison.h"
+#include "SceneSetup.h"
+#include "VolumeReaders.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+// What the display helper does to an RGBA image of w x h shown over a w x h viewport on
+// black: bilinear resampling at (x + 1/2)(N - 1)/N texels; RGB kept (premultiplied).
+std::vector<unsigned char> AsDisplayed(const unsigned char* rgba, int w, int h)
+{
+  std::vector<unsigned char> out(std::size_t(w) * h * 3);
+  auto texel = [&](int x, int y, int c) { return double(rgba[(std::size_t(y) * w + x) * 4 + c]); };
+  for (int y = 0; y < h; ++y)
+  {
+    const double py = (y + 0.5) * (h - 1) / h;
+    const int y0 = static_cast<int>(py), y1 = std::min(y0 + 1, h - 1);
+    const double fy = py - y0;
+    for (int x = 0; x < w; ++x)
+    {
+      const double px = (x + 0.5) * (w - 1) / w;
+      const int x0 = static_cast<int>(px), x1 = std::min(x0 + 1, w - 1);
+      const double fx = px - x0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
+          fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
+        out[(std::size_t(y) * w + x) * 3 + c] = static_cast<unsigned char>(std::lround(v));
+      }
+    }
+  }
+  return out;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s COLIN27\n", argv[0]);
+    return 2;
+  }
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = slicecast::ReadVolume(argv[1], error);
+  if (!image)
+  {
+    std::fprintf(stderr, "cannot read %s: %s\n", argv[1], error.c_str());
+    return 1;
+  }
+  auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  mapper->SetInputData(image);
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
+  const int w = 257, h = 203;
+  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(volume, w, h, true);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  int failures = 0;
+  for (const double azimuth : { 0.0, 65.0 })
+  {
+    slicecast::SetupCamera(renderer, volume, azimuth, 10.0, azimuth > 0.0);
+    window->Render();
+    const std::vector<unsigned char> shown = slicecast::ReadPixels(window);
+    auto output = vtkSmartPointer<vtkImageData>::New();
+    if (!mapper->RenderImage(volume, renderer->GetActiveCamera(), w, h, output))
+    {
+      std::printf("FAIL: RenderImage\n");
+      return 1;
+    }
+    const auto* rgba = static_cast<const unsigned char*>(output->GetScalarPointer());
+    std::vector<unsigned char> raw(std::size_t(w) * h * 3);
+    for (std::size_t i = 0; i < raw.size() / 3; ++i)
+      for (int c = 0; c < 3; ++c)
+        raw[i * 3 + c] = rgba[i * 4 + c];
+    const double rawPSNR = slicecast::testing::PSNR(raw, shown, w, h);
+    const double psnr = slicecast::testing::PSNR(AsDisplayed(rgba, w, h), shown, w, h);
+    long lit = 0;
+    for (unsigned char c : shown)
+      lit += c > 8;
+    const bool ok = psnr >= 50.0 && lit > long(w) * h / 10;
+    std::printf("azimuth %.0f: window vs GL-free %.2f dB raw, %.2f dB after the display "
+                "helper's resampling (floor 50), %ld lit channels: %s\n",
+      azimuth, rawPSNR, psnr, lit, ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
+  return failures == 0 ? 0 : 1;
+}
