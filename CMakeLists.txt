@@ -20,6 +20,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
   CommonMisc IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
 
+# Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS.
+set(BUILD_SHARED_LIBS ON)
+
 # The engine (Module/) knows nothing of VTK.
 add_subdirectory(Module)
 

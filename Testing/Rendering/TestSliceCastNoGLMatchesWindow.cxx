@@ -19,42 +19,10 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-namespace
-{
-
-// What the display helper does to an RGBA image of w x h shown over a w x h viewport on
-// black: bilinear resampling at (x + 1/2)(N - 1)/N texels; RGB kept (premultiplied).
-std::vector<unsigned char> AsDisplayed(const unsigned char* rgba, int w, int h)
-{
-  std::vector<unsigned char> out(std::size_t(w) * h * 3);
-  auto texel = [&](int x, int y, int c) { return double(rgba[(std::size_t(y) * w + x) * 4 + c]); };
-  for (int y = 0; y < h; ++y)
-  {
-    const double py = (y + 0.5) * (h - 1) / h;
-    const int y0 = static_cast<int>(py), y1 = std::min(y0 + 1, h - 1);
-    const double fy = py - y0;
-    for (int x = 0; x < w; ++x)
-    {
-      const double px = (x + 0.5) * (w - 1) / w;
-      const int x0 = static_cast<int>(px), x1 = std::min(x0 + 1, w - 1);
-      const double fx = px - x0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double v = (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
-          fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
-        out[(std::size_t(y) * w + x) * 3 + c] = static_cast<unsigned char>(std::lround(v));
-      }
-    }
-  }
-  return out;
-}
-
-} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -96,7 +64,7 @@ int main(int argc, char* argv[])
       for (int c = 0; c < 3; ++c)
         raw[i * 3 + c] = rgba[i * 4 + c];
     const double rawPSNR = slicecast::testing::PSNR(raw, shown, w, h);
-    const double psnr = slicecast::testing::PSNR(AsDisplayed(rgba, w, h), shown, w, h);
+    const double psnr = slicecast::testing::PSNR(slicecast::testing::AsDisplayed(rgba, 4, w, h), shown, w, h);
     long lit = 0;
     for (unsigned char c : shown)
       lit += c > 8;
