@@ -20,8 +20,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
   CommonMisc IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
 
-# Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS.
+# Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS. Installed programs
+# find the library next to them.
 set(BUILD_SHARED_LIBS ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # The engine (Module/) knows nothing of VTK.
 add_subdirectory(Module)
@@ -42,7 +44,8 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/SliceCast"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast"
   VERSION "${PROJECT_VERSION}"
-  SOVERSION "${PROJECT_VERSION_MAJOR}")
+  # "0" alone would read as false to vtk_module_build and be dropped.
+  SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 
 # The CMake package: find_package(SliceCast) gives VTK::RenderingSliceCast.
 include(CMakePackageConfigHelpers)

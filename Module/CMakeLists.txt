@@ -19,6 +19,7 @@ set(engine_headers
   RangeTree2D.h
   Renderer.h
   Scalars.h
+  SegmentScanner.h
   SliceResampler.h
   TransferFunction.h
   ViewSetup.h
@@ -29,7 +30,7 @@ set_target_properties(SliceCastEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(SliceCastEngine PUBLIC cxx_std_17)
 target_include_directories(SliceCastEngine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/SliceCast/Engine>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine>)
 target_link_libraries(SliceCastEngine PUBLIC glm::glm)
 
-install(FILES ${engine_headers} DESTINATION include/SliceCast/Engine COMPONENT development)
+install(FILES ${engine_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine COMPONENT development)

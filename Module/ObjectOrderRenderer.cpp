@@ -1,5 +1,6 @@
 // The object-order traversal of the paper's Figure 5.
 #include "Renderer.h"
+#include "SegmentScanner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -152,38 +153,43 @@ private:
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     const ClassificationTable& table = this->R.Table;
+    const SegmentScanner<Perspective> scanner(slice, width, u0, u1, v0, v1);
     for (int t = t0; t < t1; ++t)
     {
-      const ScanlineMap row = slice.Row(t);
+      ScanlineMap row;
       int s0, s1;
-      ScanlineInterval<Perspective>(row, width, u0, u1, v0, v1, s0, s1);
+      scanner.Interval(t, row, s0, s1);
+      if (s0 >= s1)
+        continue;
+      ++count.Scanlines;
       glm::vec4* pixels = &this->Image.At(0, t);
       const float* units = Perspective ? &this->R.PixelUnits[std::size_t(t) * width] : nullptr;
       int s = terminate ? this->R.Runs.NextOpen(s0, t) : s0;
       while (s < s1)
       {
+        // The resampling point, computed as the per-ray reference computes it.
         double u, v;
-        if (ResamplingPoint<Perspective>(row, s, u, v))
+        ResamplingPoint<Perspective>(row, s, u, v);
+        ++count.Samples;
+        const int e = this->Lookup.template operator()<T>(this->Resampler.Sample(plane, u, v));
+        if (e >= 0)
         {
-          ++count.Samples;
-          const int e = this->Lookup.template operator()<T>(this->Resampler.Sample(plane, u, v));
-          if (e >= 0)
+          const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
+          if (sample.a > 0.0f)
           {
-            const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
-            if (sample.a > 0.0f)
+            glm::vec4& p = pixels[s];
+            CompositeFrontToBack(p, sample);
+            if (terminate && p.a >= threshold)
             {
-              glm::vec4& p = pixels[s];
-              CompositeFrontToBack(p, sample);
-              if (terminate && p.a >= threshold)
-              {
-                ++count.PixelsTerminated;
-                this->R.Opaque.MarkOpaque(s, t);
-                this->R.Runs.MarkOpaque(s, t);
-              }
+              ++count.PixelsTerminated;
+              this->R.Opaque.MarkOpaque(s, t);
+              this->R.Runs.MarkOpaque(s, t);
             }
           }
         }
-        s = terminate ? this->R.Runs.NextOpen(s + 1, t) : s + 1;
+        ++s;
+        if (terminate && s < s1)
+          s = this->R.Runs.NextOpen(s, t);
       }
     }
   }

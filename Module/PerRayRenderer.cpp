@@ -1,5 +1,6 @@
 // The reference: one ray at a time over every slice, no octree, no range tree.
 #include "Renderer.h"
+#include "SegmentScanner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
     {
       // Slices nearest the eye first. Parallel: in the rays' direction. Perspective: from the
       // eye plane outward on both sides; a ray has points in front of the eye on one side
-      // only (ResamplingPoint rejects the others).
+      // only (SegmentScanner finds none on the other).
       int split = 0;
       if (Perspective)
       {
@@ -42,12 +43,17 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       glm::vec4& pixel = image.At(s, t);
       bool done = false;
       auto sampleSlice = [&](int c) {
-        double u, v;
-        const ScanlineMap row = view.Slice(c).Row(t);
-        if (!ResamplingPoint<Perspective>(row, s, u, v) || !(u >= 0.0 && u < uMax && v >= 0.0 && v < vMax))
+        // The same membership the object-order renderer uses: the whole slice as one segment.
+        const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), 0.0, uMax, 0.0, vMax);
+        ScanlineMap row;
+        int s0, s1;
+        scanner.Interval(t, row, s0, s1);
+        if (s < s0 || s >= s1)
         {
           return;
         }
+        double u, v;
+        ResamplingPoint<Perspective>(row, s, u, v);
         const int e = lookup.template operator()<T>(resampler.Sample(data + c * volume.Stride(a), u, v));
         if (e < 0)
         {

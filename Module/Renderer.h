@@ -37,6 +37,7 @@ struct FrameCounters
   std::uint64_t RangeQueries = 0;       // 2D range-tree queries
   std::uint64_t LeavesRendered = 0;
   std::uint64_t SliceSegments = 0;
+  std::uint64_t Scanlines = 0;          // rows of slice segments with at least one pixel
   std::uint64_t Samples = 0;            // resampling points interpolated
   std::uint64_t PixelsTerminated = 0;   // rays stopped early
 

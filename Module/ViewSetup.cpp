@@ -156,72 +156,27 @@ PixelRect ViewSetup::Footprint(const IndexBox& box) const
 
 void ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
 {
-  IndexBox box;
-  box.Lo[this->Principal] = box.Hi[this->Principal] = c;
-  box.Lo[this->AxisU()] = u0;
-  box.Hi[this->AxisU()] = u1;
-  box.Lo[this->AxisV()] = v0;
-  box.Hi[this->AxisV()] = v1;
-  const PixelRect r = this->Footprint(box);
-  t0 = r.Y0;
-  t1 = r.Y1;
+  // The segment is flat: its four corners bound its projection.
+  const int a = this->Principal, au = this->AxisU(), av = this->AxisV();
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
+    q[a] = c;
+    q[au] = (corner & 1) ? u1 : u0;
+    q[av] = (corner & 2) ? v1 : v0;
+    const double y = glm::dot(Row(this->P, 1), q), w = glm::dot(Row(this->P, 3), q);
+    if (!(w > 0.0))
+    {
+      t0 = 0; // part of the segment is behind the eye
+      t1 = this->H;
+      return;
+    }
+    y0 = std::min(y0, y / w);
+    y1 = std::max(y1, y / w);
+  }
+  t0 = Floor(y0 - 0.5, 0, this->H);
+  t1 = Floor(y1 + 1.5, 0, this->H);
 }
-
-template <bool Perspective>
-void ScanlineInterval(const ScanlineMap& m, int width, double u0, double u1, double v0, double v1,
-  int& s0, int& s1)
-{
-  // Every condition is linear in s once multiplied by Q > 0: alpha + beta s >= 0.
-  double lo = -1.0, hi = width + 1.0;
-  bool empty = false;
-  auto constrain = [&](double alpha, double beta) {
-    if (beta > 0.0)
-    {
-      lo = std::max(lo, -alpha / beta);
-    }
-    else if (beta < 0.0)
-    {
-      hi = std::min(hi, -alpha / beta);
-    }
-    else if (alpha < 0.0)
-    {
-      empty = true;
-    }
-  };
-  const ScanlineForm &U = m.U, &V = m.V, &Q = m.Q, &Z = m.Z;
-  constrain(Z.At0 + 1.0, Z.PerPixel);
-  constrain(1.0 - Z.At0, -Z.PerPixel);
-  if (Perspective)
-  {
-    constrain(Q.At0, Q.PerPixel);
-  }
-  constrain(U.At0 - u0 * Q.At0, U.PerPixel - u0 * Q.PerPixel);
-  constrain(u1 * Q.At0 - U.At0, u1 * Q.PerPixel - U.PerPixel);
-  constrain(V.At0 - v0 * Q.At0, V.PerPixel - v0 * Q.PerPixel);
-  constrain(v1 * Q.At0 - V.At0, v1 * Q.PerPixel - V.PerPixel);
-  if (empty || !(lo <= hi))
-  {
-    s0 = s1 = 0;
-    return;
-  }
-  // Widen by a pixel against round-off, then settle both ends on the exact test.
-  s0 = Floor(lo - 1.0, 0, width);
-  s1 = Floor(hi + 2.0, 0, width);
-  auto inside = [&](int s) {
-    double u, v;
-    return ResamplingPoint<Perspective>(m, s, u, v) && u >= u0 && u < u1 && v >= v0 && v < v1;
-  };
-  while (s0 < s1 && !inside(s0))
-  {
-    ++s0;
-  }
-  while (s1 > s0 && !inside(s1 - 1))
-  {
-    --s1;
-  }
-}
-
-template void ScanlineInterval<false>(const ScanlineMap&, int, double, double, double, double, int&, int&);
-template void ScanlineInterval<true>(const ScanlineMap&, int, double, double, double, double, int&, int&);
 
 } // namespace slicecast

@@ -66,35 +66,21 @@ struct SliceMap
   ScanlineMap Row(int t) const { return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) }; }
 };
 
-/// The resampling point of pixel s on a scanline, computed the one way every renderer of
-/// the engine computes it, so that the object-order renderer and the per-ray reference take
-/// bit-identical samples. Returns false when the ray's point on this slice lies behind the
-/// eye or outside the near and far planes.
+/// The resampling point of pixel s on a scanline, (U / Q, V / Q), computed the one way every
+/// renderer of the engine computes it, so that the object-order renderer and the per-ray
+/// reference take bit-identical samples. Which pixels have a point on a slice segment is
+/// SegmentScanner's business.
 template <bool Perspective>
-inline bool ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
+inline void ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
 {
-  const double z = m.Z.At(s);
-  if (!(z >= -1.0 && z <= 1.0))
-  {
-    return false;
-  }
+  u = m.U.At(s);
+  v = m.V.At(s);
   if (Perspective)
   {
-    const double q = m.Q.At(s);
-    if (!(q > 0.0))
-    {
-      return false;
-    }
-    const double r = 1.0 / q; // the one division per sample
-    u = m.U.At(s) * r;
-    v = m.V.At(s) * r;
+    const double r = 1.0 / m.Q.At(s); // the one division per sample
+    u *= r;
+    v *= r;
   }
-  else
-  {
-    u = m.U.At(s);
-    v = m.V.At(s);
-  }
-  return true;
 }
 
 /// Everything about a view that does not change from node to node: computed once a frame.
@@ -159,13 +145,5 @@ private:
   double Spacing = 1.0;
   std::vector<SliceMap> Slices;
 };
-
-/// The pixel interval [s0, s1) of scanline `row` whose resampling points on the slice fall in
-/// the half-open rectangle [u0, u1) x [v0, v1): exactly the pixels s for which
-/// ResamplingPoint succeeds with u0 <= u < u1 and v0 <= v < v1, found from the scanline's
-/// linear constraints and settled at both ends by evaluating ResamplingPoint itself.
-template <bool Perspective>
-void ScanlineInterval(const ScanlineMap& row, int width, double u0, double u1, double v0,
-  double v1, int& s0, int& s1);
 
 } // namespace slicecast

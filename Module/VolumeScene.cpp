@@ -71,7 +71,7 @@ std::string FrameCounters::ToString() const
   os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
      << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled
      << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
-     << " slice_segments=" << this->SliceSegments << " samples=" << this->Samples
+     << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines << " samples=" << this->Samples
      << " pixels_terminated=" << this->PixelsTerminated;
   return os.str();
 }

@@ -285,6 +285,16 @@ int RunRender(const RenderOptions& o)
     }
   }
   std::printf("median %.2f ms per frame over %d frame%s\n", Median(times), o.Frames, o.Frames > 1 ? "s" : "");
+  if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
+  {
+    std::printf("last frame: %llu nodes visited, %llu skipped as empty, %llu skipped as opaque, "
+                "%llu samples, %llu rays terminated\n",
+      static_cast<unsigned long long>(ours->GetLastNodesVisited()),
+      static_cast<unsigned long long>(ours->GetLastNodesSkippedEmpty()),
+      static_cast<unsigned long long>(ours->GetLastNodesSkippedOpaque()),
+      static_cast<unsigned long long>(ours->GetLastSampleCount()),
+      static_cast<unsigned long long>(ours->GetLastPixelsTerminated()));
+  }
   if (!WritePNG(o.Output, first.data(), o.Width, o.Height, channels))
   {
     std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), OIIO::geterror().c_str());

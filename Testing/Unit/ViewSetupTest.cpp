@@ -1,5 +1,6 @@
 // View setup: resampling points lie on their pixels' rays, axes and spacings are right.
 #include "EngineTestData.h"
+#include "SegmentScanner.h"
 
 #include <gtest/gtest.h>
 
@@ -51,8 +52,12 @@ TEST(ViewSetup, ResamplingPointsProjectOntoPixelCentres)
         {
           double u, v;
           const ScanlineMap row = view.Slice(c).Row(t);
-          if (!(parallel ? ResamplingPoint<false>(row, s, u, v) : ResamplingPoint<true>(row, s, u, v)))
-            continue;
+          if (!parallel && !(row.Q.At(s) > 0.0))
+            continue; // behind the eye
+          if (parallel)
+            ResamplingPoint<false>(row, s, u, v);
+          else
+            ResamplingPoint<true>(row, s, u, v);
           glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
           q[view.Axis()] = c;
           q[view.AxisU()] = u;
@@ -107,7 +112,11 @@ TEST(ViewSetup, SampleSpacingIsTheDistanceBetweenSlices)
           const int c = 4 + i;
           double u, v;
           const ScanlineMap row = view.Slice(c).Row(t);
-          ASSERT_TRUE(parallel ? ResamplingPoint<false>(row, s, u, v) : ResamplingPoint<true>(row, s, u, v));
+          ASSERT_TRUE(row.Q.At(s) > 0.0);
+          if (parallel)
+            ResamplingPoint<false>(row, s, u, v);
+          else
+            ResamplingPoint<true>(row, s, u, v);
           q[i] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
           q[i][view.Axis()] = c;
           q[i][view.AxisU()] = u;
@@ -121,8 +130,55 @@ TEST(ViewSetup, SampleSpacingIsTheDistanceBetweenSlices)
   }
 }
 
-// The scanline interval holds exactly the pixels whose resampling point is in the segment.
-TEST(ViewSetup, ScanlineIntervalIsExact)
+namespace
+{
+
+template <bool Perspective>
+void CheckTiling(const ViewSetup& view, int width, int height, int& assigned)
+{
+  // Tiles of 4 x 4 voxels over [0, 12) x [0, 8) of every slice.
+  const double tiles[3] = { 0.0, 4.0, 8.0 };
+  for (int c = 0; c < view.SliceCount(); c += 2)
+    for (int t = 0; t < height; t += 2)
+    {
+      ScanlineMap row;
+      int w0, w1;
+      SegmentScanner<Perspective>(view.Slice(c), width, 0.0, 12.0, 0.0, 8.0).Interval(t, row, w0, w1);
+      std::vector<int> owners(width, 0);
+      for (double u0 : tiles)
+        for (double v0 : { 0.0, 4.0 })
+        {
+          int s0, s1;
+          SegmentScanner<Perspective>(view.Slice(c), width, u0, u0 + 4.0, v0, v0 + 4.0).Interval(t, row, s0, s1);
+          for (int s = 0; s < width; ++s)
+          {
+            double u, v;
+            ResamplingPoint<Perspective>(row, s, u, v);
+            const bool member = s >= s0 && s < s1;
+            owners[s] += member;
+            assigned += member;
+            if (member) // the point lies in the tile, up to rounding
+            {
+              EXPECT_TRUE(u >= u0 - 1e-9 && u < u0 + 4.0 + 1e-9 && v >= v0 - 1e-9 && v < v0 + 4.0 + 1e-9)
+                << "slice " << c << " row " << t << " pixel " << s;
+            }
+            const bool clearlyInside = (!Perspective || row.Q.At(s) > 1e-12) && std::abs(row.Z.At(s)) < 1.0 - 1e-9 &&
+              u > u0 + 1e-9 && u < u0 + 4.0 - 1e-9 && v > v0 + 1e-9 && v < v0 + 4.0 - 1e-9;
+            if (clearlyInside)
+              EXPECT_TRUE(member) << "slice " << c << " row " << t << " pixel " << s;
+          }
+        }
+      // The tiles partition the interval of the rectangle they tile.
+      for (int s = 0; s < width; ++s)
+        EXPECT_EQ(owners[s], (s >= w0 && s < w1) ? 1 : 0) << "slice " << c << " row " << t << " pixel " << s;
+    }
+}
+
+} // namespace
+
+// Adjacent segments share no pixel and miss none, their union is the interval of the
+// rectangle they tile, and a pixel belongs to a segment when its resampling point lies in it.
+TEST(SegmentScanner, SegmentsTileTheSliceExactly)
 {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
@@ -130,31 +186,14 @@ TEST(ViewSetup, ScanlineIntervalIsExact)
   for (int trial = 0; trial < 30; ++trial)
   {
     const bool parallel = trial % 2 == 0;
-    const Camera cam = MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, 40.0, parallel, 64, 48);
+    const Camera cam = MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, trial < 4 ? 12.0 : 40.0, parallel, 64, 48);
     ViewSetup view;
     ASSERT_TRUE(view.Compute(vol, cam));
-    int nonEmpty = 0;
-    for (int c = 0; c < view.SliceCount(); c += 2)
-      for (double u0 : { 0.0, 4.0, 8.0 })
-        for (double v0 : { 0.0, 4.0 })
-          for (int t = 0; t < cam.Height; t += 2)
-          {
-            const double u1 = u0 + 4.0, v1 = v0 + 4.0;
-            const ScanlineMap row = view.Slice(c).Row(t);
-            int s0, s1;
-            if (parallel)
-              ScanlineInterval<false>(row, cam.Width, u0, u1, v0, v1, s0, s1);
-            else
-              ScanlineInterval<true>(row, cam.Width, u0, u1, v0, v1, s0, s1);
-            nonEmpty += s1 > s0;
-            for (int s = 0; s < cam.Width; ++s)
-            {
-              double u, v;
-              const bool ok = parallel ? ResamplingPoint<false>(row, s, u, v) : ResamplingPoint<true>(row, s, u, v);
-              const bool inside = ok && u >= u0 && u < u1 && v >= v0 && v < v1;
-              EXPECT_EQ(inside, s >= s0 && s < s1) << "slice " << c << " row " << t << " pixel " << s;
-            }
-          }
-    EXPECT_GT(nonEmpty, 0);
+    int assigned = 0;
+    if (parallel)
+      CheckTiling<false>(view, cam.Width, cam.Height, assigned);
+    else
+      CheckTiling<true>(view, cam.Width, cam.Height, assigned);
+    EXPECT_GT(assigned, 0);
   }
 }

@@ -1,0 +1,18 @@
+# SliceCast.Downstream: installs this build into a fresh prefix, then configures, builds and
+# runs a separate project (project/) against the installed package with find_package. It
+# checks what no test inside the build tree can: the installed headers, library, exported
+# targets and package files are complete. The program opens an offscreen VTK window, so
+# this test, like the image tests, runs under Xvfb (scripts/test.sh).
+add_test(NAME SliceCast.Downstream
+  COMMAND "${CMAKE_COMMAND}"
+    "-DSLICECAST_BINARY_DIR=${PROJECT_BINARY_DIR}"
+    "-DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work"
+    "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+    "-DC_COMPILER=${CMAKE_C_COMPILER}"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DC_FLAGS=${CMAKE_C_FLAGS}"
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DBUILD_TYPE=$<CONFIG>"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/DownstreamTest.cmake")
+set_tests_properties(SliceCast.Downstream PROPERTIES TIMEOUT 600)

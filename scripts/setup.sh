@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# Sets SliceCast up on a fresh Debian 12 machine: installs every package it needs, configures
+# and builds it, and renders the Colin27 head to colin27.png in the repository root.
+#
+#   scripts/setup.sh              install, configure, build, render
+#   scripts/setup.sh --no-render  install, configure, build
+#
+# Runs as root (through sudo where it is not root and sudo exists). Safe to run again: apt
+# only checks what is installed, cmake reconfigures in place and ninja rebuilds what changed.
+# SLICECAST_BUILD_DIR overrides the build folder (default: build).
+#
+# scripts/test.sh sources this file for its functions; sourced, it runs nothing by itself.
+set -euo pipefail
+
+# Everything SliceCast needs to build, test and render. libvtk9-dev brings the VTK runtime;
+# mricron-data (Colin27) and invesalius-examples (a CT head) are the real data sets of the
+# image tests; libvolpack1-dev is VolPack, the shear-warp renderer the benchmarks compare with.
+SLICECAST_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libvtk9-dev libglm-dev libopenimageio-dev openimageio-tools python3-imath
+  libgtest-dev zlib1g-dev
+  xvfb xauth
+  libvolpack1-dev
+  mricron-data invesalius-examples
+)
+SLICECAST_COLIN27=/usr/share/mricron/templates/ch2.nii.gz
+
+slicecast_root() {
+  cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd
+}
+
+slicecast_build_dir() {
+  echo "${SLICECAST_BUILD_DIR:-build}"
+}
+
+# Runs a command as root: directly when we are root, else through sudo.
+as_root() {
+  if [[ "$(id -u)" -eq 0 ]]; then
+    "$@"
+  elif command -v sudo > /dev/null; then
+    sudo "$@"
+  else
+    echo "setup.sh: '$*' needs root, and there is no sudo" >&2
+    return 1
+  fi
+}
+
+# Lists the packages of SLICECAST_PACKAGES that are not installed.
+missing_packages() {
+  local package
+  for package in "${SLICECAST_PACKAGES[@]}"; do
+    if [[ "$(dpkg-query -W -f='${db:Status-Status}' "$package" 2> /dev/null)" != installed ]]; then
+      echo "$package"
+    fi
+  done
+}
+
+install_packages() {
+  echo "== Installing Debian packages"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get update
+  # Fail with a clear message when a name is unknown to apt (a typo, or not Debian 12).
+  local package policy
+  for package in "${SLICECAST_PACKAGES[@]}"; do
+    policy="$(apt-cache policy "$package")"
+    if [[ "$policy" != *"Candidate: "[!\(]* ]]; then
+      echo "setup.sh: apt knows no package '$package' (is this Debian 12?)" >&2
+      return 1
+    fi
+  done
+  as_root env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y --no-install-recommends "${SLICECAST_PACKAGES[@]}"
+}
+
+# Installs the packages only when one of them is missing (no apt-get update otherwise).
+install_packages_if_needed() {
+  if [[ -n "$(missing_packages)" ]]; then
+    install_packages
+  else
+    echo "== Debian packages: all installed"
+  fi
+}
+
+configure() {
+  local build
+  build="$(slicecast_build_dir)"
+  echo "== Configuring in $build"
+  cmake -G Ninja -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+}
+
+# Configures only when the build folder has not been configured yet; ninja reruns cmake
+# by itself when a CMakeLists.txt changes.
+configure_if_needed() {
+  if [[ -f "$(slicecast_build_dir)/build.ninja" ]]; then
+    echo "== Configured already: $(slicecast_build_dir)"
+  else
+    configure
+  fi
+}
+
+build() {
+  echo "== Building"
+  ninja -C "$(slicecast_build_dir)"
+}
+
+render_colin27() {
+  local build png
+  build="$(slicecast_build_dir)"
+  png="$PWD/colin27.png"
+  echo "== Rendering Colin27"
+  "$build/Examples/slicecast/slicecast" render "$SLICECAST_COLIN27" -o "$png" --no-gl
+  echo "Colin27 rendered to $png"
+}
+
+main() {
+  local render=1
+  while [[ $# -gt 0 ]]; do
+    case "$1" in
+      --no-render) render=0 ;;
+      -h | --help)
+        sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+        return 0
+        ;;
+      *)
+        echo "setup.sh: unknown option '$1' (try --help)" >&2
+        return 2
+        ;;
+    esac
+    shift
+  done
+  cd "$(slicecast_root)"
+  install_packages
+  configure
+  build
+  if [[ "$render" -eq 1 ]]; then
+    render_colin27
+  fi
+}
+
+if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
+  main "$@"
+fi
