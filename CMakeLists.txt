@@ -18,7 +18,7 @@ find_package(glm REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
-  CommonMisc IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
+  CommonMisc ImagingCore IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
 
 # Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS. Installed programs
 # find the library next to them.

@@ -153,6 +153,8 @@ struct vtkSliceCastVolumeMapper::Internals
   vtkMTimeType PropertyTime = 0;
   vtkVolumeProperty* PropertyUsed = nullptr;
   vtkMTimeType WarnedPropertyTime = 0;
+  int OctreeBuilds = 0;
+  int TransferFunctionBuilds = 0;
 };
 
 vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
@@ -193,6 +195,15 @@ vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastSampleCount()
 vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastPixelsTerminated()
 {
   return this->Internal->Renderer.Counters().PixelsTerminated;
+}
+
+int vtkSliceCastVolumeMapper::GetOctreeBuildCount()
+{
+  return this->Internal->OctreeBuilds;
+}
+int vtkSliceCastVolumeMapper::GetTransferFunctionBuildCount()
+{
+  return this->Internal->TransferFunctionBuilds;
 }
 
 void vtkSliceCastVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -274,6 +285,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
     volume.IndexToData = ToGlm(input->GetIndexToPhysicalMatrix()) * firstPoint;
     std::string why;
     in.VolumeValid = in.Scene.SetVolume(volume, this->LeafSize, &why);
+    ++in.OctreeBuilds;
     in.VolumeTime = dataTime;
     in.VolumeArray = scalars;
     in.VolumeLeafSize = this->LeafSize;
@@ -292,18 +304,9 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   {
     return false;
   }
+  // Warnings first: the property's getters may create its default functions, which
+  // changes its MTime, and the table cache below must see the final one.
   vtkVolumeProperty* property = vol->GetProperty();
-  if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
-  {
-    std::string why;
-    if (!in.Scene.SetTransferFunction(SampleTransferFunction(property, in.Scene.Mapping()), &why))
-    {
-      vtkErrorMacro("Cannot use this volume property: " << why << ".");
-      return false;
-    }
-    in.PropertyUsed = property;
-    in.PropertyTime = property->GetMTime();
-  }
   const vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
   if (settingsTime != in.WarnedPropertyTime)
   {
@@ -324,6 +327,19 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
     {
       vtkWarningMacro("Clipping planes are not supported yet; they are ignored.");
     }
+  }
+
+  if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
+  {
+    std::string why;
+    if (!in.Scene.SetTransferFunction(SampleTransferFunction(property, in.Scene.Mapping()), &why))
+    {
+      vtkErrorMacro("Cannot use this volume property: " << why << ".");
+      return false;
+    }
+    in.PropertyUsed = property;
+    in.PropertyTime = property->GetMTime();
+    ++in.TransferFunctionBuilds;
   }
 
   // 3. The view: VTK's camera and image size in the engine's terms.

@@ -112,6 +112,15 @@ public:
   vtkTypeUInt64 GetLastPixelsTerminated();
   ///@}
 
+  ///@{
+  /**
+   * How many times the caches were rebuilt: the octree (when the input's data change) and
+   * the classification tables (when the property changes). For tests and profiling.
+   */
+  int GetOctreeBuildCount();
+  int GetTransferFunctionBuildCount();
+  ///@}
+
   /**
    * Renders the volume into the renderer's viewport. Called by vtkVolume.
    */

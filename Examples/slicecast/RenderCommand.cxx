@@ -6,6 +6,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <vtkCamera.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -91,6 +92,8 @@ const char* RenderUsage()
          "  --frames N               render an orbit of N frames (azimuth steps of 360/N);\n"
          "                           the first frame is written\n"
          "  --leaf-size N            octree leaf size 2, 4 or 8 (default 4)\n"
+         "  --threads N              threads of the fixed-point mapper (default: all cores;\n"
+         "                           slicecast renders with one thread in this version)\n"
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
          "Prints the milliseconds of each frame and their median.";
 }
@@ -173,17 +176,19 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
         return false;
       }
     }
-    else if (arg == "--frames" || arg == "--leaf-size")
+    else if (arg == "--frames" || arg == "--leaf-size" || arg == "--threads")
     {
       if (!value(v))
         return false;
       const int n = std::atoi(v.c_str());
-      if (arg == "--frames" ? (n < 1 || n > 100000) : (n != 2 && n != 4 && n != 8))
+      const bool ok = arg == "--frames" ? n >= 1 && n <= 100000
+                                        : (arg == "--threads" ? n >= 1 && n <= 256 : n == 2 || n == 4 || n == 8);
+      if (!ok)
       {
         error = "bad value '" + v + "' for " + arg;
         return false;
       }
-      (arg == "--frames" ? o.Frames : o.LeafSize) = n;
+      (arg == "--frames" ? o.Frames : (arg == "--threads" ? o.Threads : o.LeafSize)) = n;
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -226,6 +231,8 @@ int RunRender(const RenderOptions& o)
   vtkSmartPointer<vtkVolumeMapper> mapper = MakeMapper(o.Mapper);
   if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
     ours->SetLeafSize(o.LeafSize);
+  if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper); fixed && o.Threads > 0)
+    fixed->SetNumberOfThreads(o.Threads);
   mapper->SetInputData(image);
   volume->SetMapper(mapper);
   int dims[3];

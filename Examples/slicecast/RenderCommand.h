@@ -26,6 +26,7 @@ struct RenderOptions
   int Frames = 1;
   bool NoGL = false;
   int LeafSize = 4;
+  int Threads = 0; // fixed-point mapper only; 0: its default (all cores)
 };
 
 /// Parses the arguments after `render`. Returns false with a message in `error`.

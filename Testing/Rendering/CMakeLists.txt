@@ -4,9 +4,9 @@ set(SLICECAST_COLIN27 "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
 set(SLICECAST_CRANIUM "/usr/share/doc/invesalius-examples/examples/Cranium.inv3" CACHE FILEPATH
   "InVesalius CT head (Debian invesalius-examples)")
 
-add_library(SliceCastImageComparison STATIC ImageComparison.cxx)
+add_library(SliceCastImageComparison STATIC ImageComparison.cxx MapperComparison.cxx)
 target_include_directories(SliceCastImageComparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO)
+target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO PRIVATE SliceCastScene)
 
 function(slicecast_image_test name)
   add_executable(${name} ${name}.cxx)
@@ -19,6 +19,10 @@ slicecast_image_test(TestSliceCastMatchesFixedPoint)
 slicecast_image_test(TestSliceCastBadInput)
 slicecast_image_test(TestSliceCastBaseline)
 slicecast_image_test(TestSliceCastNoGLMatchesWindow)
+slicecast_image_test(TestSliceCastGeometry)
+slicecast_image_test(TestSliceCastScalarTypes)
+target_link_libraries(TestSliceCastScalarTypes PRIVATE VTK::ImagingCore)
+slicecast_image_test(TestSliceCastCaching)
 target_link_libraries(TestSliceCastNoGLMatchesWindow PRIVATE VTK::RenderingSliceCast)
 
 # Views: azimuth,elevation,p|o. 44/46 degrees of azimuth straddle the change of principal
@@ -48,6 +52,9 @@ foreach (case IN LISTS cases)
 endforeach ()
 
 add_test(NAME SliceCast.BadInput COMMAND TestSliceCastBadInput ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.Geometry COMMAND TestSliceCastGeometry ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.ScalarTypes COMMAND TestSliceCastScalarTypes ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.Caching COMMAND TestSliceCastCaching ${SLICECAST_COLIN27})
 
 set(baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")

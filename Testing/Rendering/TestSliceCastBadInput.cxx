@@ -13,6 +13,9 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkVolumeProperty.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
@@ -162,6 +165,34 @@ int main(int argc, char* argv[])
   mapper->SetBlendModeToMaximumIntensity();
   Check(!renderImage(32, 32) && messages.ErrorHas("composite"), "maximum intensity: error");
   mapper->SetBlendModeToComposite();
+
+  // Features not supported yet: one warning each, and the volume still drawn.
+  mapper->SetInputData(Sphere(24, VTK_UNSIGNED_CHAR, 1));
+  slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
+  auto unsupported = [&](const char* what, const char* text, auto on, auto off) {
+    on();
+    const bool rendered = renderImage(32, 32);
+    const bool warned = messages.WarningHas(text);
+    long lit = 0;
+    for (unsigned char c : Pixels(output))
+      lit += c > 0;
+    Check(rendered && warned && messages.Errors.empty() && lit > 0,
+      std::string(what) + ": warning, still drawn (rendered " + std::to_string(rendered) + ", warned " +
+        std::to_string(warned) + ", " + std::to_string(messages.Errors.size()) + " errors, " +
+        std::to_string(lit) + " lit)");
+    off();
+  };
+  vtkVolumeProperty* property = volume->GetProperty();
+  unsupported("shading", "Shading", [&] { property->ShadeOn(); }, [&] { property->ShadeOff(); });
+  auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  gradient->AddPoint(0.0, 0.0);
+  gradient->AddPoint(50.0, 1.0);
+  unsupported("gradient opacity", "Gradient opacity", [&] { property->SetGradientOpacity(gradient); },
+    [&] { property->DisableGradientOpacityOn(); });
+  unsupported("cropping", "Cropping", [&] { mapper->CroppingOn(); }, [&] { mapper->CroppingOff(); });
+  auto plane = vtkSmartPointer<vtkPlane>::New();
+  unsupported("clipping planes", "Clipping planes", [&] { mapper->AddClippingPlane(plane); },
+    [&] { mapper->RemoveAllClippingPlanes(); });
 
   // NaN scalars in an empty corner: a warning, and the same image as zeros there.
   vtkSmartPointer<vtkImageData> clean = Sphere(40, VTK_FLOAT, 1);

@@ -12,6 +12,7 @@
 //        VIEW... [--save DIR]
 // where each VIEW is azimuth,elevation,p|o (perspective or orthographic).
 #include "ImageComparison.h"
+#include "MapperComparison.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
 
@@ -21,7 +22,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -83,27 +83,11 @@ int main(int argc, char* argv[])
       return 2;
     }
     slicecast::SetupCamera(renderer, volume, azimuth, elevation, kind == 'o');
-    volume->SetMapper(fixed);
-    window->Render();
-    const std::vector<unsigned char> reference = slicecast::ReadPixels(window);
-    volume->SetMapper(ours);
-    window->Render();
-    const std::vector<unsigned char> candidate = slicecast::ReadPixels(window);
-    const double whole = slicecast::testing::PSNR(reference, candidate, width, height);
-    std::vector<std::array<double, 2>> corners;
-    const double* b = volume->GetBounds();
-    for (int c = 0; c < 8; ++c)
-    {
-      renderer->SetWorldPoint(b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0);
-      renderer->WorldToDisplay();
-      const double* d = renderer->GetDisplayPoint();
-      corners.push_back({ d[0], d[1] });
-    }
-    const std::vector<unsigned char> band = slicecast::testing::HullBoundaryBand(corners, width, height, 2.5);
-    const double psnr = slicecast::testing::MaskedPSNR(reference, candidate, band, width, height);
-    long lit = 0;
-    for (unsigned char c : reference)
-      lit += c > 8;
+    const slicecast::testing::MapperComparison m =
+      slicecast::testing::CompareMappers(window, renderer, volume, fixed, ours);
+    const double psnr = m.PSNR, whole = m.WholePSNR;
+    const long lit = m.LitChannels;
+    const std::vector<unsigned char>&reference = m.Reference, &candidate = m.Candidate;
     const bool ok = psnr >= minPSNR && lit > long(width) * height / 20;
     std::printf("%s %s %dx%d %s view %s: PSNR %.2f dB off the box silhouette (floor %.1f), "
                 "%.2f dB whole image, %ld lit channels %s\n",

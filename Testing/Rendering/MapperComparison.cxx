@@ -1,0 +1,50 @@
+#include "MapperComparison.h"
+
+#include "ImageComparison.h"
+#include "SceneSetup.h"
+
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeMapper.h>
+
+#include <array>
+
+namespace slicecast
+{
+namespace testing
+{
+
+MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
+  vtkVolumeMapper* reference, vtkVolumeMapper* candidate)
+{
+  MapperComparison r;
+  const int* size = window->GetSize();
+  r.Width = size[0];
+  r.Height = size[1];
+  volume->SetMapper(reference);
+  window->Render();
+  r.Reference = ReadPixels(window);
+  volume->SetMapper(candidate);
+  window->Render();
+  r.Candidate = ReadPixels(window);
+  r.WholePSNR = PSNR(r.Reference, r.Candidate, r.Width, r.Height);
+
+  std::vector<std::array<double, 2>> corners;
+  const double* b = volume->GetBounds();
+  for (int c = 0; c < 8; ++c)
+  {
+    renderer->SetWorldPoint(b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    corners.push_back({ d[0], d[1] });
+  }
+  const std::vector<unsigned char> band = HullBoundaryBand(corners, r.Width, r.Height, 2.5);
+  r.PSNR = MaskedPSNR(r.Reference, r.Candidate, band, r.Width, r.Height);
+  for (unsigned char c : r.Reference)
+    r.LitChannels += c > 8;
+  return r;
+}
+
+} // namespace testing
+} // namespace slicecast

@@ -1,0 +1,36 @@
+// Renders one scene with two mappers in the same window and compares the images.
+#ifndef SliceCast_MapperComparison_h
+#define SliceCast_MapperComparison_h
+
+#include <vector>
+
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+
+namespace slicecast
+{
+namespace testing
+{
+
+struct MapperComparison
+{
+  std::vector<unsigned char> Reference, Candidate; // RGB, rows bottom to top
+  int Width = 0, Height = 0;
+  /// PSNR off a 2.5-pixel band around the silhouette of the volume's bounding box, which
+  /// vtkFixedPointVolumeRayCastMapper leaves unrendered (its ComputeRowBounds trims each
+  /// row's span by one to two pixels there), and over the whole window.
+  double PSNR = 0.0, WholePSNR = 0.0;
+  long LitChannels = 0; // channels of the reference above 8
+};
+
+/// Renders `volume` in `window` with `reference` and then with `candidate` (both given the
+/// volume's input already) and compares the two images.
+MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
+  vtkVolumeMapper* reference, vtkVolumeMapper* candidate);
+
+} // namespace testing
+} // namespace slicecast
+
+#endif
