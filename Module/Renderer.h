@@ -51,7 +51,9 @@ struct FrameCounters
 class VolumeScene
 {
 public:
-  static constexpr int DefaultLeafSize = 4;
+  /// Chosen by measurement (README, "Leaf size"): with leaves of 8 voxels the per-segment
+  /// and per-scanline work is spread over more samples, which outweighs the coarser skipping.
+  static constexpr int DefaultLeafSize = 8;
 
   /// Returns false with a reason when the volume cannot be rendered.
   bool SetVolume(const Volume& volume, int leafSize, std::string* why = nullptr);

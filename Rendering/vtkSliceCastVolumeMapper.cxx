@@ -158,7 +158,8 @@ struct vtkSliceCastVolumeMapper::Internals
 };
 
 vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
-  : TerminationOpacity(slicecast::DefaultTerminationOpacity)
+  : LeafSize(slicecast::VolumeScene::DefaultLeafSize)
+  , TerminationOpacity(slicecast::DefaultTerminationOpacity)
   , Internal(new Internals)
 {
   this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();

@@ -57,8 +57,8 @@ public:
 
   ///@{
   /**
-   * Edge of the octree's leaf blocks in voxels: 2, 4 (default) or 8. Changing it rebuilds
-   * the octree on the next render.
+   * Edge of the octree's leaf blocks in voxels: 2, 4 or 8 (default, the fastest of the three
+   * on the Colin27 and CT heads). Changing it rebuilds the octree on the next render.
    */
   vtkSetMacro(LeafSize, int);
   vtkGetMacro(LeafSize, int);
@@ -143,7 +143,7 @@ protected:
   vtkSliceCastVolumeMapper();
   ~vtkSliceCastVolumeMapper() override;
 
-  int LeafSize = 4;
+  int LeafSize;
   vtkTypeBool EarlyRayTermination = 1;
   double TerminationOpacity;
   double ImageSampleDistance = 1.0;

@@ -91,7 +91,7 @@ const char* RenderUsage()
          "  --mapper NAME            slicecast | fixedpoint (default slicecast)\n"
          "  --frames N               render an orbit of N frames (azimuth steps of 360/N);\n"
          "                           the first frame is written\n"
-         "  --leaf-size N            octree leaf size 2, 4 or 8 (default 4)\n"
+         "  --leaf-size N            octree leaf size 2, 4 or 8 (default 8)\n"
          "  --threads N              threads of the fixed-point mapper (default: all cores;\n"
          "                           slicecast renders with one thread in this version)\n"
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"

@@ -25,7 +25,7 @@ struct RenderOptions
   MapperKind Mapper = MapperKind::SliceCast;
   int Frames = 1;
   bool NoGL = false;
-  int LeafSize = 4;
+  int LeafSize = 8; // vtkSliceCastVolumeMapper's default
   int Threads = 0; // fixed-point mapper only; 0: its default (all cores)
 };
 

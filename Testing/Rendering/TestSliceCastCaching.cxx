@@ -68,7 +68,7 @@ int main(int argc, char* argv[])
   head->GetPointData()->GetScalars()->Modified();
   window->Render();
   expect("scalars modified", 2, 3); // the tables follow the data range
-  mapper->SetLeafSize(8);
+  mapper->SetLeafSize(4);
   window->Render();
   expect("leaf size changed", 3, 4);
   return failures == 0 ? 0 : 1;
