@@ -11,7 +11,8 @@ set(engine_sources
   TransferFunction.cpp
   ViewSetup.cpp
   Volume.cpp
-  VolumeScene.cpp)
+  VolumeScene.cpp
+  WorkerPool.cpp)
 set(engine_headers
   Image.h
   MinMaxOctree.h
@@ -23,7 +24,8 @@ set(engine_headers
   SliceResampler.h
   TransferFunction.h
   ViewSetup.h
-  Volume.h)
+  Volume.h
+  WorkerPool.h)
 
 add_library(SliceCastEngine OBJECT ${engine_sources})
 set_target_properties(SliceCastEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -31,6 +33,7 @@ target_compile_features(SliceCastEngine PUBLIC cxx_std_17)
 target_include_directories(SliceCastEngine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine>)
-target_link_libraries(SliceCastEngine PUBLIC glm::glm)
+find_package(Threads REQUIRED)
+target_link_libraries(SliceCastEngine PUBLIC glm::glm Threads::Threads)
 
 install(FILES ${engine_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine COMPONENT development)

@@ -13,9 +13,10 @@ template <class T, Interpolation I, bool Perspective>
 class Traversal
 {
 public:
-  Traversal(ObjectOrderRenderer& r, const VolumeScene& scene, const RenderSettings& settings,
-    RGBAImage& image)
+  Traversal(ObjectOrderRenderer& r, ObjectOrderRenderer::Band& band, const VolumeScene& scene,
+    const RenderSettings& settings, RGBAImage& image)
     : R(r)
+    , B(band)
     , View(r.Setup)
     , Scene(scene)
     , Tree(scene.Octree())
@@ -42,7 +43,7 @@ private:
   // to back, render leaves.
   void Visit(int level, int i, int j, int k)
   {
-    FrameCounters& count = this->R.Count;
+    FrameCounters& count = this->B.Count;
     ++count.NodesVisited;
     const EntryRange& range = this->Tree.Node(level, i, j, k);
     if (this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi))
@@ -63,7 +64,9 @@ private:
       box.Lo[a] = lo[a];
       box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
     }
-    const PixelRect footprint = this->View.Footprint(box);
+    PixelRect footprint = this->View.Footprint(box);
+    footprint.Y0 = std::max(footprint.Y0, this->B.Y0) - this->B.Y0; // band rows
+    footprint.Y1 = std::min(footprint.Y1, this->B.Y1) - this->B.Y0;
     if (footprint.IsEmpty())
     {
       ++count.NodesCulled;
@@ -72,7 +75,7 @@ private:
     if (this->Settings.EarlyTermination)
     {
       ++count.RangeQueries;
-      if (this->R.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
+      if (this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
       {
         ++count.NodesSkippedOpaque; // line (B)
         return;
@@ -112,7 +115,7 @@ private:
   // the eye plane go outward from it in both directions; each ray meets only one side.
   void RenderLeaf(const glm::ivec3& lo)
   {
-    ++this->R.Count.LeavesRendered;
+    ++this->B.Count.LeavesRendered;
     const int L = this->Tree.LeafSize();
     const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
     const double u0 = lo[au], u1 = std::min(lo[au] + L, this->Dims[au] - 1);
@@ -143,10 +146,14 @@ private:
   // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1).
   void RenderSegment(int c, double u0, double u1, double v0, double v1)
   {
-    FrameCounters& count = this->R.Count;
-    ++count.SliceSegments;
+    FrameCounters& count = this->B.Count;
     int t0, t1;
     this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    t0 = std::max(t0, this->B.Y0);
+    t1 = std::min(t1, this->B.Y1);
+    if (t0 >= t1)
+      return;
+    ++count.SliceSegments;
     const SliceMap& slice = this->View.Slice(c);
     const T* plane = this->Data + c * this->SliceStride;
     const int width = this->View.Width();
@@ -164,7 +171,8 @@ private:
       ++count.Scanlines;
       glm::vec4* pixels = &this->Image.At(0, t);
       const float* units = Perspective ? &this->R.PixelUnits[std::size_t(t) * width] : nullptr;
-      int s = terminate ? this->R.Runs.NextOpen(s0, t) : s0;
+      const int bandRow = t - this->B.Y0;
+      int s = terminate ? this->B.Runs.NextOpen(s0, bandRow) : s0;
       while (s < s1)
       {
         // The resampling point, computed as the per-ray reference computes it.
@@ -182,19 +190,20 @@ private:
             if (terminate && p.a >= threshold)
             {
               ++count.PixelsTerminated;
-              this->R.Opaque.MarkOpaque(s, t);
-              this->R.Runs.MarkOpaque(s, t);
+              this->B.Opaque.MarkOpaque(s, bandRow);
+              this->B.Runs.MarkOpaque(s, bandRow);
             }
           }
         }
         ++s;
         if (terminate && s < s1)
-          s = this->R.Runs.NextOpen(s, t);
+          s = this->B.Runs.NextOpen(s, bandRow);
       }
     }
   }
 
   ObjectOrderRenderer& R;
+  ObjectOrderRenderer::Band& B;
   const ViewSetup& View;
   const VolumeScene& Scene;
   const MinMaxOctree& Tree;
@@ -217,42 +226,67 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
     return false;
   }
   const int w = camera.Width, h = camera.Height;
-  if (settings.EarlyTermination)
-  {
-    this->Opaque.Reset(w, h);
-    this->Runs.Reset(w, h);
-  }
   const double unit = scene.Transfer().UnitDistance;
-  if (camera.Parallel)
+  this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() : unit);
+  if (!camera.Parallel)
   {
-    this->Table.Build(scene.Transfer(), this->Setup.ParallelSpacing());
-  }
-  else
-  {
-    this->Table.Build(scene.Transfer(), unit);
     this->PixelUnits.resize(std::size_t(w) * h);
-    for (int t = 0; t < h; ++t)
-      for (int s = 0; s < w; ++s)
-        this->PixelUnits[std::size_t(t) * w + s] = static_cast<float>(this->Setup.SampleSpacing(s, t) / unit);
   }
-  DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
-    using T = decltype(tag);
-    const bool linear = settings.Interpolate == Interpolation::Linear;
-    if (camera.Parallel)
+
+  // Bands: one per thread and frame when single-threaded; otherwise about four per thread
+  // (handed out as threads free up), at least 32 rows each, since a node that straddles
+  // bands is visited once per band.
+  const int threads = settings.Threads > 0
+    ? settings.Threads
+    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  this->Pool.SetThreadCount(threads);
+  this->Bands.resize(threads);
+  const int bandRows = threads == 1 ? h : std::max(32, (h + 4 * threads - 1) / (4 * threads));
+  const int bandCount = (h + bandRows - 1) / bandRows;
+
+  auto renderBand = [&](int index, int thread) {
+    Band& band = this->Bands[thread];
+    band.Y0 = index * bandRows;
+    band.Y1 = std::min(h, band.Y0 + bandRows);
+    if (settings.EarlyTermination)
     {
-      if (linear)
-        Traversal<T, Interpolation::Linear, false>(*this, scene, settings, image).Run();
-      else
-        Traversal<T, Interpolation::Nearest, false>(*this, scene, settings, image).Run();
+      band.Opaque.Reset(w, band.Y1 - band.Y0);
+      band.Runs.Reset(w, band.Y1 - band.Y0);
     }
-    else
+    if (!camera.Parallel)
     {
-      if (linear)
-        Traversal<T, Interpolation::Linear, true>(*this, scene, settings, image).Run();
-      else
-        Traversal<T, Interpolation::Nearest, true>(*this, scene, settings, image).Run();
+      for (int t = band.Y0; t < band.Y1; ++t)
+        for (int s = 0; s < w; ++s)
+          this->PixelUnits[std::size_t(t) * w + s] = static_cast<float>(this->Setup.SampleSpacing(s, t) / unit);
     }
-  });
+    DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
+      using T = decltype(tag);
+      const bool linear = settings.Interpolate == Interpolation::Linear;
+      if (camera.Parallel)
+      {
+        if (linear)
+          Traversal<T, Interpolation::Linear, false>(*this, band, scene, settings, image).Run();
+        else
+          Traversal<T, Interpolation::Nearest, false>(*this, band, scene, settings, image).Run();
+      }
+      else
+      {
+        if (linear)
+          Traversal<T, Interpolation::Linear, true>(*this, band, scene, settings, image).Run();
+        else
+          Traversal<T, Interpolation::Nearest, true>(*this, band, scene, settings, image).Run();
+      }
+    });
+  };
+  for (Band& band : this->Bands)
+  {
+    band.Count = FrameCounters{};
+  }
+  this->Pool.Run(bandCount, renderBand);
+  for (const Band& band : this->Bands)
+  {
+    this->Count += band.Count;
+  }
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include "TransferFunction.h"
 #include "ViewSetup.h"
 #include "Volume.h"
+#include "WorkerPool.h"
 
 #include <cstdint>
 #include <string>
@@ -25,6 +26,9 @@ struct RenderSettings
   bool EarlyTermination = true;
   /// A ray stops once its opacity reaches this.
   float TerminationOpacity = DefaultTerminationOpacity;
+  /// Threads rendering the frame, in bands of image rows; 0: one per hardware thread. The
+  /// image is the same, bit for bit, whatever the count.
+  int Threads = 1;
 };
 
 /// What the accelerators did in the last frame.
@@ -42,6 +46,7 @@ struct FrameCounters
   std::uint64_t PixelsTerminated = 0;   // rays stopped early
 
   std::string ToString() const;
+  FrameCounters& operator+=(const FrameCounters& o);
 };
 
 /// The data a frame reads and that outlives it: the volume (borrowed), the map from its
@@ -87,8 +92,11 @@ private:
 /// termination is kept in object order by a 2D range tree of opaque pixels, queried with
 /// each internal node's footprint, and by skipping opaque runs along scanlines.
 ///
-/// Not thread-safe: one renderer per thread. Memory per frame is reused (no allocation in
-/// steady state).
+/// Threads: the image is cut into bands of rows; each band walks the octree on its own,
+/// culling nodes whose footprint misses it, with its own range tree and opaque runs. A
+/// pixel's samples and their order do not depend on the bands, so neither does the image.
+/// One Render at a time per renderer. Memory per frame is reused (no allocation in steady
+/// state).
 class ObjectOrderRenderer
 {
 public:
@@ -99,16 +107,25 @@ public:
   const FrameCounters& Counters() const { return this->Count; }
   const ViewSetup& View() const { return this->Setup; }
 
+  /// The state of one thread's band: image-space structures in band-local rows.
+  struct Band
+  {
+    int Y0 = 0, Y1 = 0; // rows [Y0, Y1) of the image
+    RangeTree2D Opaque;
+    OpaqueRuns Runs;
+    FrameCounters Count;
+  };
+
 private:
   template <class T, Interpolation I, bool Perspective>
   friend class Traversal;
 
   ViewSetup Setup;
-  RangeTree2D Opaque;
-  OpaqueRuns Runs;
   ClassificationTable Table;
   std::vector<float> PixelUnits; // perspective: spacing of each pixel's ray in unit distances
   FrameCounters Count;
+  WorkerPool Pool;
+  std::vector<Band> Bands; // one per thread
 };
 
 /// The straightforward per-ray walk over the same sample points: for every pixel, every

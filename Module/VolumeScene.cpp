@@ -76,4 +76,19 @@ std::string FrameCounters::ToString() const
   return os.str();
 }
 
+FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
+{
+  this->NodesVisited += o.NodesVisited;
+  this->NodesSkippedEmpty += o.NodesSkippedEmpty;
+  this->NodesSkippedOpaque += o.NodesSkippedOpaque;
+  this->NodesCulled += o.NodesCulled;
+  this->RangeQueries += o.RangeQueries;
+  this->LeavesRendered += o.LeavesRendered;
+  this->SliceSegments += o.SliceSegments;
+  this->Scanlines += o.Scanlines;
+  this->Samples += o.Samples;
+  this->PixelsTerminated += o.PixelsTerminated;
+  return *this;
+}
+
 } // namespace slicecast

@@ -6,4 +6,6 @@ vtk_module_add_module(VTK::RenderingSliceCast
   SOURCES $<TARGET_OBJECTS:SliceCastEngine>)
 vtk_module_include(VTK::RenderingSliceCast
   PRIVATE $<TARGET_PROPERTY:SliceCastEngine,INTERFACE_INCLUDE_DIRECTORIES>)
+find_package(Threads REQUIRED)
+vtk_module_link(VTK::RenderingSliceCast PRIVATE Threads::Threads)
 add_dependencies(RenderingSliceCast SliceCastEngine)

@@ -360,6 +360,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
                                              : slicecast::NearestVoxel::Closest;
   settings.EarlyTermination = this->EarlyRayTermination != 0;
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
+  settings.Threads = this->NumberOfThreads;
   if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
   {
     vtkErrorMacro("The camera cannot see the volume (degenerate view).");
@@ -427,6 +428,7 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTermination: " << (this->EarlyRayTermination ? "On" : "Off") << "\n";
   os << indent << "TerminationOpacity: " << this->TerminationOpacity << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";

@@ -31,8 +31,9 @@
  * image is drawn over the scene without depth); a volume with fewer than two voxels along
  * an axis (error).
  *
- * Precision and threads: accumulation in float; one thread. The image does not depend on
- * anything but the input, property, camera and settings.
+ * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
+ * hardware thread) render bands of image rows. The image does not depend on the thread
+ * count, bit for bit, nor on anything but the input, property, camera and settings.
  *
  * @sa vtkFixedPointVolumeRayCastMapper
  */
@@ -75,6 +76,15 @@ public:
   vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
   vtkSetClampMacro(TerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(TerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Threads rendering each frame; 0 (default) uses one per hardware thread, as
+   * vtkFixedPointVolumeRayCastMapper does. The image does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
   ///@}
 
   ///@{
@@ -148,6 +158,7 @@ protected:
   double TerminationOpacity;
   double ImageSampleDistance = 1.0;
   vtkTypeBool FixedPointNearest = 1;
+  int NumberOfThreads = 0;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
 private:

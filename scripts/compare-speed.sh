@@ -23,7 +23,8 @@ run() {
 }
 echo "| renderer ($(basename "$input"), 512x512, 24-frame orbit) | median ms |"
 echo "|---|---|"
-run "vtkSliceCastVolumeMapper, window, 1 thread" --mapper slicecast
-run "vtkSliceCastVolumeMapper, --no-gl, 1 thread" --mapper slicecast --no-gl
-run "vtkFixedPointVolumeRayCastMapper, 1 thread" --mapper fixedpoint --threads 1
-run "vtkFixedPointVolumeRayCastMapper, $(nproc) threads" --mapper fixedpoint --threads "$(nproc)"
+for threads in 1 "$(nproc)"; do
+  run "vtkSliceCastVolumeMapper, window, $threads thread(s)" --mapper slicecast --threads "$threads"
+  run "vtkSliceCastVolumeMapper, --no-gl, $threads thread(s)" --mapper slicecast --no-gl --threads "$threads"
+  run "vtkFixedPointVolumeRayCastMapper, $threads thread(s)" --mapper fixedpoint --threads "$threads"
+done

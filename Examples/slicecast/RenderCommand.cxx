@@ -92,8 +92,7 @@ const char* RenderUsage()
          "  --frames N               render an orbit of N frames (azimuth steps of 360/N);\n"
          "                           the first frame is written\n"
          "  --leaf-size N            octree leaf size 2, 4 or 8 (default 8)\n"
-         "  --threads N              threads of the fixed-point mapper (default: all cores;\n"
-         "                           slicecast renders with one thread in this version)\n"
+         "  --threads N              rendering threads (default: one per hardware thread)\n"
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
          "Prints the milliseconds of each frame and their median.";
 }
@@ -230,7 +229,10 @@ int RunRender(const RenderOptions& o)
   volume->SetProperty(MakeProperty(preset, o.Linear));
   vtkSmartPointer<vtkVolumeMapper> mapper = MakeMapper(o.Mapper);
   if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
+  {
     ours->SetLeafSize(o.LeafSize);
+    ours->SetNumberOfThreads(o.Threads);
+  }
   if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper); fixed && o.Threads > 0)
     fixed->SetNumberOfThreads(o.Threads);
   mapper->SetInputData(image);

@@ -26,7 +26,7 @@ struct RenderOptions
   int Frames = 1;
   bool NoGL = false;
   int LeafSize = 8; // vtkSliceCastVolumeMapper's default
-  int Threads = 0; // fixed-point mapper only; 0: its default (all cores)
+  int Threads = 0; // 0: the mapper's default (one per hardware thread)
 };
 
 /// Parses the arguments after `render`. Returns false with a message in `error`.

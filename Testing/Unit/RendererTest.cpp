@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace slicecast;
 using namespace slicecast::testing;
@@ -188,4 +189,63 @@ TEST(VolumeScene, RefusesVolumesItCannotRender)
   RGBAImage image;
   ObjectOrderRenderer renderer;
   EXPECT_FALSE(renderer.Render(scene, Camera{}, RenderSettings{}, image));
+}
+
+// The image does not depend on the thread count: bands of rows change which thread takes a
+// pixel's samples, never the samples or their order.
+TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 36, 31, 29 }, 21u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 4u, true)));
+  for (bool parallel : { true, false })
+  {
+    const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.4, -1.0, 0.3 }, 70.0, parallel, 97, 203);
+    RGBAImage images[3];
+    FrameCounters counters[3];
+    for (int threads = 1; threads <= 3; ++threads)
+    {
+      RenderSettings settings;
+      settings.Threads = threads;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, images[threads - 1]));
+      counters[threads - 1] = renderer.Counters();
+    }
+    EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10);
+    EXPECT_GT(counters[0].PixelsTerminated, 0u);
+    for (int i = 1; i < 3; ++i)
+    {
+      ASSERT_EQ(images[i].Pixels.size(), images[0].Pixels.size());
+      EXPECT_EQ(0, std::memcmp(images[i].Pixels.data(), images[0].Pixels.data(),
+                     images[0].Pixels.size() * sizeof(glm::vec4)))
+        << (i + 1) << " threads, " << (parallel ? "parallel" : "perspective");
+      EXPECT_EQ(counters[i].Samples, counters[0].Samples);
+      EXPECT_EQ(counters[i].PixelsTerminated, counters[0].PixelsTerminated);
+    }
+    // And still the per-ray walk's image.
+    RGBAImage perRay;
+    ASSERT_TRUE(RenderPerRay(scene, cam, RenderSettings{}, perRay));
+    EXPECT_LE(MaxDifference(images[2], perRay), 1e-5f);
+  }
+}
+
+// A renderer keeps working when its thread count changes between frames.
+TEST(ObjectOrderRenderer, ThreadCountCanChangeBetweenFrames)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 20, 20, 20 }, 2u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 1u, false)));
+  const Camera cam = MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 50.0, false, 64, 96);
+  ObjectOrderRenderer renderer;
+  RGBAImage first, image;
+  RenderSettings settings;
+  ASSERT_TRUE(renderer.Render(scene, cam, settings, first));
+  for (int threads : { 3, 1, 2, 4, 2 })
+  {
+    settings.Threads = threads;
+    ASSERT_TRUE(renderer.Render(scene, cam, settings, image));
+    EXPECT_EQ(MaxDifference(first, image), 0.0f) << threads << " threads";
+  }
 }

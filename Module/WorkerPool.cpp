@@ -1,0 +1,97 @@
+#include "WorkerPool.h"
+
+#include <algorithm>
+
+namespace slicecast
+{
+
+WorkerPool::~WorkerPool()
+{
+  this->SetThreadCount(1);
+}
+
+void WorkerPool::SetThreadCount(int threads)
+{
+  threads = std::max(threads, 1);
+  if (threads == this->ThreadCount())
+  {
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Stop = true;
+  }
+  this->Wake.notify_all();
+  for (std::thread& t : this->Workers)
+  {
+    t.join();
+  }
+  this->Workers.clear();
+  this->Stop = false;
+  const unsigned generation = this->Generation; // new workers wait for the next Run
+  for (int i = 1; i < threads; ++i)
+  {
+    this->Workers.emplace_back([this, i, generation] { this->Work(i, generation); });
+  }
+}
+
+void WorkerPool::Run(int tasks, const std::function<void(int, int)>& task)
+{
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Task = &task;
+    this->Tasks = tasks;
+    this->Next = 0;
+    this->Busy = static_cast<int>(this->Workers.size());
+    ++this->Generation;
+  }
+  this->Wake.notify_all();
+  this->Drain(0);
+  std::unique_lock<std::mutex> lock(this->Lock);
+  this->Done.wait(lock, [this] { return this->Busy == 0; });
+  this->Task = nullptr;
+}
+
+// Takes tasks until none is left.
+void WorkerPool::Drain(int thread)
+{
+  for (;;)
+  {
+    int index;
+    {
+      std::lock_guard<std::mutex> guard(this->Lock);
+      if (this->Next >= this->Tasks)
+      {
+        return;
+      }
+      index = this->Next++;
+    }
+    (*this->Task)(index, thread);
+  }
+}
+
+void WorkerPool::Work(int thread, unsigned seen)
+{
+  for (;;)
+  {
+    {
+      std::unique_lock<std::mutex> lock(this->Lock);
+      this->Wake.wait(lock, [&] { return this->Stop || this->Generation != seen; });
+      if (this->Stop)
+      {
+        return;
+      }
+      seen = this->Generation;
+    }
+    this->Drain(thread);
+    {
+      std::lock_guard<std::mutex> guard(this->Lock);
+      if (--this->Busy == 0)
+      {
+        this->Done.notify_one();
+      }
+    }
+  }
+}
+
+} // namespace slicecast
