@@ -598,7 +598,7 @@ TEST(ReadRealVolume, Colin27)
   auto image = ReadReal(path, { { 181, 217, 181 }, { 1, 1, 1 }, VTK_UNSIGNED_CHAR });
   if (!image && !fs::exists(path))
   {
-    GTEST_SKIP() << path << " not installed (Debian mricron-data)";
+    FAIL() << path << " not installed (Debian mricron-data, which scripts/setup.sh installs)";
   }
   ASSERT_NE(image, nullptr);
   const double* range = image->GetPointData()->GetScalars()->GetRange();
@@ -616,7 +616,7 @@ TEST(ReadRealVolume, BrainSmallDen)
   auto image = ReadReal(path, { { 128, 128, 84 }, { 1, 1, 1 }, VTK_UNSIGNED_CHAR });
   if (!image && !fs::exists(path))
   {
-    GTEST_SKIP() << path << " not installed (Debian libvolpack1-dev)";
+    FAIL() << path << " not installed (Debian libvolpack1-dev, which scripts/setup.sh installs)";
   }
   ASSERT_NE(image, nullptr);
   const double* range = image->GetPointData()->GetScalars()->GetRange();
@@ -637,7 +637,7 @@ TEST(ReadRealVolume, CraniumInVesalius)
     ReadReal(path, { { 256, 256, 108 }, { 0.9570312, 0.9570312, 1.5 }, VTK_SHORT });
   if (!image && !fs::exists(path))
   {
-    GTEST_SKIP() << path << " not installed (Debian invesalius-examples)";
+    FAIL() << path << " not installed (Debian invesalius-examples, which scripts/setup.sh installs)";
   }
   ASSERT_NE(image, nullptr);
   const double* range = image->GetPointData()->GetScalars()->GetRange();

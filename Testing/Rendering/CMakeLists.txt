@@ -6,7 +6,7 @@ set(SLICECAST_CRANIUM "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"
 
 add_library(SliceCastImageComparison STATIC ImageComparison.cxx MapperComparison.cxx)
 target_include_directories(SliceCastImageComparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO PRIVATE SliceCastScene)
+target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO VTK::CommonDataModel PRIVATE SliceCastScene SliceCastIO)
 
 function(slicecast_image_test name)
   add_executable(${name} ${name}.cxx)

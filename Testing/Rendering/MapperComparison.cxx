@@ -2,6 +2,7 @@
 
 #include "ImageComparison.h"
 #include "SceneSetup.h"
+#include "VolumeReaders.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -9,11 +10,29 @@
 #include <vtkVolumeMapper.h>
 
 #include <array>
+#include <cstdio>
+#include <string>
 
 namespace slicecast
 {
 namespace testing
 {
+
+vtkSmartPointer<vtkImageData> ReadVolumeArgument(int argc, char* argv[], const char* usage)
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s %s\n", argv[0], usage);
+    return nullptr;
+  }
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = ReadVolume(argv[1], error);
+  if (!image)
+  {
+    std::fprintf(stderr, "cannot read %s: %s\n", argv[1], error.c_str());
+  }
+  return image;
+}
 
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
   vtkVolumeMapper* reference, vtkVolumeMapper* candidate)

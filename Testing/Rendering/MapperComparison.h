@@ -2,6 +2,9 @@
 #ifndef SliceCast_MapperComparison_h
 #define SliceCast_MapperComparison_h
 
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
 #include <vector>
 
 class vtkRenderWindow;
@@ -24,6 +27,10 @@ struct MapperComparison
   double PSNR = 0.0, WholePSNR = 0.0;
   long LitChannels = 0; // channels of the reference above 8
 };
+
+/// The volume named by argv[1] (the tests take the data set's path as their first
+/// argument); prints the usage or the reader's error and returns nullptr when it cannot.
+vtkSmartPointer<vtkImageData> ReadVolumeArgument(int argc, char* argv[], const char* usage);
 
 /// Renders `volume` in `window` with `reference` and then with `candidate` (both given the
 /// volume's input already) and compares the two images.

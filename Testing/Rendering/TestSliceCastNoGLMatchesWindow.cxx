@@ -8,6 +8,7 @@
 //
 // Usage: TestSliceCastNoGLMatchesWindow COLIN27
 #include "ImageComparison.h"
+#include "MapperComparison.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
@@ -26,16 +27,9 @@
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr, "usage: %s COLIN27\n", argv[0]);
-    return 2;
-  }
-  std::string error;
-  vtkSmartPointer<vtkImageData> image = slicecast::ReadVolume(argv[1], error);
+  vtkSmartPointer<vtkImageData> image = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
   if (!image)
   {
-    std::fprintf(stderr, "cannot read %s: %s\n", argv[1], error.c_str());
     return 1;
   }
   auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();

@@ -6,6 +6,7 @@
 //
 // Usage: TestSliceCastScalarTypes COLIN27
 #include "ImageComparison.h"
+#include "MapperComparison.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
@@ -27,16 +28,9 @@
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr, "usage: %s COLIN27\n", argv[0]);
-    return 2;
-  }
-  std::string error;
-  vtkSmartPointer<vtkImageData> head = slicecast::ReadVolume(argv[1], error);
+  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
   if (!head)
   {
-    std::fprintf(stderr, "cannot read %s: %s\n", argv[1], error.c_str());
     return 1;
   }
   // The MRI preset on the halved scale.

@@ -54,6 +54,25 @@ OwnedVolume MakeVolume(ScalarType type, std::array<int, 3> dims, std::uint32_t s
   return out;
 }
 
+std::unique_ptr<TestScene> MakeScene(ScalarType type, std::array<int, 3> dims, std::uint32_t seed,
+  int leafSize, std::uint32_t transferSeed, bool opaque)
+{
+  auto t = std::make_unique<TestScene>();
+  t->Data = MakeVolume(type, dims, seed);
+  if (!t->Scene.SetVolume(t->Data.View, leafSize) ||
+    !t->Scene.SetTransferFunction(MakeTransferFunction(t->Scene.Mapping(), transferSeed, opaque)))
+  {
+    return nullptr;
+  }
+  return t;
+}
+
+glm::dvec3 WorldCentre(const Volume& v)
+{
+  const glm::dvec3 centre = (glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5;
+  return glm::dvec3(v.DataToWorld * v.IndexToData * glm::dvec4(centre, 1.0));
+}
+
 TransferFunction MakeTransferFunction(const ScalarMapping& mapping, std::uint32_t seed, bool opaque)
 {
   TransferFunction tf;

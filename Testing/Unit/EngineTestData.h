@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -24,6 +25,18 @@ struct OwnedVolume
 /// Random-ish smooth data of the given type: a blob in the middle, noise, empty corners,
 /// and for floating types a few NaN voxels when `withNaN`.
 OwnedVolume MakeVolume(ScalarType type, std::array<int, 3> dims, std::uint32_t seed, bool withNaN = false);
+
+/// A volume and a scene over it with a transfer function from MakeTransferFunction.
+struct TestScene
+{
+  OwnedVolume Data;
+  VolumeScene Scene;
+};
+std::unique_ptr<TestScene> MakeScene(ScalarType type, std::array<int, 3> dims, std::uint32_t seed,
+  int leafSize, std::uint32_t transferSeed, bool opaque);
+
+/// The centre of a volume in world coordinates.
+glm::dvec3 WorldCentre(const Volume& v);
 
 /// A transfer function over `mapping` with transparent stretches, colour ramps and an
 /// opaque band; `opaque` raises opacities so that rays terminate.

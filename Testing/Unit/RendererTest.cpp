@@ -12,11 +12,6 @@ using namespace slicecast::testing;
 namespace
 {
 
-glm::dvec3 WorldCentre(const Volume& v)
-{
-  return glm::dvec3(v.DataToWorld * v.IndexToData * glm::dvec4((glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5, 1.0));
-}
-
 struct Case
 {
   ScalarType Type;
@@ -104,10 +99,10 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
 // The eye inside the volume: only what lies beyond the near plane is drawn, both ways alike.
 TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
 {
-  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 30, 28, 26 }, 8u);
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
-  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, false)));
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 30, 28, 26 }, 8u, 4, 2u, false);
+  ASSERT_TRUE(t);
+  const OwnedVolume& vol = t->Data;
+  const VolumeScene& scene = t->Scene;
   for (const glm::dvec3& from : { glm::dvec3(1, 0.2, 0.1), glm::dvec3(-0.3, 1, 0.2), glm::dvec3(0.1, 0.3, -1) })
   {
     // The eye 3 units from the centre: well inside the volume.
@@ -121,10 +116,10 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
 // subtrees, and early termination takes fewer samples than none.
 TEST(ObjectOrderRenderer, CountersShowSkippingAndTermination)
 {
-  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 40, 40, 40 }, 6u);
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
-  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 5u, true)));
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 40, 40, 40 }, 6u, 4, 5u, true);
+  ASSERT_TRUE(t);
+  const OwnedVolume& vol = t->Data;
+  const VolumeScene& scene = t->Scene;
   const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.2, 1.0, 0.3 }, 80.0, true, 64, 64);
   RenderSettings on, off;
   off.EarlyTermination = false;
@@ -195,10 +190,10 @@ TEST(VolumeScene, RefusesVolumesItCannotRender)
 // pixel's samples, never the samples or their order.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
 {
-  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 36, 31, 29 }, 21u);
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
-  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 4u, true)));
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 36, 31, 29 }, 21u, 4, 4u, true);
+  ASSERT_TRUE(t);
+  const OwnedVolume& vol = t->Data;
+  const VolumeScene& scene = t->Scene;
   for (bool parallel : { true, false })
   {
     const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.4, -1.0, 0.3 }, 70.0, parallel, 97, 203);
@@ -233,10 +228,10 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
 // A renderer keeps working when its thread count changes between frames.
 TEST(ObjectOrderRenderer, ThreadCountCanChangeBetweenFrames)
 {
-  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 20, 20, 20 }, 2u);
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
-  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 1u, false)));
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 20, 20, 20 }, 2u, 4, 1u, false);
+  ASSERT_TRUE(t);
+  const OwnedVolume& vol = t->Data;
+  const VolumeScene& scene = t->Scene;
   const Camera cam = MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 50.0, false, 64, 96);
   ObjectOrderRenderer renderer;
   RGBAImage first, image;

@@ -25,11 +25,6 @@ Volume BoxVolume(std::array<int, 3> dims)
   return v;
 }
 
-glm::dvec3 WorldCentre(const Volume& v)
-{
-  return glm::dvec3(v.DataToWorld * v.IndexToData * glm::dvec4((glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5, 1.0));
-}
-
 } // namespace
 
 // The point a slice map gives for pixel (s, t) projects, through the full camera matrix
