@@ -148,7 +148,7 @@ private:
   {
     FrameCounters& count = this->B.Count;
     int t0, t1;
-    this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    const bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
     t0 = std::max(t0, this->B.Y0);
     t1 = std::min(t1, this->B.Y1);
     if (t0 >= t1)
@@ -160,7 +160,7 @@ private:
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     const ClassificationTable& table = this->R.Table;
-    const SegmentScanner<Perspective> scanner(slice, width, u0, u1, v0, v1);
+    const SegmentScanner<Perspective> scanner(slice, width, u0, u1, v0, v1, depthInside);
     for (int t = t0; t < t1; ++t)
     {
       ScanlineMap row;

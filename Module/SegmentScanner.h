@@ -15,27 +15,38 @@ namespace slicecast
 /// once multiplied by Q > 0: u >= u0 is U - u0 Q >= 0, u < u1 is U - u1 Q < 0, and so on
 /// for v, the near and far planes and (perspective) Q > 0 itself. Each is g(s) = alpha(t) +
 /// beta s compared with zero, beta the same on every scanline, so a row costs one
-/// multiply-add and one rounding per condition and no division.
+/// multiply-add and one rounding per condition and no division. The conditions are sorted
+/// at construction by the bound they give (a first or a last pixel, rounded up or down), so
+/// that a row runs four short loops without branching on the kind.
 ///
 /// Membership is decided by these predicates, and each plane's crossing on a row is computed
-/// from that plane alone: the segment on either side of the plane u = u1 evaluates the same
+/// from that plane alone: the segments on either side of the plane u = u1 evaluate the same
 /// form U - u1 Q, one asking >= 0 and the other < 0, so adjacent segments share no pixel and
 /// miss none, and the union of a slice's segments is exactly the slice's interval (what the
 /// per-ray reference uses). The resampling point itself (U / Q, V / Q) may sit a rounding
 /// error outside the segment; the resampler clamps its stencil.
+///
+/// Where the caller knows that every point of the segment lies between the near and far
+/// planes and in front of the eye (`depthInside`: true at the four corners, hence
+/// everywhere, since depth is a linear-fractional function of the point), those conditions
+/// hold for every pixel and are left out.
 template <bool Perspective>
 class SegmentScanner
 {
 public:
-  SegmentScanner(const SliceMap& slice, int width, double u0, double u1, double v0, double v1)
+  SegmentScanner(const SliceMap& slice, int width, double u0, double u1, double v0, double v1,
+    bool depthInside = false)
     : Slice(slice)
     , Width(width)
   {
     const SliceMap::Form &U = slice.U, &V = slice.V, &Q = slice.Q, &Z = slice.Z;
-    this->Add({ Z.S, Z.T, Z.C + 1.0 }, Test::AtLeastZero);   // z >= -1
-    this->Add({ -Z.S, -Z.T, 1.0 - Z.C }, Test::AtLeastZero); // z <= 1
-    if (Perspective)
-      this->Add(Q, Test::AboveZero); // in front of the eye
+    if (!depthInside)
+    {
+      this->Add({ Z.S, Z.T, Z.C + 1.0 }, Test::AtLeastZero);   // z >= -1
+      this->Add({ -Z.S, -Z.T, 1.0 - Z.C }, Test::AtLeastZero); // z <= 1
+      if (Perspective)
+        this->Add(Q, Test::AboveZero); // in front of the eye
+    }
     this->Add(Edge(U, Q, u0), Test::AtLeastZero);
     this->Add(Edge(U, Q, u1), Test::BelowZero);
     this->Add(Edge(V, Q, v0), Test::AtLeastZero);
@@ -46,47 +57,28 @@ public:
   void Interval(int t, ScanlineMap& row, int& s0, int& s1) const
   {
     row = this->Slice.Row(t);
-    s0 = 0;
-    s1 = this->Width;
-    const double tp = t + 0.5;
-    for (int i = 0; i < this->Count && s0 < s1; ++i)
+    const double tp = t + 0.5, limit = this->Width + 2.0;
+    auto crossing = [&](const Bound& b) { return std::clamp(b.T * tp + b.C, -2.0, limit); };
+    int first = 0, last = this->Width; // [first, last)
+    for (int i = 0; i < this->Count[FirstAtCeil]; ++i)
+      first = std::max(first, Ceil(crossing(this->Bounds[FirstAtCeil][i])));
+    for (int i = 0; i < this->Count[FirstAfterFloor]; ++i)
+      first = std::max(first, Floor(crossing(this->Bounds[FirstAfterFloor][i])) + 1);
+    for (int i = 0; i < this->Count[EndAtCeil]; ++i)
+      last = std::min(last, Ceil(crossing(this->Bounds[EndAtCeil][i])));
+    for (int i = 0; i < this->Count[EndAfterFloor]; ++i)
+      last = std::min(last, Floor(crossing(this->Bounds[EndAfterFloor][i])) + 1);
+    for (int i = 0; i < this->ConstantCount; ++i)
     {
-      const Condition& c = this->Conditions[i];
-      const double alpha = c.Form.T * tp + c.Offset;
-      if (c.Form.S == 0.0)
-      {
-        // Constant along the row.
-        const bool holds = c.Kind == Test::AtLeastZero ? alpha >= 0.0
-                                                       : (c.Kind == Test::BelowZero ? alpha < 0.0 : alpha > 0.0);
-        if (!holds)
-          s1 = s0;
-        continue;
-      }
-      // The crossing x = -alpha / beta; g >= 0 on one side of it.
-      const double x = std::clamp(alpha * c.MinusInverse, -2.0, this->Width + 2.0);
-      const bool rising = c.Form.S > 0.0;
-      switch (c.Kind)
-      {
-        case Test::AtLeastZero: // rising: s >= x; falling: s <= x
-          if (rising)
-            s0 = std::max(s0, static_cast<int>(std::ceil(x)));
-          else
-            s1 = std::min(s1, static_cast<int>(std::floor(x)) + 1);
-          break;
-        case Test::BelowZero: // the complement: rising: s < x; falling: s > x
-          if (rising)
-            s1 = std::min(s1, static_cast<int>(std::ceil(x)));
-          else
-            s0 = std::max(s0, static_cast<int>(std::floor(x)) + 1);
-          break;
-        case Test::AboveZero: // rising: s > x; falling: s < x
-          if (rising)
-            s0 = std::max(s0, static_cast<int>(std::floor(x)) + 1);
-          else
-            s1 = std::min(s1, static_cast<int>(std::ceil(x)));
-          break;
-      }
+      const Constant& c = this->Constants[i];
+      const double alpha = c.T * tp + c.C;
+      const bool holds = c.Kind == Test::AtLeastZero ? alpha >= 0.0
+                                                     : (c.Kind == Test::BelowZero ? alpha < 0.0 : alpha > 0.0);
+      if (!holds)
+        last = first;
     }
+    s0 = first;
+    s1 = last;
   }
 
 private:
@@ -96,12 +88,24 @@ private:
     BelowZero,
     AboveZero
   };
-  struct Condition
+  // What a condition bounds: the first pixel, as ceil(x) or floor(x) + 1, or the end (one
+  // past the last), as ceil(x) or floor(x) + 1; x = -alpha / beta is the crossing.
+  enum Kind
   {
-    SliceMap::Form Form;
+    FirstAtCeil,
+    FirstAfterFloor,
+    EndAtCeil,
+    EndAfterFloor,
+    KindCount
+  };
+  struct Bound
+  {
+    double T = 0.0, C = 0.0; // crossing(t) = T (t + 1/2) + C
+  };
+  struct Constant // beta = 0: the same answer along the whole row
+  {
+    double T = 0.0, C = 0.0; // alpha(t) = T (t + 1/2) + C
     Test Kind = Test::AtLeastZero;
-    double Offset = 0.0;       // alpha(t) = Form.T (t + 1/2) + Offset
-    double MinusInverse = 0.0; // -1 / beta
   };
 
   // The form U - e Q of the plane u = e, the same for both segments it separates.
@@ -110,19 +114,54 @@ private:
     return { U.S - e * Q.S, U.T - e * Q.T, U.C - e * Q.C };
   }
 
-  void Add(const SliceMap::Form& f, Test kind)
+  void Add(const SliceMap::Form& f, Test test)
   {
-    Condition& c = this->Conditions[this->Count++];
-    c.Form = f;
-    c.Kind = kind;
-    c.Offset = f.C + 0.5 * f.S;
-    c.MinusInverse = f.S != 0.0 ? -1.0 / f.S : 0.0;
+    const double offset = f.C + 0.5 * f.S; // alpha(t) = f.T (t + 1/2) + offset
+    if (f.S == 0.0)
+    {
+      this->Constants[this->ConstantCount++] = { f.T, offset, test };
+      return;
+    }
+    // g = alpha + beta s. Rising (beta > 0): g >= 0 from ceil(x) on, g > 0 from floor(x) + 1,
+    // g < 0 before ceil(x). Falling: g >= 0 until floor(x), g > 0 before ceil(x), g < 0 from
+    // floor(x) + 1.
+    const bool rising = f.S > 0.0;
+    Kind kind;
+    switch (test)
+    {
+      case Test::AtLeastZero: kind = rising ? FirstAtCeil : EndAfterFloor; break;
+      case Test::BelowZero: kind = rising ? EndAtCeil : FirstAfterFloor; break;
+      default: kind = rising ? FirstAfterFloor : EndAtCeil; break;
+    }
+    const double m = -1.0 / f.S;
+    const Bound b{ f.T * m, offset * m };
+    if (!std::isfinite(b.T) || !std::isfinite(b.C))
+    {
+      // beta is so small against alpha that the answer cannot change along the row.
+      this->Constants[this->ConstantCount++] = { f.T, offset, test };
+      return;
+    }
+    this->Bounds[kind][this->Count[kind]++] = b;
+  }
+
+  // Rounding of values already clamped to a few pixels around the row.
+  static int Floor(double x)
+  {
+    const int i = static_cast<int>(x);
+    return i - (i > x);
+  }
+  static int Ceil(double x)
+  {
+    const int i = static_cast<int>(x);
+    return i + (i < x);
   }
 
   const SliceMap& Slice;
   int Width;
-  Condition Conditions[7];
-  int Count = 0;
+  Bound Bounds[KindCount][7];
+  int Count[KindCount] = { 0, 0, 0, 0 };
+  Constant Constants[7];
+  int ConstantCount = 0;
 };
 
 } // namespace slicecast

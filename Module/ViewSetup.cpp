@@ -154,29 +154,34 @@ PixelRect ViewSetup::Footprint(const IndexBox& box) const
     Floor(y1 + 1.5, 0, this->H) };
 }
 
-void ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
+bool ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
 {
-  // The segment is flat: its four corners bound its projection.
+  // The segment is flat: its four corners bound its projection, and its depth, a
+  // linear-fractional function of the point, takes its extremes there too.
   const int a = this->Principal, au = this->AxisU(), av = this->AxisV();
+  const double margin = 1e-9;
   double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  bool depthInside = true;
   for (int corner = 0; corner < 4; ++corner)
   {
     glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
     q[a] = c;
     q[au] = (corner & 1) ? u1 : u0;
     q[av] = (corner & 2) ? v1 : v0;
-    const double y = glm::dot(Row(this->P, 1), q), w = glm::dot(Row(this->P, 3), q);
-    if (!(w > 0.0))
+    const glm::dvec4 p = this->P * q;
+    if (!(p.w > 0.0))
     {
       t0 = 0; // part of the segment is behind the eye
       t1 = this->H;
-      return;
+      return false;
     }
-    y0 = std::min(y0, y / w);
-    y1 = std::max(y1, y / w);
+    y0 = std::min(y0, p.y / p.w);
+    y1 = std::max(y1, p.y / p.w);
+    depthInside = depthInside && std::abs(p.z / p.w) < 1.0 - margin;
   }
   t0 = Floor(y0 - 0.5, 0, this->H);
   t1 = Floor(y1 + 1.5, 0, this->H);
+  return depthInside;
 }
 
 } // namespace slicecast

@@ -130,8 +130,9 @@ public:
   /// lies behind the eye.
   PixelRect Footprint(const IndexBox& box) const;
 
-  /// Rows of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1].
-  void SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
+  /// Rows of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1]. Returns true
+  /// when the whole rectangle lies in front of the eye and between the near and far planes.
+  bool SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
 
   const glm::dmat4& IndexToDisplay() const { return this->P; }
 
