@@ -136,7 +136,8 @@ private:
       return;
     }
     const double eye = this->View.Eye()[a];
-    const int split = std::clamp(static_cast<int>(std::ceil(eye)), c0, c1); // first slice >= eye
+    // The first slice at or beyond the eye plane (clamped in double: the eye may be far away).
+    const int split = static_cast<int>(std::clamp(std::ceil(eye), double(c0), double(c1)));
     for (int c = split; c < c1; ++c)
       this->RenderSegment(c, u0, u1, v0, v1);
     for (int c = split - 1; c >= c0; --c)

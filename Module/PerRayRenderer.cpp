@@ -32,7 +32,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       int split = 0;
       if (Perspective)
       {
-        split = std::clamp(static_cast<int>(std::ceil(view.Eye()[a])), 0, n);
+        split = static_cast<int>(std::clamp(std::ceil(view.Eye()[a]), 0.0, double(n)));
       }
       else
       {
