@@ -198,6 +198,24 @@ vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastPixelsTerminated()
   return this->Internal->Renderer.Counters().PixelsTerminated;
 }
 
+const slicecast::VolumeScene* vtkSliceCastVolumeMapper::PrepareEngineScene(vtkVolume* vol)
+{
+  if (!vol || !this->UpdateScene(vol))
+  {
+    return nullptr;
+  }
+  return &this->Internal->Scene;
+}
+
+void vtkSliceCastVolumeMapper::GetEngineCamera(
+  vtkCamera* cam, int width, int height, double aspect, slicecast::Camera& camera)
+{
+  camera.Width = width;
+  camera.Height = height;
+  camera.Parallel = cam->GetParallelProjection() != 0;
+  camera.WorldToClip = ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+}
+
 int vtkSliceCastVolumeMapper::GetOctreeBuildCount()
 {
   return this->Internal->OctreeBuilds;
@@ -215,7 +233,7 @@ void vtkSliceCastVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
 }
 
-bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
+bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
 {
   Internals& in = *this->Internal;
 
@@ -342,14 +360,22 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
     in.PropertyTime = property->GetMTime();
     ++in.TransferFunctionBuilds;
   }
+  in.Scene.SetDataToWorld(ToGlm(vol->GetMatrix()));
+  return true;
+}
+
+bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
+{
+  Internals& in = *this->Internal;
+  if (!this->UpdateScene(vol))
+  {
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
 
   // 3. The view: VTK's camera and image size in the engine's terms.
   slicecast::Camera camera;
-  camera.Width = width;
-  camera.Height = height;
-  camera.Parallel = cam->GetParallelProjection() != 0;
-  camera.WorldToClip = ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
-  in.Scene.SetDataToWorld(ToGlm(vol->GetMatrix()));
+  GetEngineCamera(cam, width, height, aspect, camera);
 
   // 4. Render into the engine's premultiplied RGBA image.
   slicecast::RenderSettings settings;

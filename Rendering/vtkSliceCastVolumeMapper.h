@@ -48,6 +48,11 @@
 class vtkCamera;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
+namespace slicecast
+{
+struct Camera;
+class VolumeScene;
+}
 
 class VTKRENDERINGSLICECAST_EXPORT vtkSliceCastVolumeMapper : public vtkVolumeMapper
 {
@@ -144,6 +149,19 @@ public:
    */
   bool RenderImage(vtkVolume* vol, vtkCamera* camera, int width, int height, vtkImageData* output);
 
+  ///@{
+  /**
+   * For programs that drive the engine (Module/Renderer.h) themselves, such as benchmarks:
+   * PrepareEngineScene brings the engine's scene (volume, octree, transfer-function tables,
+   * the prop's matrix) up to date for `vol` without rendering, and returns it, or nullptr
+   * with an error when the input or property cannot be rendered; the scene stays valid
+   * until the mapper's input, settings or `vol` change. GetEngineCamera translates a VTK
+   * camera and image size (aspect: width / height of the viewport) as Render does.
+   */
+  const slicecast::VolumeScene* PrepareEngineScene(vtkVolume* vol);
+  static void GetEngineCamera(vtkCamera* camera, int width, int height, double aspect, slicecast::Camera& out);
+  ///@}
+
   /**
    * Releases the display helper's texture.
    */
@@ -165,7 +183,9 @@ private:
   vtkSliceCastVolumeMapper(const vtkSliceCastVolumeMapper&) = delete;
   void operator=(const vtkSliceCastVolumeMapper&) = delete;
 
-  // Checks the input, updates the caches and renders into Internal's byte image.
+  // Checks the input and property and updates the caches (octree, tables, prop matrix).
+  bool UpdateScene(vtkVolume* vol);
+  // UpdateScene, then renders into Internal's byte image.
   bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
 
   struct Internals;
