@@ -13,12 +13,17 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
 namespace slicecast
 {
 
 bool ParsePreset(const std::string& name, Preset& preset)
 {
-  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone })
+  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone, Preset::CTBoneSkin,
+         Preset::PhantomBone, Preset::PhantomSkin })
   {
     if (name == PresetName(p))
     {
@@ -36,6 +41,9 @@ const char* PresetName(Preset preset)
     case Preset::MRISkin: return "mri-skin";
     case Preset::CTSkin: return "ct-skin";
     case Preset::CTBone: return "ct-bone";
+    case Preset::CTBoneSkin: return "ct-boneskin";
+    case Preset::PhantomBone: return "phantom-bone";
+    case Preset::PhantomSkin: return "phantom-skin";
   }
   return "mri-skin";
 }
@@ -93,6 +101,41 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(Preset preset, bool linear)
       color->AddRGBPoint(400, 0.95, 0.9, 0.8);
       color->AddRGBPoint(3071, 1.0, 1.0, 1.0);
       break;
+    case Preset::CTBoneSkin: // Hounsfield units: faint skin, opaque bone
+      opacity->AddPoint(-1024, 0.0);
+      opacity->AddPoint(-600, 0.0);
+      opacity->AddPoint(-400, 0.04);
+      opacity->AddPoint(100, 0.04);
+      opacity->AddPoint(250, 0.0);
+      opacity->AddPoint(300, 0.0);
+      opacity->AddPoint(700, 0.8);
+      opacity->AddPoint(3071, 0.95);
+      color->AddRGBPoint(-1024, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(-500, 0.7, 0.45, 0.35);
+      color->AddRGBPoint(100, 0.9, 0.65, 0.5);
+      color->AddRGBPoint(300, 0.9, 0.85, 0.75);
+      color->AddRGBPoint(3071, 1.0, 1.0, 1.0);
+      break;
+    case Preset::PhantomBone:
+      opacity->AddPoint(0, 0.0);
+      opacity->AddPoint(1300, 0.0);
+      opacity->AddPoint(1700, 0.5);
+      opacity->AddPoint(2400, 0.9);
+      color->AddRGBPoint(0, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(1300, 0.8, 0.7, 0.55);
+      color->AddRGBPoint(2400, 1.0, 1.0, 0.95);
+      break;
+    case Preset::PhantomSkin:
+      opacity->AddPoint(0, 0.0);
+      opacity->AddPoint(500, 0.0);
+      opacity->AddPoint(900, 0.1);
+      opacity->AddPoint(1100, 0.2);
+      opacity->AddPoint(2400, 0.4);
+      color->AddRGBPoint(0, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(600, 0.6, 0.35, 0.25);
+      color->AddRGBPoint(1000, 0.95, 0.7, 0.55);
+      color->AddRGBPoint(2400, 1.0, 1.0, 0.95);
+      break;
   }
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   property->SetColor(color);
@@ -149,6 +192,64 @@ void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, doubl
   camera->OrthogonalizeViewUp();
   camera->Zoom(zoom);
   renderer->ResetCameraClippingRange(bounds);
+}
+
+vtkSmartPointer<vtkImageData> MakePhantom(int shrink)
+{
+  shrink = std::max(shrink, 1);
+  const int nx = 587 / shrink, ny = 341 / shrink, nz = 1878 / shrink;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx, ny, nz);
+  image->SetSpacing(shrink, shrink, shrink);
+  image->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  auto* v = static_cast<unsigned short*>(image->GetScalarPointer());
+  // Millimetres from the body's axis; z from the feet (0) to the head (1878).
+  const double cx = 293.0, cy = 170.0;
+  std::uint32_t noise = 12345u;
+  for (int k = 0; k < nz; ++k)
+  {
+    const double z = k * shrink;
+    // Body cross-section: head, trunk, two legs.
+    const bool head = z > 1600.0, legs = z < 900.0;
+    const double hx = head ? 85.0 : (legs ? 70.0 : 250.0), hy = head ? 105.0 : (legs ? 75.0 : 150.0);
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = j * shrink - cy;
+      for (int i = 0; i < nx; ++i)
+      {
+        const double x = i * shrink - cx;
+        noise = noise * 1664525u + 1013904223u;
+        const double jitter = double(noise >> 24) / 255.0 * 40.0 - 20.0;
+        double r;
+        if (legs)
+        {
+          const double lx = std::abs(x) - 110.0; // two legs 110 mm off the axis
+          r = std::sqrt((lx / hx) * (lx / hx) + (y / hy) * (y / hy));
+        }
+        else
+        {
+          r = std::sqrt((x / hx) * (x / hx) + (y / hy) * (y / hy));
+        }
+        double value = 0.0;
+        if (r < 1.0)
+        {
+          value = r > 0.96 ? 950.0 : (r > 0.85 ? 900.0 : 1050.0); // skin, fat, tissue
+          // Bones: skull shell, spine, ribs, leg bones.
+          const double spine = std::sqrt(x * x + (y - 90.0) * (y - 90.0));
+          const bool skull = head && r > 0.75 && r < 0.88;
+          const bool column = !legs && !head && spine < 22.0;
+          const bool rib = !legs && !head && z > 1150.0 && z < 1500.0 && std::fmod(z, 40.0) < 12.0 && r > 0.7 && r < 0.8;
+          const double lx = std::abs(x) - 110.0;
+          const bool femur = legs && std::sqrt(lx * lx + y * y) < 18.0;
+          if (skull || column || rib || femur)
+            value = 1500.0 + 800.0 * (1.0 - r);
+          value += jitter;
+        }
+        v[(std::size_t(k) * ny + j) * nx + i] = static_cast<unsigned short>(std::clamp(value, 0.0, 65535.0));
+      }
+    }
+  }
+  return image;
 }
 
 vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkVolume* volume, int width, int height, bool offscreen)

@@ -19,12 +19,16 @@ namespace slicecast
 {
 
 /// Transfer-function presets, in the data's own units: MRI T1 intensities (0-255) for the
-/// skin preset, Hounsfield units for the CT ones.
+/// skin preset, Hounsfield units for the CT ones, the phantom's units (MakePhantom) for the
+/// phantom ones.
 enum class Preset
 {
   MRISkin,
   CTSkin,
-  CTBone
+  CTBone,
+  CTBoneSkin, // opaque bone under translucent skin (the paper's BONESKIN)
+  PhantomBone, // the Visible-Human-sized phantom's bone (VHBONE)
+  PhantomSkin  // the phantom's skin (VHSKIN)
 };
 bool ParsePreset(const std::string& name, Preset& preset);
 const char* PresetName(Preset preset);
@@ -50,6 +54,12 @@ vtkSmartPointer<vtkVolumeMapper> MakeMapper(MapperKind kind);
 /// turned by azimuth and elevation in degrees, parallel or perspective, zoomed by `zoom`.
 void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, double elevation,
   bool parallel, double zoom = 1.0);
+
+/// A deterministic CT-like phantom of the Visible Human's size, 587 x 341 x 1878 unsigned
+/// short at 1 mm (or that size divided by `shrink`): a body of nested ellipsoids (skin,
+/// fat, soft tissue) along z, a skull, a spine, ribs and two leg bones, with noise. Values:
+/// air 0, skin about 950, tissue about 1050, bone 1500 to 2300.
+vtkSmartPointer<vtkImageData> MakePhantom(int shrink = 1);
 
 /// A render window of the given size (offscreen when asked) with one renderer, black
 /// background, holding `volume`.
