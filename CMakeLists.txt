@@ -66,6 +66,7 @@ if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING)
   find_package(ZLIB REQUIRED)
   add_subdirectory(Examples/IO)
   add_subdirectory(Examples/Scene)
+  add_subdirectory(Examples/VolPack) # the shear-warp peer of the benchmark
 endif ()
 if (SLICECAST_BUILD_EXAMPLES)
   add_subdirectory(Examples)
