@@ -2,6 +2,7 @@
 # module's shared library and, unchanged, into the unit tests and tools that need no VTK.
 set(engine_sources
   Image.cpp
+  ImageOrderRenderer.cpp
   MinMaxOctree.cpp
   ObjectOrderRenderer.cpp
   OpaqueRuns.cpp
@@ -15,6 +16,7 @@ set(engine_sources
   WorkerPool.cpp)
 set(engine_headers
   Image.h
+  ImageOrderRenderer.h
   MinMaxOctree.h
   OpaqueRuns.h
   RangeTree2D.h

@@ -1,5 +1,6 @@
 // slicecast: renders volumes with vtkSliceCastVolumeMapper (or, for comparison,
 // vtkFixedPointVolumeRayCastMapper) and writes PNG images.
+#include "BenchCommand.h"
 #include "RenderCommand.h"
 #include "VolumeReaders.h"
 
@@ -11,8 +12,20 @@ int main(int argc, char* argv[])
 {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
   {
-    std::printf("%s\nFormats: %s\n", slicecast::RenderUsage(), slicecast::SupportedVolumeFormats().c_str());
+    std::printf("%s\n%s\nFormats: %s\n", slicecast::RenderUsage(), slicecast::BenchUsage(),
+      slicecast::SupportedVolumeFormats().c_str());
     return argc < 2 ? 2 : 0;
+  }
+  if (std::string(argv[1]) == "bench")
+  {
+    slicecast::BenchOptions options;
+    std::string error;
+    if (!slicecast::ParseBenchOptions(argc - 2, argv + 2, options, error))
+    {
+      std::fprintf(stderr, "slicecast bench: %s\n%s\n", error.c_str(), slicecast::BenchUsage());
+      return 2;
+    }
+    return slicecast::RunBench(options);
   }
   if (std::string(argv[1]) != "render")
   {

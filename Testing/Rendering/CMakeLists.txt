@@ -66,26 +66,32 @@ endforeach ()
 
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
 
-# The command-line tool: --no-gl with no display at all, the window path, the same image.
-add_executable(TestSliceCastComparePNG TestSliceCastComparePNG.cxx)
-target_link_libraries(TestSliceCastComparePNG PRIVATE SliceCastImageComparison)
-add_test(NAME SliceCast.Tool.NoGLMatchesWindow
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG>
-    -DDATA=${SLICECAST_CRANIUM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/ToolNoGLMatchesWindow.cmake)
-# Bad command lines: the exit code and the message, not a crash.
-foreach (case IN ITEMS
-    "Usage|2|no input given|render"
-    "BadSize|2|bad size|render;x.nii;--size;0x5"
-    "NoGLFixedPoint|2|slicecast mapper only|render;x.nii;--no-gl;--mapper;fixedpoint"
-    "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png")
-  string(REPLACE "|" ";" fields "${case}")
-  list(GET fields 0 label)
-  list(GET fields 1 rc)
-  list(GET fields 2 text)
-  list(SUBLIST fields 3 -1 arguments)
-  string(REPLACE ";" "," arguments "${arguments}")
-  add_test(NAME SliceCast.Tool.${label}
-    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> "-DARGS=${arguments}" -DRC=${rc}
-      "-DTEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
-endforeach ()
+# The command-line tool (built with SLICECAST_BUILD_EXAMPLES).
+if (TARGET slicecast)
+  # The command-line tool: --no-gl with no display at all, the window path, the same image.
+  add_executable(TestSliceCastComparePNG TestSliceCastComparePNG.cxx)
+  target_link_libraries(TestSliceCastComparePNG PRIVATE SliceCastImageComparison)
+  add_test(NAME SliceCast.Tool.NoGLMatchesWindow
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG>
+      -DDATA=${SLICECAST_CRANIUM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ToolNoGLMatchesWindow.cmake)
+  # Bad command lines: the exit code and the message, not a crash.
+  foreach (case IN ITEMS
+      "Usage|2|no input given|render"
+      "BadSize|2|bad size|render;x.nii;--size;0x5"
+      "NoGLFixedPoint|2|slicecast mapper only|render;x.nii;--no-gl;--mapper;fixedpoint"
+      "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png")
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 label)
+    list(GET fields 1 rc)
+    list(GET fields 2 text)
+    list(SUBLIST fields 3 -1 arguments)
+    string(REPLACE ";" "," arguments "${arguments}")
+    add_test(NAME SliceCast.Tool.${label}
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> "-DARGS=${arguments}" -DRC=${rc}
+        "-DTEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
+  endforeach ()
+  add_test(NAME SliceCast.Tool.BenchSmoke
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/bench
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/BenchSmoke.cmake)
+endif ()

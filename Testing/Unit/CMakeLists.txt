@@ -1,6 +1,7 @@
 # Engine unit tests: GoogleTest, no VTK, one binary.
 add_executable(SliceCastEngineTests
   EngineTestData.cpp
+  ImageOrderRendererTest.cpp
   MinMaxOctreeTest.cpp
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp

@@ -1,0 +1,28 @@
+// `slicecast bench`: the paper's Table 1, side by side, with every peer on this machine.
+#ifndef SliceCast_BenchCommand_h
+#define SliceCast_BenchCommand_h
+
+#include <string>
+#include <vector>
+
+namespace slicecast
+{
+
+struct BenchOptions
+{
+  std::string Output = "bench-results"; // folder for bench.jsonl, bench.md, bench.svg
+  std::vector<int> Sizes = { 256, 512 };
+  std::vector<int> Threads = { 1, 2 };
+  int Views = 12;          // orbit views per case, azimuth steps of 360 / Views
+  int ReferenceViews = 2;  // views that get a reference image and PSNR / SSIM
+  std::vector<std::string> Cases; // empty: all
+  int PhantomShrink = 1;   // the Visible-Human-sized phantom divided by this
+};
+
+bool ParseBenchOptions(int argc, char* argv[], BenchOptions& options, std::string& error);
+const char* BenchUsage();
+int RunBench(const BenchOptions& options);
+
+} // namespace slicecast
+
+#endif

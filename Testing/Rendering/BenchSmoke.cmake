@@ -1,0 +1,27 @@
+# `slicecast bench` on the smallest setting: it runs, and every renderer gets a line with a
+# time and (for the compared view) a PSNR in bench.jsonl, and the table and picture exist.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases BB --sizes 64 --threads 1 --views 2
+    --reference-views 1
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${out}${err}")
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "slicecast bench failed: ${rc}")
+endif ()
+foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
+  if (NOT EXISTS ${OUT}/${file})
+    message(FATAL_ERROR "no ${file}")
+  endif ()
+endforeach ()
+file(STRINGS ${OUT}/bench.jsonl lines)
+foreach (renderer IN ITEMS slicecast slicecast-nogl fixedpoint octree3d volpack-dynamic volpack-classified)
+  set(found FALSE)
+  foreach (line IN LISTS lines)
+    if (line MATCHES "\"renderer\":\"${renderer}\".*\"median_ms\":[0-9.]+.*\"psnr\":[0-9.]+")
+      set(found TRUE)
+    endif ()
+  endforeach ()
+  if (NOT found)
+    message(FATAL_ERROR "no timed, compared line for ${renderer}")
+  endif ()
+endforeach ()
