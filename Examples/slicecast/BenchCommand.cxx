@@ -266,12 +266,15 @@ int RunBench(const BenchOptions& o)
     if (sizes.empty())
       for (int s : o.Sizes)
         sizes.push_back({ s, s });
+    // One window per case, resized for each image size: the fixed-point mapper does not
+    // survive being moved to a new window's context.
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(volume, sizes[0][0], sizes[0][1], true);
+    vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
     for (const auto& size : sizes)
     {
       const int w = size[0], h = size[1];
       const std::string imageText = std::to_string(w) + "x" + std::to_string(h);
-      vtkSmartPointer<vtkRenderWindow> window = MakeWindow(volume, w, h, true);
-      vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+      window->SetSize(w, h);
       auto camera = [&](int view) {
         SetupCamera(renderer, volume, view * 360.0 / o.Views, 15.0, true);
         return renderer->GetActiveCamera();
@@ -503,8 +506,8 @@ void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::
     svg << "<text transform='translate(" << x0 + 4 << "," << top + height + 8 << ") rotate(60)'>" << groups[g] << "</text>\n";
   }
   for (std::size_t k = 0; k < renderers.size(); ++k)
-    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 95 << "' width='10' height='10' fill='" << colours[k]
-        << "'/><text x='" << left + int(k) * 110 + 14 << "' y='" << top + height + 104 << "'>" << renderers[k] << "</text>\n";
+    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112 << "' width='10' height='10' fill='" << colours[k]
+        << "'/><text x='" << left + int(k) * 110 + 14 << "' y='" << top + height + 121 << "'>" << renderers[k] << "</text>\n";
   // Speed against quality.
   const int py = top + height + 130, ph = 250, pw = 500;
   double minDb = 60, maxDb = 10;
