@@ -442,21 +442,17 @@ int RunBench(const BenchOptions& o)
       const Row *ours = find(row.Case, row.Image, "slicecast", t), *nogl = find(row.Case, row.Image, "slicecast-nogl", t),
                 *fixed = find(row.Case, row.Image, "fixedpoint", t), *oct = find(row.Case, row.Image, "octree3d", t),
                 *vd = find(row.Case, row.Image, "volpack-dynamic", 1), *vc = find(row.Case, row.Image, "volpack-classified", 1);
-      auto ms = [](const Row* r) { return r ? std::to_string(r->MedianMs).substr(0, std::to_string(r->MedianMs).find('.') + 2) : std::string("-"); };
-      auto ratio = [](const Row* a, const Row* b) {
-        if (!a || !b || b->MedianMs <= 0.0)
-          return std::string("-");
-        char text[32];
-        std::snprintf(text, sizeof text, "%.2f", a->MedianMs / b->MedianMs);
+      auto number = [](bool known, const char* format, double value) {
+        char text[32] = "-";
+        if (known)
+          std::snprintf(text, sizeof text, format, value);
         return std::string(text);
       };
-      auto db = [](const Row* r) {
-        if (!r)
-          return std::string("-");
-        char text[32];
-        std::snprintf(text, sizeof text, "%.1f", r->PSNR);
-        return std::string(text);
+      auto ms = [&](const Row* r) { return number(r, "%.1f", r ? r->MedianMs : 0.0); };
+      auto ratio = [&](const Row* a, const Row* b) {
+        return number(a && b && b->MedianMs > 0.0, "%.2f", a && b && b->MedianMs > 0.0 ? a->MedianMs / b->MedianMs : 0.0);
       };
+      auto db = [&](const Row* r) { return number(r, "%.1f", r ? r->PSNR : 0.0); };
       md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct) << " | " << ms(ours) << " | "
          << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(vd)
          << " | " << ms(vc) << " | " << db(ours) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";
