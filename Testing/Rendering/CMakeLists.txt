@@ -24,6 +24,7 @@ slicecast_image_test(TestSliceCastScalarTypes)
 target_link_libraries(TestSliceCastScalarTypes PRIVATE VTK::ImagingCore)
 slicecast_image_test(TestSliceCastCaching)
 slicecast_image_test(TestSliceCastThreads)
+slicecast_image_test(TestSliceCastNewWindow)
 target_link_libraries(TestSliceCastNoGLMatchesWindow PRIVATE VTK::RenderingSliceCast)
 
 # Views: azimuth,elevation,p|o. 44/46 degrees of azimuth straddle the change of principal
@@ -57,6 +58,7 @@ add_test(NAME SliceCast.Geometry COMMAND TestSliceCastGeometry ${SLICECAST_COLIN
 add_test(NAME SliceCast.ScalarTypes COMMAND TestSliceCastScalarTypes ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Caching COMMAND TestSliceCastCaching ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Threads COMMAND TestSliceCastThreads ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.NewWindow COMMAND TestSliceCastNewWindow ${SLICECAST_COLIN27})
 
 set(baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
