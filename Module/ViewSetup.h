@@ -54,6 +54,13 @@ struct ScanlineMap
 
 /// How one slice (a plane of voxels perpendicular to the principal axis) maps pixel centres
 /// to resampling points: each of U, V, Q, Z is linear in the pixel centre (s + 1/2, t + 1/2).
+///
+/// In ALGORITHM.md's notation, for a parallel projection (Q = 1): the back-projected steps
+/// are S = (U.S, V.S) and T = (U.T, V.T), the same on every slice, and (U.C, V.C) is the
+/// slice's point for the pixel centre at the image origin, which moves by a constant vector
+/// from slice to slice; the map is computed per slice by inverting the projection restricted
+/// to the slice plane, not accumulated, so no error builds up over slices. For perspective
+/// the same forms are the rows of the slice's inverse homography.
 struct SliceMap
 {
   struct Form
