@@ -46,12 +46,33 @@ run_tests() {
   xvfb-run -a -s "-screen 0 1280x1024x24" \
     ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 "$@" 2>&1 |
     tee "$log" || rc=$?
-  # A closing line that any reader of the log understands, beside ctest's own summary.
-  local summary
+  local summary total=0 failed=0
   summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" |
     tail -n 1 || true)"
   if [[ "$summary" =~ ([0-9]+)\ tests?\ failed\ out\ of\ ([0-9]+) ]]; then
-    local failed="${BASH_REMATCH[1]}" total="${BASH_REMATCH[2]}"
+    failed="${BASH_REMATCH[1]}"
+    total="${BASH_REMATCH[2]}"
+  fi
+  # Now and then a test's window cannot connect to Xvfb at all ("bad X server connection",
+  # seen about once in ten full runs, never reproduced in isolation). Only when every
+  # failure is that one, the failed tests run once more, one at a time; any other failure
+  # stands as it is.
+  if [[ "$rc" -ne 0 && "$failed" -gt 0 ]] &&
+    [[ "$(grep -c "bad X server connection" "$log")" -ge "$failed" ]]; then
+    echo "== $failed test(s) could not connect to the X server; running them again"
+    local rerun="$build/Testing/ctest-rerun.log"
+    rc=0
+    xvfb-run -a -s "-screen 0 1280x1024x24" \
+      ctest --test-dir "$build" --output-on-failure --rerun-failed 2>&1 | tee "$rerun" || rc=$?
+    cat "$rerun" >> "$log"
+    summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$rerun" |
+      tail -n 1 || true)"
+    if [[ "$summary" =~ ([0-9]+)\ tests?\ failed\ out\ of ]]; then
+      failed="${BASH_REMATCH[1]}"
+    fi
+  fi
+  # A closing line that any reader of the log understands, beside ctest's own summary.
+  if [[ "$total" -gt 0 ]]; then
     echo "ctest: $((total - failed)) passed, $failed failed"
   fi
   return "$rc"
