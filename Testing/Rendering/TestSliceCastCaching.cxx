@@ -1,6 +1,7 @@
 // The caches follow VTK's MTimes: the octree is built once per data change, the
 // classification tables once per property change; moving the camera rebuilds nothing,
-// editing the transfer function rebuilds the tables but not the octree.
+// editing the transfer function rebuilds the tables but not the octree. A frame sets
+// TimeToDraw.
 //
 // Usage: TestSliceCastCaching COLIN27
 #include "MapperComparison.h"
@@ -48,6 +49,9 @@ int main(int argc, char* argv[])
   };
   window->Render();
   expect("first frame", 1, 1);
+  const bool timed = mapper->GetTimeToDraw() > 0.0;
+  std::printf("TimeToDraw after a frame: %g s: %s\n", mapper->GetTimeToDraw(), timed ? "ok" : "FAIL");
+  failures += timed ? 0 : 1;
   window->Render();
   expect("same frame again", 1, 1);
   renderer->GetActiveCamera()->Azimuth(40.0);
