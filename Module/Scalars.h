@@ -65,9 +65,6 @@ struct ScalarMapping
 
   static ScalarMapping ForRange(ScalarType type, double minimum, double maximum);
 
-  /// The scalar value that entry `i` stands for.
-  double ValueOf(int i) const { return this->Minimum + i / this->Scale; }
-
   /// The entry of `value`, clamped to the table. NaN maps to entry 0; callers that must
   /// treat NaN as transparent test for it first.
   int IndexOf(double value) const
