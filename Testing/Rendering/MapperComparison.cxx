@@ -34,6 +34,22 @@ vtkSmartPointer<vtkImageData> ReadVolumeArgument(int argc, char* argv[], const c
   return image;
 }
 
+HeadScene MakeHeadScene(int argc, char* argv[])
+{
+  HeadScene h;
+  h.Data = ReadVolumeArgument(argc, argv, "COLIN27");
+  if (!h.Data)
+  {
+    return h;
+  }
+  h.Mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  h.Mapper->SetInputData(h.Data);
+  h.Volume = vtkSmartPointer<vtkVolume>::New();
+  h.Volume->SetMapper(h.Mapper);
+  h.Volume->SetProperty(MakeProperty(Preset::MRISkin, true));
+  return h;
+}
+
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
   vtkVolumeMapper* reference, vtkVolumeMapper* candidate)
 {

@@ -2,14 +2,16 @@
 #ifndef SliceCast_MapperComparison_h
 #define SliceCast_MapperComparison_h
 
+#include "vtkSliceCastVolumeMapper.h"
+
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
+#include <vtkVolume.h>
 
 #include <vector>
 
 class vtkRenderWindow;
 class vtkRenderer;
-class vtkVolume;
 class vtkVolumeMapper;
 
 namespace slicecast
@@ -31,6 +33,16 @@ struct MapperComparison
 /// The volume named by argv[1] (the tests take the data set's path as their first
 /// argument); prints the usage or the reader's error and returns nullptr when it cannot.
 vtkSmartPointer<vtkImageData> ReadVolumeArgument(int argc, char* argv[], const char* usage);
+
+/// The head of argv[1] in a vtkVolume with a vtkSliceCastVolumeMapper and the MRI skin
+/// preset, as most glue tests start; empty (Data null) when ReadVolumeArgument fails.
+struct HeadScene
+{
+  vtkSmartPointer<vtkImageData> Data;
+  vtkSmartPointer<vtkSliceCastVolumeMapper> Mapper;
+  vtkSmartPointer<vtkVolume> Volume;
+};
+HeadScene MakeHeadScene(int argc, char* argv[]);
 
 /// Renders `volume` in `window` with `reference` and then with `candidate` (both given the
 /// volume's input already) and compares the two images.

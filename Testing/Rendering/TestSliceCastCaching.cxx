@@ -26,16 +26,14 @@
 
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
-  if (!head)
+  const slicecast::testing::HeadScene scene = slicecast::testing::MakeHeadScene(argc, argv);
+  if (!scene.Data)
   {
     return 1;
   }
-  auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-  mapper->SetInputData(head);
-  auto volume = vtkSmartPointer<vtkVolume>::New();
-  volume->SetMapper(mapper);
-  volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
+  vtkImageData* head = scene.Data;
+  vtkSliceCastVolumeMapper* mapper = scene.Mapper;
+  vtkVolume* volume = scene.Volume;
   vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(volume, 96, 96, true);
   vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
   slicecast::SetupCamera(renderer, volume, 0.0, 0.0, false);

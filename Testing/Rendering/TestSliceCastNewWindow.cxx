@@ -21,21 +21,18 @@
 
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
-  if (!head)
+  const slicecast::testing::HeadScene scene = slicecast::testing::MakeHeadScene(argc, argv);
+  if (!scene.Data)
   {
     return 1;
   }
-  auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-  mapper->SetInputData(head);
+  vtkSliceCastVolumeMapper* mapper = scene.Mapper;
+  vtkVolume* volume = scene.Volume;
   int errors = 0;
   auto count = vtkSmartPointer<vtkCallbackCommand>::New();
   count->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
   count->SetClientData(&errors);
   mapper->AddObserver(vtkCommand::ErrorEvent, count);
-  auto volume = vtkSmartPointer<vtkVolume>::New();
-  volume->SetMapper(mapper);
-  volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
   long lit = 0;
   for (int round = 0; round < 3; ++round)
   {

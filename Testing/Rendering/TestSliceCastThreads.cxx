@@ -18,16 +18,13 @@
 
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
-  if (!head)
+  const slicecast::testing::HeadScene scene = slicecast::testing::MakeHeadScene(argc, argv);
+  if (!scene.Data)
   {
     return 1;
   }
-  auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-  mapper->SetInputData(head);
-  auto volume = vtkSmartPointer<vtkVolume>::New();
-  volume->SetMapper(mapper);
-  volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
+  vtkSliceCastVolumeMapper* mapper = scene.Mapper;
+  vtkVolume* volume = scene.Volume;
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->AddVolume(volume);
   const int w = 203, h = 187;

@@ -67,6 +67,25 @@ std::unique_ptr<TestScene> MakeScene(ScalarType type, std::array<int, 3> dims, s
   return t;
 }
 
+std::unique_ptr<UniformBlock> MakeUniformBlock()
+{
+  auto b = std::make_unique<UniformBlock>();
+  b->Data.assign(10 * 10 * 10, 7);
+  Volume v;
+  v.Scalars = b->Data.data();
+  v.Dimensions = { 10, 10, 10 };
+  v.IndexToData[2][2] = 0.5;
+  TransferFunction tf;
+  tf.Color = { glm::vec3(1.0f, 0.5f, 0.25f) };
+  tf.Opacity = { 0.2f };
+  tf.UnitDistance = 2.0;
+  if (!b->Scene.SetVolume(v, 4) || !b->Scene.SetTransferFunction(tf))
+  {
+    return nullptr;
+  }
+  return b;
+}
+
 glm::dvec3 WorldCentre(const Volume& v)
 {
   const glm::dvec3 centre = (glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5;

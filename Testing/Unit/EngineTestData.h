@@ -35,6 +35,16 @@ struct TestScene
 std::unique_ptr<TestScene> MakeScene(ScalarType type, std::array<int, 3> dims, std::uint32_t seed,
   int leafSize, std::uint32_t transferSeed, bool opaque);
 
+/// A 10^3 block of one value, slices 0.5 apart along z (so 4.5 data units through along z,
+/// 9 along x and y), coloured (1, 0.5, 0.25) with opacity 0.2 per unit distance 2: the
+/// scene of the Beer-Lambert tests, whose answer is known without the engine.
+struct UniformBlock
+{
+  std::vector<std::uint8_t> Data;
+  VolumeScene Scene;
+};
+std::unique_ptr<UniformBlock> MakeUniformBlock();
+
 /// The centre of a volume in world coordinates.
 glm::dvec3 WorldCentre(const Volume& v);
 

@@ -217,18 +217,9 @@ TEST(ImageOrderRenderer, EarlyTerminationChangesOnlyOpaqueRays)
 // for the rest of the ray inside the box), for both interpolations.
 TEST(ImageOrderRenderer, UniformBlockFollowsBeerLambert)
 {
-  std::vector<std::uint8_t> data(10 * 10 * 10, 7);
-  Volume v;
-  v.Scalars = data.data();
-  v.Dimensions = { 10, 10, 10 };
-  v.IndexToData[2][2] = 0.5; // 4.5 data units through along z, 9 along x
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(v, 4));
-  TransferFunction tf;
-  tf.Color = { glm::vec3(1.0f, 0.5f, 0.25f) };
-  tf.Opacity = { 0.2f };
-  tf.UnitDistance = 2.0;
-  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock(); // 4.5 units along z, 9 along x
+  ASSERT_TRUE(block);
+  const VolumeScene& scene = block->Scene;
   const glm::dvec3 centre(4.5, 4.5, 2.25);
   for (int axis : { 0, 2 })
   {

@@ -138,19 +138,10 @@ TEST(ObjectOrderRenderer, CountersShowSkippingAndTermination)
 // along an axis gives alpha = 1 - (1 - a)^(length / unit distance) through its slices.
 TEST(ObjectOrderRenderer, UniformBlockFollowsBeerLambert)
 {
-  std::vector<std::uint8_t> data(10 * 10 * 10, 7);
-  Volume v;
-  v.Scalars = data.data();
-  v.Dimensions = { 10, 10, 10 };
-  v.IndexToData[2][2] = 0.5; // slices 0.5 apart along z
-  VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(v, 4));
-  TransferFunction tf;
-  tf.Color = { glm::vec3(1.0f, 0.5f, 0.25f) };
-  tf.Opacity = { 0.2f };
-  tf.UnitDistance = 2.0;
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock(); // slices 0.5 apart along z
+  ASSERT_TRUE(block);
+  const VolumeScene& scene = block->Scene;
   ASSERT_EQ(scene.Mapping().TableSize, 1);
-  ASSERT_TRUE(scene.SetTransferFunction(tf));
   const Camera cam = MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
   RGBAImage image;
   ObjectOrderRenderer renderer;
