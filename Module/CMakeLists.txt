@@ -9,6 +9,7 @@ set(engine_sources
   PerRayRenderer.cpp
   RangeTree2D.cpp
   Scalars.cpp
+  ScanlineSamplerAVX2.cpp
   TransferFunction.cpp
   ViewSetup.cpp
   Volume.cpp
@@ -22,6 +23,7 @@ set(engine_headers
   RangeTree2D.h
   Renderer.h
   Scalars.h
+  ScanlineSampler.h
   SegmentScanner.h
   SliceResampler.h
   TransferFunction.h
@@ -31,6 +33,10 @@ set(engine_headers
 
 add_library(SliceCastEngine OBJECT ${engine_sources})
 set_target_properties(SliceCastEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No fused multiply-adds, even under -march=native: the AVX2 and scalar kernels must round
+# alike (ScanlineSampler.h).
+target_compile_options(SliceCastEngine PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 target_compile_features(SliceCastEngine PUBLIC cxx_std_17)
 target_include_directories(SliceCastEngine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

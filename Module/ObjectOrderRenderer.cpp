@@ -29,6 +29,10 @@ public:
     , Data(static_cast<const T*>(scene.GetVolume().Scalars))
     , Dims(scene.GetVolume().Dimensions)
     , SliceStride(scene.GetVolume().Stride(r.Setup.Axis()))
+    , LastInSlice((Dims[r.Setup.AxisU()] - 1) * scene.GetVolume().Stride(r.Setup.AxisU()) +
+        (Dims[r.Setup.AxisV()] - 1) * scene.GetVolume().Stride(r.Setup.AxisV()))
+    , VoxelCount(std::ptrdiff_t(Dims[0]) * Dims[1] * Dims[2])
+    , FastRun(ChooseSampleRun<T, I, Perspective>(settings.Instructions))
   {
   }
 
@@ -53,11 +57,6 @@ private:
     }
     const int size = this->Tree.NodeSize(level);
     const glm::ivec3 lo(i * size, j * size, k * size);
-    if (level == 0)
-    {
-      this->RenderLeaf(lo);
-      return;
-    }
     IndexBox box;
     for (int a = 0; a < 3; ++a)
     {
@@ -72,14 +71,22 @@ private:
       ++count.NodesCulled;
       return;
     }
+    // Line (B), asked of leaves too: about a fifth of the leaves of a head behind its skin
+    // are wholly covered by the time the walk reaches them, and a query costs far less than
+    // scanning their slices' rows to find every pixel closed.
     if (this->Settings.EarlyTermination)
     {
       ++count.RangeQueries;
       if (this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
       {
-        ++count.NodesSkippedOpaque; // line (B)
+        ++count.NodesSkippedOpaque;
         return;
       }
+    }
+    if (level == 0)
+    {
+      this->RenderLeaf(lo);
+      return;
     }
     // Children front to back: per axis, the side of the split the rays enter first.
     const int half = size / 2;
@@ -145,6 +152,9 @@ private:
   }
 
   // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1).
+  // Per scanline: the pixels of the segment, split into runs of open pixels; per run, the
+  // resampling and lookup for all its pixels at once (eight at a time with AVX2), then
+  // classification and compositing pixel by pixel.
   void RenderSegment(int c, double u0, double u1, double v0, double v1)
   {
     FrameCounters& count = this->B.Count;
@@ -157,10 +167,10 @@ private:
     ++count.SliceSegments;
     const SliceMap& slice = this->View.Slice(c);
     const T* plane = this->Data + c * this->SliceStride;
+    const SampleRunFunction<T, I, Perspective> sampleRun =
+      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() < this->VoxelCount ? this->FastRun : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
     const bool terminate = this->Settings.EarlyTermination;
-    const float threshold = this->Settings.TerminationOpacity;
-    const ClassificationTable& table = this->R.Table;
     const SegmentScanner<Perspective> scanner(slice, width, u0, u1, v0, v1, depthInside);
     for (int t = t0; t < t1; ++t)
     {
@@ -170,38 +180,62 @@ private:
       if (s0 >= s1)
         continue;
       ++count.Scanlines;
+      const RowPoints points(row);
       glm::vec4* pixels = &this->Image.At(0, t);
       const float* units = Perspective ? &this->R.PixelUnits[std::size_t(t) * width] : nullptr;
       const int bandRow = t - this->B.Y0;
       int s = terminate ? this->B.Runs.NextOpen(s0, bandRow) : s0;
+      if (s >= s1)
+        ++count.ScanlinesOpaque;
       while (s < s1)
       {
-        // The resampling point, computed as the per-ray reference computes it.
-        double u, v;
-        ResamplingPoint<Perspective>(row, s, u, v);
-        ++count.Samples;
-        const int e = this->Lookup.template operator()<T>(this->Resampler.Sample(plane, u, v));
-        if (e >= 0)
+        const int end = terminate ? this->B.Runs.OpenRunEnd(s, s1, bandRow) : s1;
+        for (int first = s; first < end; first += RunChunk)
         {
-          const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
-          if (sample.a > 0.0f)
-          {
-            glm::vec4& p = pixels[s];
-            CompositeFrontToBack(p, sample);
-            if (terminate && p.a >= threshold)
-            {
-              ++count.PixelsTerminated;
-              this->B.Opaque.MarkOpaque(s, bandRow);
-              this->B.Runs.MarkOpaque(s, bandRow);
-            }
-          }
+          const int n = std::min(RunChunk, end - first);
+          sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries);
+          this->Composite(first, n, pixels, units, bandRow);
         }
-        ++s;
-        if (terminate && s < s1)
-          s = this->B.Runs.NextOpen(s, bandRow);
+        s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
     }
   }
+
+  // Classifies and composites pixels [first, first + n) of a row from their table entries.
+  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    const ClassificationTable& table = this->R.Table;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    count.Samples += n;
+    for (int i = 0; i < n; ++i)
+    {
+      const int e = this->Entries[i];
+      if (e < 0)
+        continue; // NaN
+      const int s = first + i;
+      const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
+      if (!(sample.a > 0.0f))
+      {
+        ++count.SamplesTransparent;
+        continue;
+      }
+      glm::vec4& p = pixels[s];
+      CompositeFrontToBack(p, sample);
+      if (terminate && p.a >= threshold)
+      {
+        ++count.PixelsTerminated;
+        this->B.Opaque.MarkOpaque(s, bandRow);
+        this->B.Runs.MarkOpaque(s, bandRow);
+      }
+    }
+  }
+
+  // Pixels resampled per call of the kernel, and the entries they give (room for the kernel's
+  // last group of eight).
+  static constexpr int RunChunk = 64;
+  int Entries[RunChunk + 8];
 
   ObjectOrderRenderer& R;
   ObjectOrderRenderer::Band& B;
@@ -215,6 +249,11 @@ private:
   const T* Data;
   const std::array<int, 3> Dims;
   const std::ptrdiff_t SliceStride;
+  // The offset of a slice's last voxel from its first, and the volume's size: slices whose
+  // last voxel is within VectorOverread of the end take the scalar kernel.
+  const std::ptrdiff_t LastInSlice;
+  const std::ptrdiff_t VoxelCount;
+  const SampleRunFunction<T, I, Perspective> FastRun;
 };
 
 bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,

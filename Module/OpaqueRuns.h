@@ -57,6 +57,19 @@ public:
     return row[x] == x ? x : FindAndCompress(row, x);
   }
 
+  /// The end of the open run that starts at the open pixel x: the first x' in [x, limit)
+  /// that is opaque, or limit.
+  int OpenRunEnd(int x, int limit, int y) const
+  {
+    assert(x >= 0 && limit <= this->ImageWidth && y >= 0 && y < this->ImageHeight);
+    const std::int32_t* row = this->Row(y);
+    while (x < limit && row[x] == x)
+    {
+      ++x;
+    }
+    return x;
+  }
+
   bool IsOpaque(int x, int y) const { return this->Row(y)[this->Checked(x, y)] != x; }
 
   /// Bytes held by the next-pointer array (its capacity).

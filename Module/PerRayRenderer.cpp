@@ -52,9 +52,8 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         {
           return;
         }
-        double u, v;
-        ResamplingPoint<Perspective>(row, s, u, v);
-        const int e = lookup.template operator()<T>(resampler.Sample(data + c * volume.Stride(a), u, v));
+        int e;
+        SampleRun<T, I, Perspective>(resampler, lookup, data + c * volume.Stride(a), RowPoints(row), s, 1, &e);
         if (e < 0)
         {
           return;

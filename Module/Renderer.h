@@ -6,6 +6,7 @@
 #include "MinMaxOctree.h"
 #include "OpaqueRuns.h"
 #include "RangeTree2D.h"
+#include "ScanlineSampler.h"
 #include "SliceResampler.h"
 #include "TransferFunction.h"
 #include "ViewSetup.h"
@@ -29,6 +30,9 @@ struct RenderSettings
   /// Threads rendering the frame, in bands of image rows; 0: one per hardware thread. The
   /// image is the same, bit for bit, whatever the count.
   int Threads = 1;
+  /// The instructions of the per-sample work: the best this CPU has by default. The image is
+  /// the same, bit for bit, with any of them; tests compare them.
+  InstructionSet Instructions = BestInstructionSet();
 };
 
 /// What the accelerators did in the last frame.
@@ -42,7 +46,9 @@ struct FrameCounters
   std::uint64_t LeavesRendered = 0;
   std::uint64_t SliceSegments = 0;
   std::uint64_t Scanlines = 0;          // rows of slice segments with at least one pixel
+  std::uint64_t ScanlinesOpaque = 0;    // of those, rows whose pixels were all opaque already
   std::uint64_t Samples = 0;            // resampling points interpolated
+  std::uint64_t SamplesTransparent = 0; // of those, samples whose opacity is zero
   std::uint64_t PixelsTerminated = 0;   // rays stopped early
 
   std::string ToString() const;

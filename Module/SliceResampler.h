@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -41,7 +42,7 @@ class SliceResampler
 public:
   SliceResampler(std::ptrdiff_t strideU, std::ptrdiff_t strideV, int sizeU, int sizeV,
     NearestVoxel nearest = NearestVoxel::LowerCorner)
-    : NearestShift(nearest == NearestVoxel::Closest ? 0.5 : 0.0)
+    : NearestShift(nearest == NearestVoxel::Closest ? 0.5f : 0.0f)
     , StrideU(strideU)
     , StrideV(strideV)
     , LastU(sizeU - 1)
@@ -49,7 +50,9 @@ public:
   {
   }
 
-  float Sample(const T* slice, double u, double v) const
+  /// Single precision throughout, in this order of operations: the AVX2 kernel of
+  /// ScanlineSampler repeats it lane by lane and must give the same bits.
+  float Sample(const T* slice, float u, float v) const
   {
     if (I == Interpolation::Nearest)
     {
@@ -59,7 +62,7 @@ public:
     }
     const int iu = Clamp(static_cast<int>(u), this->LastU - 1);
     const int iv = Clamp(static_cast<int>(v), this->LastV - 1);
-    const float fu = static_cast<float>(u - iu), fv = static_cast<float>(v - iv);
+    const float fu = u - static_cast<float>(iu), fv = v - static_cast<float>(iv);
     const T* p = slice + iu * this->StrideU + iv * this->StrideV;
     const float a = static_cast<float>(p[0]), b = static_cast<float>(p[this->StrideU]);
     const float c = static_cast<float>(p[this->StrideV]);
@@ -68,9 +71,17 @@ public:
     return lower + fv * (upper - lower);
   }
 
+  float Shift() const { return this->NearestShift; }
+  std::ptrdiff_t StrideOfU() const { return this->StrideU; }
+  std::ptrdiff_t StrideOfV() const { return this->StrideV; }
+  int LastOfU() const { return this->LastU; }
+  int LastOfV() const { return this->LastV; }
+
 private:
+  // Also maps the integer that a NaN or out-of-range float converts to (INT_MIN on x86)
+  // into the slice.
   static int Clamp(int i, int last) { return i < 0 ? 0 : (i > last ? last : i); }
-  double NearestShift;
+  float NearestShift;
   std::ptrdiff_t StrideU, StrideV;
   int LastU, LastV;
 };
@@ -86,6 +97,7 @@ public:
     , Last(m.TableSize - 1)
   {
   }
+  /// Clamps before converting (the AVX2 kernel does the same with min and max).
   template <class T>
   int operator()(float value) const
   {
@@ -94,8 +106,12 @@ public:
       return -1;
     }
     const float x = value * this->Scale + this->Bias;
-    return x <= 0.0f ? 0 : (x >= static_cast<float>(this->Last) ? this->Last : static_cast<int>(x));
+    return static_cast<int>(std::min(std::max(x, 0.0f), static_cast<float>(this->Last)));
   }
+
+  float ScaleOf() const { return this->Scale; }
+  float BiasOf() const { return this->Bias; }
+  int LastEntry() const { return this->Last; }
 
 private:
   float Scale, Bias;

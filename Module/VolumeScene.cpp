@@ -71,7 +71,9 @@ std::string FrameCounters::ToString() const
   os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
      << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled
      << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
-     << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines << " samples=" << this->Samples
+     << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines
+     << " scanlines_opaque=" << this->ScanlinesOpaque << " samples=" << this->Samples
+     << " samples_transparent=" << this->SamplesTransparent
      << " pixels_terminated=" << this->PixelsTerminated;
   return os.str();
 }
@@ -86,7 +88,9 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
   this->LeavesRendered += o.LeavesRendered;
   this->SliceSegments += o.SliceSegments;
   this->Scanlines += o.Scanlines;
+  this->ScanlinesOpaque += o.ScanlinesOpaque;
   this->Samples += o.Samples;
+  this->SamplesTransparent += o.SamplesTransparent;
   this->PixelsTerminated += o.PixelsTerminated;
   return *this;
 }

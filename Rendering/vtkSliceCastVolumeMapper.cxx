@@ -198,6 +198,11 @@ vtkTypeUInt64 vtkSliceCastVolumeMapper::GetLastPixelsTerminated()
   return this->Internal->Renderer.Counters().PixelsTerminated;
 }
 
+std::string vtkSliceCastVolumeMapper::GetLastCounterSummary()
+{
+  return this->Internal->Renderer.Counters().ToString();
+}
+
 const slicecast::VolumeScene* vtkSliceCastVolumeMapper::PrepareEngineScene(vtkVolume* vol)
 {
   if (!vol || !this->UpdateScene(vol))

@@ -44,6 +44,7 @@
 #include "vtkVolumeMapper.h"
 
 #include <memory> // For std::unique_ptr
+#include <string> // For GetLastCounterSummary
 
 class vtkCamera;
 class vtkImageData;
@@ -126,6 +127,13 @@ public:
   vtkTypeUInt64 GetLastSampleCount();
   vtkTypeUInt64 GetLastPixelsTerminated();
   ///@}
+
+  /**
+   * Every counter of the last frame as `name=value` pairs separated by spaces (nodes,
+   * leaves, slice segments, scanlines, samples and how many of each were wasted), for
+   * profiling.
+   */
+  std::string GetLastCounterSummary();
 
   ///@{
   /**

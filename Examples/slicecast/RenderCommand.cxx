@@ -303,6 +303,7 @@ int RunRender(const RenderOptions& o)
       static_cast<unsigned long long>(ours->GetLastNodesSkippedOpaque()),
       static_cast<unsigned long long>(ours->GetLastSampleCount()),
       static_cast<unsigned long long>(ours->GetLastPixelsTerminated()));
+    std::printf("counters: %s\n", ours->GetLastCounterSummary().c_str());
   }
   if (!WritePNG(o.Output, first.data(), o.Width, o.Height, channels))
   {

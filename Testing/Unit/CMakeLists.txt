@@ -6,6 +6,7 @@ add_executable(SliceCastEngineTests
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp
   RendererTest.cpp
+  ScanlineSamplerTest.cpp
   ViewSetupTest.cpp)
 target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine GTest::gtest GTest::gtest_main)
 include(GoogleTest)

@@ -1,0 +1,125 @@
+// Resampling and table lookup for a run of pixels of one scanline: the part of the per-sample
+// work that does not depend on the pixels already composited, done eight pixels at a time
+// where the CPU has AVX2.
+#pragma once
+
+#include "SliceResampler.h"
+#include "ViewSetup.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+namespace slicecast
+{
+
+/// A scanline's resampling points in single precision, as every renderer of the engine
+/// evaluates them: pixel s maps to (U0 + s dU, V0 + s dV), divided by Q0 + s dQ for
+/// perspective. A pure function of (row, s), so that the object-order renderer and the
+/// per-ray reference take the same points whatever pixels each call covers.
+struct RowPoints
+{
+  float U0 = 0.0f, dU = 0.0f, V0 = 0.0f, dV = 0.0f, Q0 = 1.0f, dQ = 0.0f;
+
+  RowPoints() = default;
+  explicit RowPoints(const ScanlineMap& m)
+    : U0(static_cast<float>(m.U.At0))
+    , dU(static_cast<float>(m.U.PerPixel))
+    , V0(static_cast<float>(m.V.At0))
+    , dV(static_cast<float>(m.V.PerPixel))
+    , Q0(static_cast<float>(m.Q.At0))
+    , dQ(static_cast<float>(m.Q.PerPixel))
+  {
+  }
+
+  template <bool Perspective>
+  void At(int s, float& u, float& v) const
+  {
+    const float x = static_cast<float>(s);
+    u = this->U0 + x * this->dU;
+    v = this->V0 + x * this->dV;
+    if (Perspective)
+    {
+      const float q = this->Q0 + x * this->dQ;
+      u = u / q;
+      v = v / q;
+    }
+  }
+};
+
+/// What the engine may use for the per-sample work. Both give the same bits: the AVX2 kernel
+/// does the scalar code's single-precision operations in the same order, and the engine is
+/// compiled without floating-point contraction (no fused multiply-adds).
+enum class InstructionSet
+{
+  Scalar,
+  AVX2
+};
+
+/// The best set this CPU runs (AVX2 when it has it).
+InstructionSet BestInstructionSet();
+const char* InstructionSetName(InstructionSet set);
+
+/// Whether the AVX2 kernel exists for scalar type T: 8, 16 and 32-bit integers and float.
+/// The others (64-bit integers, whose conversion to float the hardware lacks; unsigned 32-bit
+/// and double, rare in volumes) run the scalar code.
+/// (None off x86.)
+template <class T>
+constexpr bool HasVectorKernel()
+{
+#if defined(__x86_64__) || defined(__i386__)
+  return (std::is_integral<T>::value && sizeof(T) <= 2) || std::is_same<T, std::int32_t>::value ||
+    std::is_same<T, float>::value;
+#else
+  return false;
+#endif
+}
+
+/// Elements past the last voxel of the stencil that the AVX2 kernel may read: it loads 8 and
+/// 16-bit voxels with 32-bit gathers. The caller keeps the scalar code for a slice whose last
+/// voxel lies closer than this to the end of the volume.
+template <class T>
+constexpr int VectorOverread()
+{
+  return sizeof(T) < 4 ? static_cast<int>(4 / sizeof(T)) - 1 : 0;
+}
+
+/// The scalar code: entries[i] is the table entry of pixel s + i of the row, i < n, or -1 for
+/// a NaN sample.
+template <class T, Interpolation I, bool Perspective>
+void SampleRun(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
+  const RowPoints& row, int s, int n, int* entries)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    float u, v;
+    row.At<Perspective>(s + i, u, v);
+    entries[i] = lookup.template operator()<T>(resampler.Sample(slice, u, v));
+  }
+}
+
+/// The same in AVX2 (ScanlineSamplerAVX2.cpp), for the types of HasVectorKernel. Writes
+/// entries up to n rounded up to a multiple of 8, so `entries` must have that room.
+template <class T, Interpolation I, bool Perspective>
+void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
+  const RowPoints& row, int s, int n, int* entries);
+
+template <class T, Interpolation I, bool Perspective>
+using SampleRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
+  const RowPoints&, int, int, int*);
+
+/// The kernel for `set`, falling back to the scalar code where the AVX2 one does not exist.
+template <class T, Interpolation I, bool Perspective>
+SampleRunFunction<T, I, Perspective> ChooseSampleRun(InstructionSet set)
+{
+  if constexpr (HasVectorKernel<T>())
+  {
+    if (set == InstructionSet::AVX2)
+    {
+      return &SampleRunAVX2<T, I, Perspective>;
+    }
+  }
+  return &SampleRun<T, I, Perspective>;
+}
+
+} // namespace slicecast

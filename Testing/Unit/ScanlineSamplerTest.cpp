@@ -1,0 +1,150 @@
+// The AVX2 kernel against the scalar code it repeats lane by lane.
+#include "EngineTestData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+using namespace slicecast;
+using namespace slicecast::testing;
+
+namespace
+{
+
+// Sets the voxels of the volume's three far faces (x, y or z at its last index) to the middle
+// of the data range, so that the slices holding the last voxels of the volume are drawn: those
+// are the slices where the renderer keeps the scalar kernel, since the AVX2 one reads past
+// the voxel it needs.
+void FillFarFaces(OwnedVolume& vol)
+{
+  const std::array<int, 3> n = vol.View.Dimensions;
+  DispatchScalarType(vol.View.Type, [&](auto tag) {
+    using T = decltype(tag);
+    T* data = reinterpret_cast<T*>(vol.Bytes.data());
+    const T value = static_cast<T>(std::is_floating_point<T>::value ? 1.2 : (sizeof(T) == 1 ? 60 : 1500));
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          if (i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
+            data[(std::size_t(k) * n[1] + j) * n[0] + i] = value;
+  });
+}
+
+template <class T, Interpolation I, bool Perspective>
+void ExpectKernelsAgree(const OwnedVolume& vol, std::mt19937& rng)
+{
+  const std::array<int, 3> n = vol.View.Dimensions;
+  const Volume& v = vol.View;
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(v, 4));
+  const EntryLookup lookup(scene.Mapping());
+  std::uniform_real_distribution<float> position(-3.0f, 30.0f), slope(-1.5f, 1.5f), q(0.5f, 2.0f);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int au = (axis + 1) % 3, av = (axis + 2) % 3;
+    const SliceResampler<T, I> resampler(v.Stride(au), v.Stride(av), n[au], n[av],
+      axis % 2 ? NearestVoxel::Closest : NearestVoxel::LowerCorner);
+    // Slice 0: the kernel may read past the stencil there without leaving the volume.
+    const T* slice = static_cast<const T*>(v.Scalars);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+      RowPoints row;
+      row.U0 = position(rng);
+      row.dU = slope(rng);
+      row.V0 = position(rng);
+      row.dV = slope(rng);
+      row.Q0 = Perspective ? q(rng) : 1.0f;
+      row.dQ = Perspective ? slope(rng) * 0.01f : 0.0f;
+      const int s = static_cast<int>(rng() % 40), count = 1 + static_cast<int>(rng() % 21);
+      int scalar[32], vector[32];
+      SampleRun<T, I, Perspective>(resampler, lookup, slice, row, s, count, scalar);
+      SampleRunAVX2<T, I, Perspective>(resampler, lookup, slice, row, s, count, vector);
+      for (int i = 0; i < count; ++i)
+        ASSERT_EQ(scalar[i], vector[i]) << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
+    }
+  }
+}
+
+bool HasAVX2()
+{
+  return BestInstructionSet() == InstructionSet::AVX2;
+}
+
+} // namespace
+
+// Lane by lane, the kernel's table entries are the scalar code's, for points inside and
+// outside the slice (clamped alike), both interpolations, both projections and every scalar
+// type it serves, NaN voxels included.
+TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
+{
+  if (!HasAVX2())
+    GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(7);
+  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16,
+         ScalarType::Int32, ScalarType::Float32 })
+  {
+    const OwnedVolume vol = MakeVolume(type, { 23, 19, 17 }, 3u, true);
+    DispatchScalarType(type, [&](auto tag) {
+      using T = decltype(tag);
+      if constexpr (HasVectorKernel<T>())
+      {
+        ExpectKernelsAgree<T, Interpolation::Linear, false>(vol, rng);
+        ExpectKernelsAgree<T, Interpolation::Linear, true>(vol, rng);
+        ExpectKernelsAgree<T, Interpolation::Nearest, false>(vol, rng);
+        ExpectKernelsAgree<T, Interpolation::Nearest, true>(vol, rng);
+      }
+      else
+      {
+        ADD_FAILURE() << ScalarTypeName(type) << " has no AVX2 kernel";
+      }
+    });
+  }
+}
+
+// Whole frames are the same bytes with the AVX2 kernel and without it: every scalar type
+// (those without a kernel fall back), all six principal axes, both projections and
+// interpolations, NaN voxels, and the slices at the volume's end.
+TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
+{
+  if (!HasAVX2())
+    GTEST_SKIP() << "this CPU has no AVX2";
+  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16,
+         ScalarType::Int32, ScalarType::UInt32, ScalarType::Int64, ScalarType::UInt64, ScalarType::Float32,
+         ScalarType::Float64 })
+  {
+    OwnedVolume vol = MakeVolume(type, { 23, 19, 17 }, 11u, true);
+    FillFarFaces(vol);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, true)));
+    for (Interpolation interpolation : { Interpolation::Linear, Interpolation::Nearest })
+      for (bool parallel : { true, false })
+        for (int axis = 0; axis < 3; ++axis)
+          for (double sign : { -1.0, 1.0 })
+          {
+            glm::dvec3 from(0.3, -0.2, 0.25);
+            from[axis] = sign;
+            const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37);
+            RGBAImage images[2];
+            FrameCounters counters[2];
+            for (int k = 0; k < 2; ++k)
+            {
+              RenderSettings settings;
+              settings.Interpolate = interpolation;
+              settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
+              ObjectOrderRenderer renderer;
+              ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
+              counters[k] = renderer.Counters();
+            }
+            const std::string what = std::string(ScalarTypeName(type)) + (parallel ? " parallel" : " perspective") +
+              (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " + std::to_string(axis) +
+              (sign > 0 ? "+" : "-");
+            EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
+            EXPECT_EQ(0, std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
+                           images[0].Pixels.size() * sizeof(glm::vec4)))
+              << what;
+            EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
+          }
+  }
+}
