@@ -122,4 +122,39 @@ std::size_t MinMaxOctree::MemoryBytes() const
   return bytes;
 }
 
+void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptiness)
+{
+  const int levels = tree.LevelCount();
+  this->Dims.assign(levels, { 0, 0, 0 });
+  this->Solid.assign(levels, {});
+  for (int l = 0; l < levels; ++l)
+  {
+    const std::array<int, 3>& d = tree.LevelDimensions(l);
+    this->Dims[l] = d;
+    std::vector<std::uint8_t>& solid = this->Solid[l];
+    solid.resize(std::size_t(d[0]) * d[1] * d[2]);
+    for (int k = 0; k < d[2]; ++k)
+      for (int j = 0; j < d[1]; ++j)
+        for (int i = 0; i < d[0]; ++i)
+        {
+          bool all = true;
+          if (l == 0)
+          {
+            const EntryRange& r = tree.Node(0, i, j, k);
+            all = !emptiness.IsTransparent(r.Lo, r.Hi);
+          }
+          else
+          {
+            // Every child that exists (nodes at the far faces have fewer).
+            const std::array<int, 3>& c = this->Dims[l - 1];
+            for (int z = 2 * k; all && z < std::min(2 * k + 2, c[2]); ++z)
+              for (int y = 2 * j; all && y < std::min(2 * j + 2, c[1]); ++y)
+                for (int x = 2 * i; all && x < std::min(2 * i + 2, c[0]); ++x)
+                  all = this->IsSolid(l - 1, x, y, z);
+          }
+          solid[(std::size_t(k) * d[1] + j) * d[0] + i] = all ? 1 : 0;
+        }
+  }
+}
+
 } // namespace slicecast

@@ -1,6 +1,7 @@
 // The min-max octree: per node, the range of table entries its samples can take.
 #pragma once
 
+#include "TransferFunction.h"
 #include "Volume.h"
 
 #include <array>
@@ -55,6 +56,28 @@ private:
   };
   int Leaf = 4;
   std::vector<Level> Levels;
+};
+
+/// The octree nodes none of whose leaves is transparent, for one transfer function. The
+/// renderer would visit and render every leaf of such a node, so it may render the node's box
+/// as one block instead: the same samples in the same order along each ray, in fewer and
+/// longer scanlines.
+///
+/// Memory layout: per level of the octree, one byte per node in the octree's order (x
+/// fastest). Rebuilt when the transfer function changes, in O(nodes).
+class SolidNodes
+{
+public:
+  void Build(const MinMaxOctree& tree, const OpacityRangeTable& emptiness);
+  bool IsSolid(int level, int i, int j, int k) const
+  {
+    const std::array<int, 3>& d = this->Dims[level];
+    return this->Solid[level][(std::size_t(k) * d[1] + j) * d[0] + i] != 0;
+  }
+
+private:
+  std::vector<std::array<int, 3>> Dims;
+  std::vector<std::vector<std::uint8_t>> Solid;
 };
 
 } // namespace slicecast

@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace slicecast
 {
 
@@ -63,6 +67,19 @@ public:
   {
     assert(x >= 0 && limit <= this->ImageWidth && y >= 0 && y < this->ImageHeight);
     const std::int32_t* row = this->Row(y);
+#if defined(__SSE2__)
+    // Four entries at a time against their own indices.
+    for (; x + 4 <= limit; x += 4)
+    {
+      const __m128i entries = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
+      const __m128i self = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
+      const int open = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(entries, self)));
+      if (open != 0xF)
+      {
+        return x + __builtin_ctz(~open);
+      }
+    }
+#endif
     while (x < limit && row[x] == x)
     {
       ++x;

@@ -45,15 +45,14 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       auto sampleSlice = [&](int c) {
         // The same membership the object-order renderer uses: the whole slice as one segment.
         const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), 0.0, uMax, 0.0, vMax);
-        ScanlineMap row;
         int s0, s1;
-        scanner.Interval(t, row, s0, s1);
+        scanner.Interval(t, s0, s1);
         if (s < s0 || s >= s1)
         {
           return;
         }
         int e;
-        SampleRun<T, I, Perspective>(resampler, lookup, data + c * volume.Stride(a), RowPoints(row), s, 1, &e);
+        SampleRun<T, I, Perspective>(resampler, lookup, data + c * volume.Stride(a), RowPoints(view.Slice(c), t, Perspective), s, 1, &e);
         if (e < 0)
         {
           return;

@@ -43,7 +43,7 @@ struct FrameCounters
   std::uint64_t NodesSkippedOpaque = 0; // footprint already opaque (range-tree query, line B)
   std::uint64_t NodesCulled = 0;        // footprint outside the image
   std::uint64_t RangeQueries = 0;       // 2D range-tree queries
-  std::uint64_t LeavesRendered = 0;
+  std::uint64_t LeavesRendered = 0;    // leaves, or solid nodes rendered as one block
   std::uint64_t SliceSegments = 0;
   std::uint64_t Scanlines = 0;          // rows of slice segments with at least one pixel
   std::uint64_t ScanlinesOpaque = 0;    // of those, rows whose pixels were all opaque already
@@ -82,6 +82,7 @@ public:
   const MinMaxOctree& Octree() const { return this->Tree; }
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
+  const SolidNodes& Solid() const { return this->Solids; }
 
 private:
   Volume Data;
@@ -90,6 +91,7 @@ private:
   MinMaxOctree Tree;
   TransferFunction Function;
   OpacityRangeTable Empty;
+  SolidNodes Solids;
 };
 
 /// Object-order ray casting with 2D resampling (Lee and Ihm 2000): walks the octree once,

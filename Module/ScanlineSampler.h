@@ -15,21 +15,28 @@ namespace slicecast
 
 /// A scanline's resampling points in single precision, as every renderer of the engine
 /// evaluates them: pixel s maps to (U0 + s dU, V0 + s dV), divided by Q0 + s dQ for
-/// perspective. A pure function of (row, s), so that the object-order renderer and the
-/// per-ray reference take the same points whatever pixels each call covers.
+/// perspective. A pure function of (slice, t, s), so that the object-order renderer and the
+/// per-ray reference take the same points whatever pixels each call covers. They lie within
+/// about 1e-4 voxel of ResamplingPoint's exact ones (ViewSetup tests).
 struct RowPoints
 {
   float U0 = 0.0f, dU = 0.0f, V0 = 0.0f, dV = 0.0f, Q0 = 1.0f, dQ = 0.0f;
 
   RowPoints() = default;
-  explicit RowPoints(const ScanlineMap& m)
-    : U0(static_cast<float>(m.U.At0))
-    , dU(static_cast<float>(m.U.PerPixel))
-    , V0(static_cast<float>(m.V.At0))
-    , dV(static_cast<float>(m.V.PerPixel))
-    , Q0(static_cast<float>(m.Q.At0))
-    , dQ(static_cast<float>(m.Q.PerPixel))
+  /// Row t of a slice's map (Q only for perspective: a parallel projection's is 1).
+  RowPoints(const SliceMap& slice, int t, bool perspective)
   {
+    const ScanlineForm u = slice.U.Row(t), v = slice.V.Row(t);
+    this->U0 = static_cast<float>(u.At0);
+    this->dU = static_cast<float>(u.PerPixel);
+    this->V0 = static_cast<float>(v.At0);
+    this->dV = static_cast<float>(v.PerPixel);
+    if (perspective)
+    {
+      const ScanlineForm q = slice.Q.Row(t);
+      this->Q0 = static_cast<float>(q.At0);
+      this->dQ = static_cast<float>(q.PerPixel);
+    }
   }
 
   template <bool Perspective>

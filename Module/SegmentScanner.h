@@ -53,10 +53,9 @@ public:
     this->Add(Edge(V, Q, v1), Test::BelowZero);
   }
 
-  /// The interval [s0, s1) of row t (empty when s0 >= s1), and the row's map.
-  void Interval(int t, ScanlineMap& row, int& s0, int& s1) const
+  /// The interval [s0, s1) of row t (empty when s0 >= s1).
+  void Interval(int t, int& s0, int& s1) const
   {
-    row = this->Slice.Row(t);
     const double tp = t + 0.5, limit = this->Width + 2.0;
     auto crossing = [&](const Bound& b) { return std::clamp(b.T * tp + b.C, -2.0, limit); };
     int first = 0, last = this->Width; // [first, last)

@@ -13,6 +13,10 @@
 #include <cstddef>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace slicecast
 {
 
@@ -119,10 +123,17 @@ private:
 };
 
 /// Front-to-back "over": C += (1 - A) c alpha, A += (1 - A) alpha, with c alpha premultiplied.
+/// With SSE (every x86-64) as one four-float operation; the same arithmetic either way.
 inline void CompositeFrontToBack(glm::vec4& pixel, const glm::vec4& premultiplied)
 {
+#if defined(__SSE2__)
+  const __m128 p = _mm_loadu_ps(&pixel.x);
+  const __m128 remaining = _mm_sub_ps(_mm_set1_ps(1.0f), _mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)));
+  _mm_storeu_ps(&pixel.x, _mm_add_ps(p, _mm_mul_ps(remaining, _mm_loadu_ps(&premultiplied.x))));
+#else
   const float remaining = 1.0f - pixel.a;
   pixel += remaining * premultiplied;
+#endif
 }
 
 /// The premultiplied contribution of table entry `e` at `units` unit distances of spacing.

@@ -73,10 +73,9 @@ struct SliceMap
   ScanlineMap Row(int t) const { return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) }; }
 };
 
-/// The resampling point of pixel s on a scanline, (U / Q, V / Q), computed the one way every
-/// renderer of the engine computes it, so that the object-order renderer and the per-ray
-/// reference take bit-identical samples. Which pixels have a point on a slice segment is
-/// SegmentScanner's business.
+/// The resampling point of pixel s on a scanline, (U / Q, V / Q), exactly (in double
+/// precision). The renderers take RowPoints' single-precision points instead. Which pixels
+/// have a point on a slice segment is SegmentScanner's business.
 template <bool Perspective>
 inline void ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
 {

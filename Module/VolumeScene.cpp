@@ -56,6 +56,7 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
   }
   this->Function = tf;
   this->Empty.Build(tf);
+  this->Solids.Build(this->Tree, this->Empty);
   return true;
 }
 

@@ -110,6 +110,36 @@ TEST(OpaqueRuns, ScanVisitsExactlyTheOpenPixels)
   }
 }
 
+// The end of an open run is the first opaque pixel at or after it (or the limit), for runs
+// of every length against the four-at-a-time comparison and its tail.
+TEST(OpaqueRuns, OpenRunEndMatchesBruteForce)
+{
+  std::mt19937 rng(17);
+  const int width = 203, height = 7;
+  OpaqueRuns runs;
+  runs.Reset(width, height);
+  std::vector<bool> opaque(width * height);
+  for (int i = 0; i < 300; ++i)
+  {
+    const int x = static_cast<int>(rng() % width), y = static_cast<int>(rng() % height);
+    runs.MarkOpaque(x, y);
+    opaque[y * width + x] = true;
+  }
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+    {
+      if (opaque[y * width + x])
+        continue;
+      for (int limit = x; limit <= width; limit += 1 + static_cast<int>(rng() % 5))
+      {
+        int expected = x;
+        while (expected < limit && !opaque[y * width + expected])
+          ++expected;
+        ASSERT_EQ(runs.OpenRunEnd(x, limit, y), expected) << "row " << y << " pixel " << x << " limit " << limit;
+      }
+    }
+}
+
 // Marking twice must neither break the structure nor skip the neighbour.
 TEST(OpaqueRuns, MarkOpaqueIsIdempotent)
 {

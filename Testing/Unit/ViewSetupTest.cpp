@@ -61,6 +61,15 @@ TEST(ViewSetup, ResamplingPointsProjectOntoPixelCentres)
           EXPECT_NEAR(p.x / p.w, s + 0.5, 1e-7);
           EXPECT_NEAR(p.y / p.w, t + 0.5, 1e-7);
           EXPECT_NEAR(p.z / p.w, row.Z.At(s), 1e-9);
+          // The renderers' single-precision points are those, to float round-off.
+          float fu, fv;
+          const RowPoints points(view.Slice(c), t, !parallel);
+          if (parallel)
+            points.At<false>(s, fu, fv);
+          else
+            points.At<true>(s, fu, fv);
+          EXPECT_NEAR(fu, u, 2e-4 * (1.0 + std::abs(u)));
+          EXPECT_NEAR(fv, v, 2e-4 * (1.0 + std::abs(v)));
         }
   }
 }
@@ -136,15 +145,15 @@ void CheckTiling(const ViewSetup& view, int width, int height, int& assigned)
   for (int c = 0; c < view.SliceCount(); c += 2)
     for (int t = 0; t < height; t += 2)
     {
-      ScanlineMap row;
+      const ScanlineMap row = view.Slice(c).Row(t);
       int w0, w1;
-      SegmentScanner<Perspective>(view.Slice(c), width, 0.0, 12.0, 0.0, 8.0).Interval(t, row, w0, w1);
+      SegmentScanner<Perspective>(view.Slice(c), width, 0.0, 12.0, 0.0, 8.0).Interval(t, w0, w1);
       std::vector<int> owners(width, 0);
       for (double u0 : tiles)
         for (double v0 : { 0.0, 4.0 })
         {
           int s0, s1;
-          SegmentScanner<Perspective>(view.Slice(c), width, u0, u0 + 4.0, v0, v0 + 4.0).Interval(t, row, s0, s1);
+          SegmentScanner<Perspective>(view.Slice(c), width, u0, u0 + 4.0, v0, v0 + 4.0).Interval(t, s0, s1);
           for (int s = 0; s < width; ++s)
           {
             double u, v;
