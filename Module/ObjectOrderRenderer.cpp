@@ -84,6 +84,8 @@ private:
       }
     }
     // A leaf, or a node of solid leaves small enough to render as one block (BlockLevels).
+    // (Rendering minified non-solid nodes whole, to save the per-segment work of their
+    // children, took more time in transparent samples than it saved on the phantom.)
     if (level == 0 || (level <= BlockLevels && this->Scene.Solid().IsSolid(level, i, j, k)))
     {
       this->RenderBlock(lo, size);
@@ -159,6 +161,8 @@ private:
   // hardware prefetcher does not foresee, and each miss would otherwise wait alone.
   void Prefetch(const glm::ivec3& lo, int L)
   {
+    if (L > 16)
+      return; // a large block's lines would not all stay in the cache until it is read
     const glm::ivec3 hi = glm::min(lo + L, glm::ivec3(this->Dims[0], this->Dims[1], this->Dims[2]) - 1);
     const std::ptrdiff_t sy = this->Dims[0], sz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1];
     for (int z = lo.z; z <= hi.z; ++z)

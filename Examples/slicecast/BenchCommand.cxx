@@ -32,6 +32,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <functional>
 #include <map>
 #include <memory>
@@ -152,13 +153,34 @@ struct Row
 
 void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::vector<std::string>& renderers);
 
+// The engine's counters, "name=value name=value ...", as a JSON object of numbers.
+std::string CountersAsJson(const std::string& summary)
+{
+  std::istringstream in(summary);
+  std::string pair, json = "{";
+  while (in >> pair)
+  {
+    const std::size_t eq = pair.find('=');
+    if (eq == std::string::npos)
+      continue;
+    json += (json.size() > 1 ? ",\"" : "\"") + pair.substr(0, eq) + "\":" + pair.substr(eq + 1);
+  }
+  return json + "}";
+}
+
+const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "fixedpoint", "octree3d",
+  "volpack-dynamic", "volpack-classified" };
+
 } // namespace
 
 const char* BenchUsage()
 {
   return "usage: slicecast bench [-o DIR] [--sizes 256,512] [--threads 1,2] [--views N]\n"
          "                       [--reference-views N] [--cases BB,BH,...] [--phantom-shrink N]\n"
+         "                       [--renderers slicecast,fixedpoint,...]\n"
          "  cases: BB BB-small BH BONESKIN ENGINE VHBONE VHSKIN (default: all)\n"
+         "  renderers: slicecast slicecast-nogl fixedpoint octree3d volpack-dynamic\n"
+         "             volpack-classified (default: all)\n"
          "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
          "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).";
 }
@@ -212,6 +234,16 @@ bool ParseBenchOptions(int argc, char* argv[], BenchOptions& o, std::string& err
     }
     else if (arg == "--cases")
       o.Cases = list(v);
+    else if (arg == "--renderers")
+    {
+      o.Renderers = list(v);
+      for (const std::string& r : o.Renderers)
+        if (std::find(AllRenderers.begin(), AllRenderers.end(), r) == AllRenderers.end())
+        {
+          error = "unknown renderer '" + r + "'";
+          return false;
+        }
+    }
     else
     {
       error = "unknown option " + arg;
@@ -226,8 +258,7 @@ int RunBench(const BenchOptions& o)
   std::filesystem::create_directories(o.Output);
   std::ofstream jsonl(o.Output + "/bench.jsonl");
   std::vector<Row> rows;
-  const std::vector<std::string> renderers = { "slicecast", "slicecast-nogl", "fixedpoint", "octree3d",
-    "volpack-dynamic", "volpack-classified" };
+  const std::vector<std::string> renderers = o.Renderers.empty() ? AllRenderers : o.Renderers;
 
   for (const BenchCase& bc : AllCases(o))
   {
@@ -379,14 +410,7 @@ int RunBench(const BenchOptions& o)
               ssim.push_back(ImageSSIM(references[view], rgb, w, h));
             }
             if (view == 0 && name == "slicecast-nogl")
-            {
-              std::ostringstream c;
-              c << "{\"nodes_visited\":" << ours->GetLastNodesVisited() << ",\"nodes_skipped_empty\":"
-                << ours->GetLastNodesSkippedEmpty() << ",\"nodes_skipped_opaque\":" << ours->GetLastNodesSkippedOpaque()
-                << ",\"samples\":" << ours->GetLastSampleCount() << ",\"pixels_terminated\":"
-                << ours->GetLastPixelsTerminated() << "}";
-              counters = c.str();
-            }
+              counters = CountersAsJson(ours->GetLastCounterSummary());
             if (view == 0 && name == "octree3d")
             {
               const FrameCounters& f = octree3d.Counters();
@@ -396,7 +420,10 @@ int RunBench(const BenchOptions& o)
               counters = c.str();
             }
           }
-          Row r{ bc.Name, volumeText, imageText, name, threads, Median(ms), 0.0, 0.0, counters };
+          // Quality is NaN where no view had a reference (--reference-views 0).
+          const double none = std::numeric_limits<double>::quiet_NaN();
+          Row r{ bc.Name, volumeText, imageText, name, threads, Median(ms), psnr.empty() ? none : 0.0,
+            ssim.empty() ? none : 0.0, counters };
           for (double p : psnr)
             r.PSNR += p / psnr.size();
           for (double s : ssim)
@@ -452,7 +479,7 @@ int RunBench(const BenchOptions& o)
       auto ratio = [&](const Row* a, const Row* b) {
         return number(a && b && b->MedianMs > 0.0, "%.2f", a && b && b->MedianMs > 0.0 ? a->MedianMs / b->MedianMs : 0.0);
       };
-      auto db = [&](const Row* r) { return number(r, "%.1f", r ? r->PSNR : 0.0); };
+      auto db = [&](const Row* r) { return number(r && !std::isnan(r->PSNR), "%.1f", r ? r->PSNR : 0.0); };
       md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct) << " | " << ms(ours) << " | "
          << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(vd)
          << " | " << ms(vc) << " | " << db(ours) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";

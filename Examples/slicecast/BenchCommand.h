@@ -16,6 +16,7 @@ struct BenchOptions
   int Views = 12;          // orbit views per case, azimuth steps of 360 / Views
   int ReferenceViews = 2;  // views that get a reference image and PSNR / SSIM
   std::vector<std::string> Cases; // empty: all
+  std::vector<std::string> Renderers; // empty: all
   int PhantomShrink = 1;   // the Visible-Human-sized phantom divided by this
 };
 
