@@ -33,6 +33,7 @@ public:
         (Dims[r.Setup.AxisV()] - 1) * scene.GetVolume().Stride(r.Setup.AxisV()))
     , VoxelCount(std::ptrdiff_t(Dims[0]) * Dims[1] * Dims[2])
     , FastRun(ChooseSampleRun<T, I, Perspective>(settings.Instructions))
+    , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
   {
   }
 
@@ -231,18 +232,21 @@ private:
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     count.Samples += n;
+    if (Perspective)
+      this->CorrectOpacity(table.LogTransparency.data(), this->Entries, units + first, n, this->Alphas);
     for (int i = 0; i < n; ++i)
     {
       const int e = this->Entries[i];
       if (e < 0)
         continue; // NaN
       const int s = first + i;
-      const glm::vec4 sample = Classify<Perspective>(table, e, Perspective ? units[s] : 0.0f);
-      if (!(sample.a > 0.0f))
+      const float alpha = Perspective ? this->Alphas[i] : table.Corrected[e].a;
+      if (!(alpha > 0.0f))
       {
         ++count.SamplesTransparent;
         continue;
       }
+      const glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
       glm::vec4& p = pixels[s];
       CompositeFrontToBack(p, sample);
       if (terminate && p.a >= threshold)
@@ -263,6 +267,7 @@ private:
   // last group of eight).
   static constexpr int RunChunk = 64;
   int Entries[RunChunk + 8];
+  float Alphas[RunChunk + 8]; // perspective: the corrected opacities of the entries
 
   ObjectOrderRenderer& R;
   ObjectOrderRenderer::Band& B;
@@ -281,6 +286,7 @@ private:
   const std::ptrdiff_t LastInSlice;
   const std::ptrdiff_t VoxelCount;
   const SampleRunFunction<T, I, Perspective> FastRun;
+  const CorrectRunFunction CorrectOpacity;
 };
 
 bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
@@ -297,7 +303,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() : unit);
   if (!camera.Parallel)
   {
-    this->PixelUnits.resize(std::size_t(w) * h);
+    this->PixelUnits.resize(std::size_t(w) * h + 8); // + what the AVX2 kernel reads past a run
   }
 
   // Bands: one per thread and frame when single-threaded; otherwise about four per thread

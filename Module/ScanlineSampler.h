@@ -111,6 +111,22 @@ template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
   const RowPoints& row, int s, int n, int* entries);
 
+/// Perspective opacity correction for a run: alphas[i] = CorrectedOpacity(logT[entries[i]],
+/// units[i]) (0 for a NaN sample, entry -1). The scalar code, and the AVX2 kernel, which
+/// writes up to n rounded up to a multiple of 8 and reads `units` that far.
+void CorrectRun(const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
+void CorrectRunAVX2(const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
+using CorrectRunFunction = void (*)(const float*, const int*, const float*, int, float*);
+inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
+{
+#if defined(__x86_64__) || defined(__i386__)
+  if (set == InstructionSet::AVX2)
+    return &CorrectRunAVX2;
+#endif
+  (void)set;
+  return &CorrectRun;
+}
+
 template <class T, Interpolation I, bool Perspective>
 using SampleRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
   const RowPoints&, int, int, int*);

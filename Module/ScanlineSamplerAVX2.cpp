@@ -28,6 +28,14 @@ const char* InstructionSetName(InstructionSet set)
   return set == InstructionSet::AVX2 ? "avx2" : "scalar";
 }
 
+void CorrectRun(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    alphas[i] = entries[i] < 0 ? 0.0f : CorrectedOpacity(logTransparency[entries[i]], units[i]);
+  }
+}
+
 #if defined(__x86_64__) || defined(__i386__)
 #define SLICECAST_AVX2 __attribute__((target("avx2")))
 
@@ -126,7 +134,47 @@ SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLoo
   }
 }
 
+// ExpNonPositive, lane by lane.
+SLICECAST_AVX2 inline __m256 ExpNonPositive8(__m256 x)
+{
+  x = _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-87.0f)), _mm256_setzero_ps());
+  const __m256 n = _mm256_floor_ps(
+    _mm256_add_ps(_mm256_mul_ps(x, _mm256_set1_ps(1.44269504088896341f)), _mm256_set1_ps(0.5f)));
+  __m256 r = _mm256_sub_ps(x, _mm256_mul_ps(n, _mm256_set1_ps(0.693359375f)));
+  r = _mm256_sub_ps(r, _mm256_mul_ps(n, _mm256_set1_ps(-2.12194440e-4f)));
+  __m256 p = _mm256_set1_ps(1.9875691500e-4f);
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(1.3981999507e-3f));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(8.3334519073e-3f));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(4.1665795894e-2f));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(1.6666665459e-1f));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(5.0000001201e-1f));
+  const __m256 e = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(p, _mm256_mul_ps(r, r)), r), _mm256_set1_ps(1.0f));
+  const __m256i bits = _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(n), _mm256_set1_epi32(127)), 23);
+  return _mm256_mul_ps(e, _mm256_castsi256_ps(bits));
+}
+
+SLICECAST_AVX2 void CorrectKernel(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+{
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int i = 0; i < n; i += 8)
+  {
+    // Lanes past n hold whatever the buffer held: read entry 0 for them.
+    const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lanes);
+    const __m256i e = _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(entries + i)), valid);
+    const __m256i nan = _mm256_cmpgt_epi32(_mm256_setzero_si256(), e); // entry -1
+    const __m256 logT = _mm256_i32gather_ps(logTransparency, _mm256_max_epi32(e, _mm256_setzero_si256()), 4);
+    const __m256 x = _mm256_mul_ps(logT, _mm256_loadu_ps(units + i));
+    const __m256 alpha = _mm256_sub_ps(_mm256_set1_ps(1.0f), ExpNonPositive8(x));
+    _mm256_storeu_ps(alphas + i, _mm256_andnot_ps(_mm256_castsi256_ps(nan), alpha));
+  }
+}
+
 } // namespace
+
+void CorrectRunAVX2(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+{
+  CorrectKernel(logTransparency, entries, units, n, alphas);
+}
 
 template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,

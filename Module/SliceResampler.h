@@ -136,6 +136,12 @@ inline void CompositeFrontToBack(glm::vec4& pixel, const glm::vec4& premultiplie
 #endif
 }
 
+/// The premultiplied contribution of table entry `e` at opacity `alpha`.
+inline glm::vec4 Premultiplied(const ClassificationTable& table, int e, float alpha)
+{
+  return glm::vec4(table.Color[e] * alpha, alpha);
+}
+
 /// The premultiplied contribution of table entry `e` at `units` unit distances of spacing.
 template <bool Perspective>
 inline glm::vec4 Classify(const ClassificationTable& table, int e, float units)
@@ -144,13 +150,7 @@ inline glm::vec4 Classify(const ClassificationTable& table, int e, float units)
   {
     return table.Corrected[e];
   }
-  const float logT = table.LogTransparency[e];
-  if (logT == 0.0f)
-  {
-    return glm::vec4(0.0f);
-  }
-  const float alpha = CorrectedOpacity(logT, units);
-  return glm::vec4(table.Color[e] * alpha, alpha);
+  return Premultiplied(table, e, CorrectedOpacity(table.LogTransparency[e], units));
 }
 
 /// The default early-termination threshold: vtkFixedPointVolumeRayCastMapper stops a ray

@@ -5,7 +5,10 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace slicecast
@@ -52,10 +55,33 @@ struct ClassificationTable
   void Build(const TransferFunction& tf, double spacing);
 };
 
+/// e^x for x <= 0 (larger x are taken as 0), in single precision to about 2 ulp: Cephes'
+/// expf, range reduction to r in [-ln 2 / 2, ln 2 / 2] and a degree-5 polynomial, written
+/// as plain float operations so that the AVX2 kernel (ScanlineSamplerAVX2.cpp) repeats it
+/// bit for bit; below -87 it returns 2^-126 rather than a denormal.
+inline float ExpNonPositive(float x)
+{
+  x = std::min(std::max(x, -87.0f), 0.0f);
+  const float n = std::floor(x * 1.44269504088896341f + 0.5f);
+  float r = x - n * 0.693359375f;
+  r = r - n * -2.12194440e-4f;
+  float p = 1.9875691500e-4f;
+  p = p * r + 1.3981999507e-3f;
+  p = p * r + 8.3334519073e-3f;
+  p = p * r + 4.1665795894e-2f;
+  p = p * r + 1.6666665459e-1f;
+  p = p * r + 5.0000001201e-1f;
+  const float e = (p * (r * r) + r) + 1.0f;
+  const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return e * scale;
+}
+
 /// Opacity correction for a sample spacing, in units of the transfer function's unit distance.
 inline float CorrectedOpacity(float logTransparency, float spacingInUnits)
 {
-  return 1.0f - std::exp(logTransparency * spacingInUnits);
+  return 1.0f - ExpNonPositive(logTransparency * spacingInUnits);
 }
 
 } // namespace slicecast

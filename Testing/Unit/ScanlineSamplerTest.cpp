@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -146,5 +147,48 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
               << what;
             EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
           }
+  }
+}
+
+// The engine's exp, which the perspective opacity correction uses, is within a few ulp of
+// the C library's over every argument a sample can give, and exactly 1 at 0.
+TEST(ExpNonPositive, MatchesTheLibraryExp)
+{
+  EXPECT_EQ(ExpNonPositive(0.0f), 1.0f);
+  EXPECT_EQ(CorrectedOpacity(0.0f, 1.7f), 0.0f);
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i)
+  {
+    const float x = -87.0f * static_cast<float>(i) / 200000.0f;
+    const double exact = std::exp(static_cast<double>(x));
+    worst = std::max(worst, std::abs(ExpNonPositive(x) - exact) / exact);
+  }
+  EXPECT_LT(worst, 4e-7) << "relative error";
+}
+
+// The AVX2 opacity correction gives the scalar code's bits, NaN entries included.
+TEST(ScanlineSampler, AVX2OpacityCorrectionGivesTheScalarAlphas)
+{
+  if (!HasAVX2())
+    GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(3);
+  std::vector<float> logT(300);
+  std::uniform_real_distribution<float> log(-17.0f, 0.0f), units(0.2f, 6.0f);
+  for (float& l : logT)
+    l = rng() % 4 == 0 ? 0.0f : log(rng);
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 30);
+    int entries[40];
+    float u[40], scalar[40], vector[40];
+    for (int i = 0; i < 40; ++i)
+    {
+      entries[i] = rng() % 9 == 0 ? -1 : static_cast<int>(rng() % logT.size());
+      u[i] = units(rng);
+    }
+    CorrectRun(logT.data(), entries, u, n, scalar);
+    CorrectRunAVX2(logT.data(), entries, u, n, vector);
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(0, std::memcmp(&scalar[i], &vector[i], sizeof(float))) << "trial " << trial << " lane " << i;
   }
 }
