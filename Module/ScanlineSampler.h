@@ -114,8 +114,10 @@ void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& loo
 /// Perspective opacity correction for a run: alphas[i] = CorrectedOpacity(logT[entries[i]],
 /// units[i]) (0 for a NaN sample, entry -1). The scalar code, and the AVX2 kernel, which
 /// writes up to n rounded up to a multiple of 8 and reads `units` that far.
-void CorrectRun(const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
-void CorrectRunAVX2(const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
+void CorrectRun(
+  const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
+void CorrectRunAVX2(
+  const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
 using CorrectRunFunction = void (*)(const float*, const int*, const float*, int, float*);
 inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
 {
@@ -128,8 +130,8 @@ inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
 }
 
 template <class T, Interpolation I, bool Perspective>
-using SampleRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
-  const RowPoints&, int, int, int*);
+using SampleRunFunction = void (*)(
+  const SliceResampler<T, I>&, const EntryLookup&, const T*, const RowPoints&, int, int, int*);
 
 /// The kernel for `set`, falling back to the scalar code where the AVX2 one does not exist.
 template <class T, Interpolation I, bool Perspective>

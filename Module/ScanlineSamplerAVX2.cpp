@@ -28,7 +28,8 @@ const char* InstructionSetName(InstructionSet set)
   return set == InstructionSet::AVX2 ? "avx2" : "scalar";
 }
 
-void CorrectRun(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+void CorrectRun(
+  const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
 {
   for (int i = 0; i < n; ++i)
   {
@@ -53,7 +54,8 @@ SLICECAST_AVX2 inline __m256 Load(const T* slice, __m256i offset)
   else
   {
     // 8 and 16-bit voxels: a 32-bit load at the voxel, keeping its low bits (VectorOverread).
-    const __m256i word = _mm256_i32gather_epi32(reinterpret_cast<const int*>(slice), offset, sizeof(T));
+    const __m256i word =
+      _mm256_i32gather_epi32(reinterpret_cast<const int*>(slice), offset, sizeof(T));
     __m256i value;
     if constexpr (sizeof(T) == 4)
       value = word;
@@ -102,18 +104,24 @@ SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLoo
     if (I == Interpolation::Nearest)
     {
       const __m256 shift = _mm256_set1_ps(resampler.Shift());
-      const __m256i iu = ClampIndex(_mm256_cvttps_epi32(_mm256_add_ps(u, shift)), _mm256_set1_epi32(resampler.LastOfU()));
-      const __m256i iv = ClampIndex(_mm256_cvttps_epi32(_mm256_add_ps(v, shift)), _mm256_set1_epi32(resampler.LastOfV()));
-      const __m256i offset = _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
+      const __m256i iu = ClampIndex(
+        _mm256_cvttps_epi32(_mm256_add_ps(u, shift)), _mm256_set1_epi32(resampler.LastOfU()));
+      const __m256i iv = ClampIndex(
+        _mm256_cvttps_epi32(_mm256_add_ps(v, shift)), _mm256_set1_epi32(resampler.LastOfV()));
+      const __m256i offset =
+        _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
       value = Load(slice, offset);
     }
     else
     {
-      const __m256i iu = ClampIndex(_mm256_cvttps_epi32(u), _mm256_set1_epi32(resampler.LastOfU() - 1));
-      const __m256i iv = ClampIndex(_mm256_cvttps_epi32(v), _mm256_set1_epi32(resampler.LastOfV() - 1));
+      const __m256i iu =
+        ClampIndex(_mm256_cvttps_epi32(u), _mm256_set1_epi32(resampler.LastOfU() - 1));
+      const __m256i iv =
+        ClampIndex(_mm256_cvttps_epi32(v), _mm256_set1_epi32(resampler.LastOfV() - 1));
       const __m256 fu = _mm256_sub_ps(u, _mm256_cvtepi32_ps(iu));
       const __m256 fv = _mm256_sub_ps(v, _mm256_cvtepi32_ps(iv));
-      const __m256i offset = _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
+      const __m256i offset =
+        _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
       const __m256 a = Load(slice, offset);
       const __m256 b = Load(slice, _mm256_add_epi32(offset, strideU));
       const __m256 c = Load(slice, _mm256_add_epi32(offset, strideV));
@@ -124,7 +132,8 @@ SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLoo
     }
     // EntryLookup: clamp to [0, last], truncate; NaN -> -1.
     const __m256 entry = _mm256_add_ps(_mm256_mul_ps(value, scale), bias);
-    __m256i e = _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(entry, _mm256_setzero_ps()), lastEntry));
+    __m256i e =
+      _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(entry, _mm256_setzero_ps()), lastEntry));
     if (std::is_floating_point<T>::value)
     {
       const __m256i nan = _mm256_castps_si256(_mm256_cmp_ps(value, value, _CMP_UNORD_Q));
@@ -148,21 +157,26 @@ SLICECAST_AVX2 inline __m256 ExpNonPositive8(__m256 x)
   p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(4.1665795894e-2f));
   p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(1.6666665459e-1f));
   p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(5.0000001201e-1f));
-  const __m256 e = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(p, _mm256_mul_ps(r, r)), r), _mm256_set1_ps(1.0f));
-  const __m256i bits = _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(n), _mm256_set1_epi32(127)), 23);
+  const __m256 e =
+    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(p, _mm256_mul_ps(r, r)), r), _mm256_set1_ps(1.0f));
+  const __m256i bits =
+    _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(n), _mm256_set1_epi32(127)), 23);
   return _mm256_mul_ps(e, _mm256_castsi256_ps(bits));
 }
 
-SLICECAST_AVX2 void CorrectKernel(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+SLICECAST_AVX2 void CorrectKernel(
+  const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
 {
   const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (int i = 0; i < n; i += 8)
   {
     // Lanes past n hold whatever the buffer held: read entry 0 for them.
     const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lanes);
-    const __m256i e = _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(entries + i)), valid);
+    const __m256i e =
+      _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(entries + i)), valid);
     const __m256i nan = _mm256_cmpgt_epi32(_mm256_setzero_si256(), e); // entry -1
-    const __m256 logT = _mm256_i32gather_ps(logTransparency, _mm256_max_epi32(e, _mm256_setzero_si256()), 4);
+    const __m256 logT =
+      _mm256_i32gather_ps(logTransparency, _mm256_max_epi32(e, _mm256_setzero_si256()), 4);
     const __m256 x = _mm256_mul_ps(logT, _mm256_loadu_ps(units + i));
     const __m256 alpha = _mm256_sub_ps(_mm256_set1_ps(1.0f), ExpNonPositive8(x));
     _mm256_storeu_ps(alphas + i, _mm256_andnot_ps(_mm256_castsi256_ps(nan), alpha));
@@ -171,7 +185,8 @@ SLICECAST_AVX2 void CorrectKernel(const float* logTransparency, const int* entri
 
 } // namespace
 
-void CorrectRunAVX2(const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
+void CorrectRunAVX2(
+  const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
 {
   CorrectKernel(logTransparency, entries, units, n, alphas);
 }
@@ -184,54 +199,78 @@ void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& loo
 }
 
 // The kernels, for each scalar type of HasVectorKernel, interpolation and projection.
-template void SampleRunAVX2<std::int8_t, Interpolation::Linear, false>(const SliceResampler<std::int8_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Linear, true>(const SliceResampler<std::int8_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, false>(const SliceResampler<std::int8_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, true>(const SliceResampler<std::int8_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, false>(const SliceResampler<std::uint8_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::uint8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, true>(const SliceResampler<std::uint8_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::uint8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, false>(const SliceResampler<std::uint8_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::uint8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, true>(const SliceResampler<std::uint8_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::uint8_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Linear, false>(const SliceResampler<std::int16_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Linear, true>(const SliceResampler<std::int16_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, false>(const SliceResampler<std::int16_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, true>(const SliceResampler<std::int16_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, false>(const SliceResampler<std::uint16_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::uint16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, true>(const SliceResampler<std::uint16_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::uint16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, false>(const SliceResampler<std::uint16_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::uint16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, true>(const SliceResampler<std::uint16_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::uint16_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Linear, false>(const SliceResampler<std::int32_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int32_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Linear, true>(const SliceResampler<std::int32_t, Interpolation::Linear>&,
-  const EntryLookup&, const std::int32_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, false>(const SliceResampler<std::int32_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int32_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, true>(const SliceResampler<std::int32_t, Interpolation::Nearest>&,
-  const EntryLookup&, const std::int32_t*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<float, Interpolation::Linear, false>(const SliceResampler<float, Interpolation::Linear>&,
-  const EntryLookup&, const float*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<float, Interpolation::Linear, true>(const SliceResampler<float, Interpolation::Linear>&,
-  const EntryLookup&, const float*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<float, Interpolation::Nearest, false>(const SliceResampler<float, Interpolation::Nearest>&,
-  const EntryLookup&, const float*, const RowPoints&, int, int, int*);
-template void SampleRunAVX2<float, Interpolation::Nearest, true>(const SliceResampler<float, Interpolation::Nearest>&,
-  const EntryLookup&, const float*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int8_t, Interpolation::Linear, false>(
+  const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
+  const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int8_t, Interpolation::Linear, true>(
+  const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
+  const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, false>(
+  const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, true>(
+  const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, false>(
+  const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::uint8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, true>(
+  const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::uint8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, false>(
+  const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::uint8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, true>(
+  const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::uint8_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int16_t, Interpolation::Linear, false>(
+  const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::int16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int16_t, Interpolation::Linear, true>(
+  const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::int16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, false>(
+  const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, true>(
+  const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, false>(
+  const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::uint16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, true>(
+  const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::uint16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, false>(
+  const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::uint16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, true>(
+  const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::uint16_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int32_t, Interpolation::Linear, false>(
+  const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::int32_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int32_t, Interpolation::Linear, true>(
+  const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
+  const std::int32_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, false>(
+  const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int32_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, true>(
+  const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
+  const std::int32_t*, const RowPoints&, int, int, int*);
+template void SampleRunAVX2<float, Interpolation::Linear, false>(
+  const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
+  const RowPoints&, int, int, int*);
+template void SampleRunAVX2<float, Interpolation::Linear, true>(
+  const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
+  const RowPoints&, int, int, int*);
+template void SampleRunAVX2<float, Interpolation::Nearest, false>(
+  const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
+  const RowPoints&, int, int, int*);
+template void SampleRunAVX2<float, Interpolation::Nearest, true>(
+  const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
+  const RowPoints&, int, int, int*);
 
 #endif
 

@@ -175,14 +175,16 @@ const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "
 
 const char* BenchUsage()
 {
-  return "usage: slicecast bench [-o DIR] [--sizes 256,512] [--threads 1,2] [--views N]\n"
+  return "usage: slicecast bench [-o DIR] [--sizes 256,512] [--threads 1,2] [--views N] [--rounds N]\n"
          "                       [--reference-views N] [--cases BB,BH,...] [--phantom-shrink N]\n"
          "                       [--renderers slicecast,fixedpoint,...]\n"
          "  cases: BB BB-small BH BONESKIN ENGINE VHBONE VHSKIN (default: all)\n"
          "  renderers: slicecast slicecast-nogl fixedpoint octree3d volpack-dynamic\n"
          "             volpack-classified (default: all)\n"
          "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
-         "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).";
+         "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
+         "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
+         "renderers taking turns; the figure is the median of the rounds.";
 }
 
 bool ParseBenchOptions(int argc, char* argv[], BenchOptions& o, std::string& error)
@@ -222,7 +224,7 @@ bool ParseBenchOptions(int argc, char* argv[], BenchOptions& o, std::string& err
       }
       (arg == "--sizes" ? o.Sizes : o.Threads) = numbers;
     }
-    else if (arg == "--views" || arg == "--reference-views" || arg == "--phantom-shrink")
+    else if (arg == "--views" || arg == "--reference-views" || arg == "--phantom-shrink" || arg == "--rounds")
     {
       const int n = std::atoi(v.c_str());
       if (n < (arg == "--reference-views" ? 0 : 1) || n > 360)
@@ -230,7 +232,9 @@ bool ParseBenchOptions(int argc, char* argv[], BenchOptions& o, std::string& err
         error = "bad value '" + v + "' for " + arg;
         return false;
       }
-      (arg == "--views" ? o.Views : (arg == "--reference-views" ? o.ReferenceViews : o.PhantomShrink)) = n;
+      (arg == "--views" ? o.Views
+                        : (arg == "--reference-views" ? o.ReferenceViews
+                                                      : (arg == "--rounds" ? o.Rounds : o.PhantomShrink))) = n;
     }
     else if (arg == "--cases")
       o.Cases = list(v);
@@ -328,117 +332,148 @@ int RunBench(const BenchOptions& o)
         std::fflush(stdout);
       }
 
-      for (const std::string& name : renderers)
+      // Each renderer and thread count: its median over the views, once per round, the
+      // renderers taking turns within a round so that the machine's noise falls on all of them
+      // alike; the row gets the median of the round medians. Quality and counters come from the
+      // first round.
+      struct Result
       {
-        const bool volpackRenderer = name.rfind("volpack", 0) == 0;
-        if (volpackRenderer && !volpackReady)
-          continue;
-        for (int threads : o.Threads)
+        std::vector<double> RoundMedians, PSNR, SSIM;
+        std::string Counters;
+      };
+      std::map<std::pair<std::string, int>, Result> results;
+      std::vector<std::pair<std::string, int>> order;
+      for (int round = 0; round < o.Rounds; ++round)
+      {
+        for (const std::string& name : renderers)
         {
-          if (volpackRenderer && threads != 1)
-            continue; // VolPack renders with one thread
-          ours->SetNumberOfThreads(threads);
-          fixed->SetNumberOfThreads(threads);
-          ImageOrderRenderer octree3d;
-          RenderSettings settings;
-          settings.Threads = threads;
-          std::vector<double> ms, psnr, ssim;
-          std::string counters;
-          for (int view = -1; view < o.Views; ++view) // view -1 warms the caches up
+          const bool volpackRenderer = name.rfind("volpack", 0) == 0;
+          if (volpackRenderer && !volpackReady)
+            continue;
+          for (int threads : o.Threads)
           {
-            vtkCamera* cam = camera(std::max(view, 0));
-            std::vector<unsigned char> rgb;
-            double elapsed = 0.0;
-            const auto start = std::chrono::steady_clock::now();
-            if (name == "slicecast" || name == "fixedpoint")
+            if (volpackRenderer && threads != 1)
+              continue; // VolPack renders with one thread
+            ours->SetNumberOfThreads(threads);
+            fixed->SetNumberOfThreads(threads);
+            ImageOrderRenderer octree3d;
+            RenderSettings settings;
+            settings.Threads = threads;
+            Result& result = results[{ name, threads }];
+            if (round == 0)
+              order.push_back({ name, threads });
+            std::vector<double> ms;
+            std::vector<double>& psnr = result.PSNR;
+            std::vector<double>& ssim = result.SSIM;
+            std::string& counters = result.Counters;
+            const bool first = round == 0;
+            for (int view = -1; view < o.Views; ++view) // view -1 warms the caches up
             {
-              volume->SetMapper(name == "slicecast" ? static_cast<vtkVolumeMapper*>(ours) : fixed);
-              window->Render();
-              elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-              if (view >= 0 && view < int(references.size()))
-                rgb = ReadPixels(window);
-            }
-            else if (name == "slicecast-nogl")
-            {
-              auto out = vtkSmartPointer<vtkImageData>::New();
-              ours->RenderImage(volume, cam, w, h, out);
-              elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-              if (view >= 0 && view < int(references.size()))
+              vtkCamera* cam = camera(std::max(view, 0));
+              std::vector<unsigned char> rgb;
+              double elapsed = 0.0;
+              const auto start = std::chrono::steady_clock::now();
+              if (name == "slicecast" || name == "fixedpoint")
               {
-                const auto* p = static_cast<const unsigned char*>(out->GetScalarPointer());
-                for (int i = 0; i < w * h; ++i)
-                  rgb.insert(rgb.end(), p + i * 4, p + i * 4 + 3);
+                volume->SetMapper(name == "slicecast" ? static_cast<vtkVolumeMapper*>(ours) : fixed);
+                window->Render();
+                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                if (view >= 0 && view < int(references.size()))
+                  rgb = ReadPixels(window);
+              }
+              else if (name == "slicecast-nogl")
+              {
+                auto out = vtkSmartPointer<vtkImageData>::New();
+                ours->RenderImage(volume, cam, w, h, out);
+                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                if (view >= 0 && view < int(references.size()))
+                {
+                  const auto* p = static_cast<const unsigned char*>(out->GetScalarPointer());
+                  for (int i = 0; i < w * h; ++i)
+                    rgb.insert(rgb.end(), p + i * 4, p + i * 4 + 3);
+                }
+              }
+              else if (name == "octree3d")
+              {
+                Camera c;
+                vtkSliceCastVolumeMapper::GetEngineCamera(cam, w, h, double(w) / h, c);
+                RGBAImage out;
+                const auto inner = std::chrono::steady_clock::now();
+                octree3d.Render(*scene, c, settings, ImageOrderSettings{}, out);
+                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - inner).count();
+                if (view >= 0 && view < int(references.size()))
+                  rgb = ToRGB(out);
+              }
+              else
+              {
+                VolPackView v;
+                vtkSmartPointer<vtkMatrix4x4> indexToWorld = vtkSmartPointer<vtkMatrix4x4>::New();
+                vtkMatrix4x4::Multiply4x4(volume->GetMatrix(), image->GetIndexToPhysicalMatrix(), indexToWorld);
+                RowMajor(indexToWorld, v.IndexToWorld);
+                RowMajor(cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1.0, 1.0), v.WorldToClip);
+                v.Width = w;
+                v.Height = h;
+                volpack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
+                elapsed = volpack.LastRenderMilliseconds();
+              }
+              if (view < 0)
+                continue;
+              ms.push_back(elapsed);
+              const bool compared = first && view < int(references.size()) && !rgb.empty();
+              if (compared && std::getenv("SLICECAST_BENCH_IMAGES"))
+              {
+                // Optional: every compared image as PNG, for a look.
+                WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_" + name + "_" + std::to_string(view) + ".png", rgb, w, h);
+                WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_reference_" + std::to_string(view) + ".png",
+                  references[view], w, h);
+              }
+              if (compared)
+              {
+                psnr.push_back(ImagePSNR(references[view], rgb));
+                ssim.push_back(ImageSSIM(references[view], rgb, w, h));
+              }
+              if (first && view == 0 && name == "slicecast-nogl")
+                counters = CountersAsJson(ours->GetLastCounterSummary());
+              if (first && view == 0 && name == "octree3d")
+              {
+                const FrameCounters& f = octree3d.Counters();
+                std::ostringstream c;
+                c << "{\"nodes_visited\":" << f.NodesVisited << ",\"nodes_skipped_empty\":" << f.NodesSkippedEmpty
+                  << ",\"samples\":" << f.Samples << ",\"pixels_terminated\":" << f.PixelsTerminated << "}";
+                counters = c.str();
               }
             }
-            else if (name == "octree3d")
-            {
-              Camera c;
-              vtkSliceCastVolumeMapper::GetEngineCamera(cam, w, h, double(w) / h, c);
-              RGBAImage out;
-              const auto inner = std::chrono::steady_clock::now();
-              octree3d.Render(*scene, c, settings, ImageOrderSettings{}, out);
-              elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - inner).count();
-              if (view >= 0 && view < int(references.size()))
-                rgb = ToRGB(out);
-            }
-            else
-            {
-              VolPackView v;
-              vtkSmartPointer<vtkMatrix4x4> indexToWorld = vtkSmartPointer<vtkMatrix4x4>::New();
-              vtkMatrix4x4::Multiply4x4(volume->GetMatrix(), image->GetIndexToPhysicalMatrix(), indexToWorld);
-              RowMajor(indexToWorld, v.IndexToWorld);
-              RowMajor(cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1.0, 1.0), v.WorldToClip);
-              v.Width = w;
-              v.Height = h;
-              volpack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
-              elapsed = volpack.LastRenderMilliseconds();
-            }
-            if (view < 0)
-              continue;
-            ms.push_back(elapsed);
-            const bool compared = view < int(references.size()) && !rgb.empty();
-            if (compared && std::getenv("SLICECAST_BENCH_IMAGES"))
-            {
-              // Optional: every compared image as PNG, for a look.
-              WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_" + name + "_" + std::to_string(view) + ".png", rgb, w, h);
-              WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_reference_" + std::to_string(view) + ".png",
-                references[view], w, h);
-            }
-            if (compared)
-            {
-              psnr.push_back(ImagePSNR(references[view], rgb));
-              ssim.push_back(ImageSSIM(references[view], rgb, w, h));
-            }
-            if (view == 0 && name == "slicecast-nogl")
-              counters = CountersAsJson(ours->GetLastCounterSummary());
-            if (view == 0 && name == "octree3d")
-            {
-              const FrameCounters& f = octree3d.Counters();
-              std::ostringstream c;
-              c << "{\"nodes_visited\":" << f.NodesVisited << ",\"nodes_skipped_empty\":" << f.NodesSkippedEmpty
-                << ",\"samples\":" << f.Samples << ",\"pixels_terminated\":" << f.PixelsTerminated << "}";
-              counters = c.str();
-            }
+            result.RoundMedians.push_back(Median(ms));
+            std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(), imageText.c_str(),
+              name.c_str(), threads, round + 1, result.RoundMedians.back());
+            std::fflush(stdout);
           }
-          // Quality is NaN where no view had a reference (--reference-views 0).
-          const double none = std::numeric_limits<double>::quiet_NaN();
-          Row r{ bc.Name, volumeText, imageText, name, threads, Median(ms), psnr.empty() ? none : 0.0,
-            ssim.empty() ? none : 0.0, counters };
-          for (double p : psnr)
-            r.PSNR += p / psnr.size();
-          for (double s : ssim)
-            r.SSIM += s / ssim.size();
-          rows.push_back(r);
-          jsonl << "{\"case\":" << Json(r.Case) << ",\"volume\":" << Json(r.Volume) << ",\"image\":" << Json(r.Image)
-                << ",\"renderer\":" << Json(r.Renderer) << ",\"threads\":" << r.Threads << ",\"median_ms\":" << r.MedianMs
-                << ",\"views\":" << o.Views << ",\"psnr\":" << (psnr.empty() ? std::string("null") : std::to_string(r.PSNR))
-                << ",\"ssim\":" << (ssim.empty() ? std::string("null") : std::to_string(r.SSIM))
-                << ",\"counters\":" << (counters.empty() ? std::string("null") : counters) << "}\n";
-          jsonl.flush();
-          std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n", bc.Name.c_str(),
-            imageText.c_str(), name.c_str(), threads, r.MedianMs, r.PSNR, r.SSIM);
-          std::fflush(stdout);
         }
+      }
+      for (const auto& key : order)
+      {
+        const Result& result = results[key];
+        const std::vector<double>& psnr = result.PSNR;
+        const std::vector<double>& ssim = result.SSIM;
+        // Quality is NaN where no view had a reference (--reference-views 0).
+        const double none = std::numeric_limits<double>::quiet_NaN();
+        Row r{ bc.Name, volumeText, imageText, key.first, key.second, Median(result.RoundMedians),
+          psnr.empty() ? none : 0.0, ssim.empty() ? none : 0.0, result.Counters };
+        for (double p : psnr)
+          r.PSNR += p / psnr.size();
+        for (double s : ssim)
+          r.SSIM += s / ssim.size();
+        rows.push_back(r);
+        jsonl << "{\"case\":" << Json(r.Case) << ",\"volume\":" << Json(r.Volume) << ",\"image\":" << Json(r.Image)
+              << ",\"renderer\":" << Json(r.Renderer) << ",\"threads\":" << r.Threads << ",\"median_ms\":" << r.MedianMs
+              << ",\"views\":" << o.Views << ",\"rounds\":" << o.Rounds
+              << ",\"psnr\":" << (psnr.empty() ? std::string("null") : std::to_string(r.PSNR))
+              << ",\"ssim\":" << (ssim.empty() ? std::string("null") : std::to_string(r.SSIM))
+              << ",\"counters\":" << (r.Counters.empty() ? std::string("null") : r.Counters) << "}\n";
+        jsonl.flush();
+        std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n", bc.Name.c_str(),
+          imageText.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR, r.SSIM);
+        std::fflush(stdout);
       }
       volume->SetMapper(ours);
     }

@@ -1,8 +1,9 @@
 # `slicecast bench` on the smallest setting: it runs, and every renderer gets a line with a
 # time and (for the compared view) a PSNR in bench.jsonl, and the table and picture exist.
+# Then with --renderers and no reference: only that renderer's line, with no PSNR.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases BB --sizes 64 --threads 1 --views 2
-    --reference-views 1
+    --reference-views 1 --rounds 2
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}${err}")
 if (NOT rc EQUAL 0)
@@ -25,3 +26,24 @@ foreach (renderer IN ITEMS slicecast slicecast-nogl fixedpoint octree3d volpack-
     message(FATAL_ERROR "no timed, compared line for ${renderer}")
   endif ()
 endforeach ()
+foreach (line IN LISTS lines)
+  if (line MATCHES "\"renderer\":\"slicecast-nogl\"" AND NOT line MATCHES "\"scanlines\":[0-9]+.*\"samples\":[0-9]+")
+    message(FATAL_ERROR "the engine's counters are missing: ${line}")
+  endif ()
+endforeach ()
+
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases BB --sizes 64 --threads 1 --views 2
+    --reference-views 0 --rounds 1 --renderers slicecast-nogl
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "slicecast bench --renderers failed: ${rc}\n${out}${err}")
+endif ()
+file(STRINGS ${OUT}/bench.jsonl lines)
+list(LENGTH lines count)
+if (NOT count EQUAL 1)
+  message(FATAL_ERROR "expected one line, got ${count}: ${lines}")
+endif ()
+if (NOT lines MATCHES "\"renderer\":\"slicecast-nogl\".*\"psnr\":null")
+  message(FATAL_ERROR "expected slicecast-nogl without a PSNR: ${lines}")
+endif ()

@@ -23,7 +23,8 @@ void FillFarFaces(OwnedVolume& vol)
   DispatchScalarType(vol.View.Type, [&](auto tag) {
     using T = decltype(tag);
     T* data = reinterpret_cast<T*>(vol.Bytes.data());
-    const T value = static_cast<T>(std::is_floating_point<T>::value ? 1.2 : (sizeof(T) == 1 ? 60 : 1500));
+    const T value =
+      static_cast<T>(std::is_floating_point<T>::value ? 1.2 : (sizeof(T) == 1 ? 60 : 1500));
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i)
@@ -62,7 +63,8 @@ void ExpectKernelsAgree(const OwnedVolume& vol, std::mt19937& rng)
       SampleRun<T, I, Perspective>(resampler, lookup, slice, row, s, count, scalar);
       SampleRunAVX2<T, I, Perspective>(resampler, lookup, slice, row, s, count, vector);
       for (int i = 0; i < count; ++i)
-        ASSERT_EQ(scalar[i], vector[i]) << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
+        ASSERT_EQ(scalar[i], vector[i])
+          << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
     }
   }
 }
@@ -82,8 +84,8 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
   if (!HasAVX2())
     GTEST_SKIP() << "this CPU has no AVX2";
   std::mt19937 rng(7);
-  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16,
-         ScalarType::Int32, ScalarType::Float32 })
+  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16,
+         ScalarType::UInt16, ScalarType::Int32, ScalarType::Float32 })
   {
     const OwnedVolume vol = MakeVolume(type, { 23, 19, 17 }, 3u, true);
     DispatchScalarType(type, [&](auto tag) {
@@ -110,9 +112,9 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
   if (!HasAVX2())
     GTEST_SKIP() << "this CPU has no AVX2";
-  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16,
-         ScalarType::Int32, ScalarType::UInt32, ScalarType::Int64, ScalarType::UInt64, ScalarType::Float32,
-         ScalarType::Float64 })
+  for (ScalarType type : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16,
+         ScalarType::UInt16, ScalarType::Int32, ScalarType::UInt32, ScalarType::Int64,
+         ScalarType::UInt64, ScalarType::Float32, ScalarType::Float64 })
   {
     OwnedVolume vol = MakeVolume(type, { 23, 19, 17 }, 11u, true);
     FillFarFaces(vol);
@@ -138,12 +140,14 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
               ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
               counters[k] = renderer.Counters();
             }
-            const std::string what = std::string(ScalarTypeName(type)) + (parallel ? " parallel" : " perspective") +
-              (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " + std::to_string(axis) +
-              (sign > 0 ? "+" : "-");
+            const std::string what = std::string(ScalarTypeName(type)) +
+              (parallel ? " parallel" : " perspective") +
+              (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
+              std::to_string(axis) + (sign > 0 ? "+" : "-");
             EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
-            EXPECT_EQ(0, std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
-                           images[0].Pixels.size() * sizeof(glm::vec4)))
+            EXPECT_EQ(0,
+              std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
+                images[0].Pixels.size() * sizeof(glm::vec4)))
               << what;
             EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
           }
@@ -189,6 +193,7 @@ TEST(ScanlineSampler, AVX2OpacityCorrectionGivesTheScalarAlphas)
     CorrectRun(logT.data(), entries, u, n, scalar);
     CorrectRunAVX2(logT.data(), entries, u, n, vector);
     for (int i = 0; i < n; ++i)
-      ASSERT_EQ(0, std::memcmp(&scalar[i], &vector[i], sizeof(float))) << "trial " << trial << " lane " << i;
+      ASSERT_EQ(0, std::memcmp(&scalar[i], &vector[i], sizeof(float)))
+        << "trial " << trial << " lane " << i;
   }
 }
