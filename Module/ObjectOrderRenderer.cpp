@@ -84,10 +84,10 @@ private:
         return;
       }
     }
-    // A leaf, or a node of solid leaves small enough to render as one block (BlockLevels).
+    // A leaf, or a node of solid leaves small enough to render as one block (MaxBlock).
     // (Rendering minified non-solid nodes whole, to save the per-segment work of their
     // children, took more time in transparent samples than it saved on the phantom.)
-    if (level == 0 || (level <= BlockLevels && this->Scene.Solid().IsSolid(level, i, j, k)))
+    if (level == 0 || (size <= MaxBlock && this->Scene.Solid().IsSolid(level, i, j, k)))
     {
       this->RenderBlock(lo, size);
       return;
@@ -258,10 +258,11 @@ private:
     }
   }
 
-  // Solid nodes up to this level (4^3 leaves) are rendered as one block. On the CT head at
-  // 512x512 this cut the scanlines of a frame from 408 k to 292 k and the time by about a
-  // tenth; level 3 saved few more scanlines and lost range-tree culling.
-  static constexpr int BlockLevels = 2;
+  // Solid nodes of up to this many voxels a side are rendered as one block. On the CT head at
+  // 512x512 (leaves of 8) this cut the scanlines of a frame from 408 k to 292 k and the time
+  // by about a tenth; 64 saved few more scanlines and lost range-tree culling, and leaves of
+  // 4 with blocks of 16 to 64 were no faster.
+  static constexpr int MaxBlock = 32;
 
   // Pixels resampled per call of the kernel, and the entries they give (room for the kernel's
   // last group of eight).
