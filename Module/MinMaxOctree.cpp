@@ -10,7 +10,7 @@ namespace
 {
 
 template <class T>
-void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf,
+void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
   const std::array<int, 3>& dims, std::vector<EntryRange>& ranges)
 {
   const T* data = static_cast<const T*>(volume.Scalars);
@@ -18,13 +18,13 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf,
   const std::ptrdiff_t sy = volume.Stride(1), sz = volume.Stride(2);
   for (int c = 0; c < dims[2]; ++c)
   {
-    const int z0 = c * leaf, z1 = std::min(z0 + leaf, n[2] - 1);
+    const int z0 = std::max(c * leaf - margin, 0), z1 = std::min(c * leaf + leaf + margin, n[2] - 1);
     for (int b = 0; b < dims[1]; ++b)
     {
-      const int y0 = b * leaf, y1 = std::min(y0 + leaf, n[1] - 1);
+      const int y0 = std::max(b * leaf - margin, 0), y1 = std::min(b * leaf + leaf + margin, n[1] - 1);
       for (int a = 0; a < dims[0]; ++a)
       {
-        const int x0 = a * leaf, x1 = std::min(x0 + leaf, n[0] - 1);
+        const int x0 = std::max(a * leaf - margin, 0), x1 = std::min(a * leaf + leaf + margin, n[0] - 1);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (int z = z0; z <= z1; ++z)
         {
@@ -58,7 +58,7 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf,
 
 } // namespace
 
-void MinMaxOctree::Build(const Volume& volume, const ScalarMapping& mapping, int leafSize)
+void MinMaxOctree::Build(const Volume& volume, const ScalarMapping& mapping, int leafSize, int margin)
 {
   this->Leaf = leafSize;
   this->Levels.clear();
@@ -69,10 +69,14 @@ void MinMaxOctree::Build(const Volume& volume, const ScalarMapping& mapping, int
   }
   leaves.Ranges.resize(std::size_t(leaves.Dims[0]) * leaves.Dims[1] * leaves.Dims[2]);
   DispatchScalarType(volume.Type, [&](auto tag) {
-    BuildLeaves<decltype(tag)>(volume, mapping, leafSize, leaves.Dims, leaves.Ranges);
+    BuildLeaves<decltype(tag)>(volume, mapping, leafSize, margin, leaves.Dims, leaves.Ranges);
   });
   this->Levels.push_back(std::move(leaves));
+  this->BuildParents();
+}
 
+void MinMaxOctree::BuildParents()
+{
   // Each parent takes the union of its (up to eight) children.
   while (this->Levels.back().Ranges.size() > 1)
   {

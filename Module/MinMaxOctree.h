@@ -33,8 +33,11 @@ struct EntryRange
 class MinMaxOctree
 {
 public:
-  /// Builds the pyramid; `leafSize` is 2, 4 or 8.
-  void Build(const Volume& volume, const ScalarMapping& mapping, int leafSize);
+  /// Builds the pyramid; `leafSize` is 2, 4 or 8. With a `margin`, each leaf's range covers
+  /// `margin` more voxels on every side of its box (clamped to the volume): a margin of 1
+  /// also bounds a ray's sample on the slice before the leaf, and so any mean of two
+  /// consecutive samples of a ray that touches the leaf (RenderSettings::MidSlices).
+  void Build(const Volume& volume, const ScalarMapping& mapping, int leafSize, int margin = 0);
 
   int LeafSize() const { return this->Leaf; }
   int LevelCount() const { return static_cast<int>(this->Levels.size()); }
@@ -54,6 +57,8 @@ private:
     std::array<int, 3> Dims = { 0, 0, 0 };
     std::vector<EntryRange> Ranges;
   };
+  // Levels 1 and up from level 0: each parent the union of its children.
+  void BuildParents();
   int Leaf = 4;
   std::vector<Level> Levels;
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace slicecast
 {
@@ -19,7 +20,7 @@ public:
     , B(band)
     , View(r.Setup)
     , Scene(scene)
-    , Tree(scene.Octree())
+    , Tree(settings.MidSlices ? scene.DilatedOctree() : scene.Octree())
     , Settings(settings)
     , Image(image)
     , Lookup(scene.Mapping())
@@ -142,19 +143,19 @@ private:
     {
       if (this->View.Direction()[a] > 0.0)
         for (int c = c0; c < c1; ++c)
-          this->RenderSegment(c, u0, u1, v0, v1);
+          this->RenderSegment(c, 1, u0, u1, v0, v1);
       else
         for (int c = c1 - 1; c >= c0; --c)
-          this->RenderSegment(c, u0, u1, v0, v1);
+          this->RenderSegment(c, -1, u0, u1, v0, v1);
       return;
     }
     const double eye = this->View.Eye()[a];
     // The first slice at or beyond the eye plane (clamped in double: the eye may be far away).
     const int split = static_cast<int>(std::clamp(std::ceil(eye), double(c0), double(c1)));
     for (int c = split; c < c1; ++c)
-      this->RenderSegment(c, u0, u1, v0, v1);
+      this->RenderSegment(c, 1, u0, u1, v0, v1);
     for (int c = split - 1; c >= c0; --c)
-      this->RenderSegment(c, u0, u1, v0, v1);
+      this->RenderSegment(c, -1, u0, u1, v0, v1);
   }
 
   // Asks for the cache lines of the leaf's voxels, its (L + 1)^3 block, all at once: the
@@ -175,11 +176,11 @@ private:
       }
   }
 
-  // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1).
-  // Per scanline: the pixels of the segment, split into runs of open pixels; per run, the
-  // resampling and lookup for all its pixels at once (eight at a time with AVX2), then
-  // classification and compositing pixel by pixel.
-  void RenderSegment(int c, double u0, double u1, double v0, double v1)
+  // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1), whose
+  // rays go from slice c - dir to c. Per scanline: the pixels of the segment, split into runs
+  // of open pixels; per run, the resampling and lookup for all its pixels at once (eight at a
+  // time with AVX2), then classification and compositing pixel by pixel.
+  void RenderSegment(int c, int dir, double u0, double u1, double v0, double v1)
   {
     FrameCounters& count = this->B.Count;
     int t0, t1;
@@ -216,8 +217,16 @@ private:
         for (int first = s; first < end; first += RunChunk)
         {
           const int n = std::min(RunChunk, end - first);
-          sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries);
-          this->Composite(first, n, pixels, units, bandRow);
+          if (this->Settings.MidSlices)
+          {
+            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+            this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow);
+          }
+          else
+          {
+            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, nullptr);
+            this->Composite(first, n, pixels, units, bandRow);
+          }
         }
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
@@ -264,11 +273,56 @@ private:
   // 4 with blocks of 16 to 64 were no faster.
   static constexpr int MaxBlock = 32;
 
+  // MidSlices: before each pixel's slice sample, its ray's sample halfway back to slice
+  // c - dir, the mean of the two slice samples. The ray's sample on c - dir was taken just
+  // before, unless that slice's block was skipped as empty; then it is taken here.
+  void CompositeMid(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    const ClassificationTable& table = this->R.Table;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    const std::size_t row = std::size_t(t) * this->View.Width();
+    float* prevValue = &this->R.PrevValue[row];
+    int* prevSlice = &this->R.PrevSlice[row];
+    const bool previousExists = c - dir >= 0 && c - dir < this->View.SliceCount();
+    const T* previousPlane = this->Data + (previousExists ? c - dir : c) * this->SliceStride;
+    count.Samples += n;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      const float value = this->Values[i];
+      float previous = prevValue[s];
+      const bool hasPrevious = prevSlice[s] == c - dir ||
+        SampleOnSlice<T, I, Perspective>(this->View, this->Resampler, this->Lookup, previousPlane, c - dir, t, s, previous);
+      prevSlice[s] = c;
+      prevValue[s] = value;
+      const float u = Perspective ? units[s] : 0.0f;
+      glm::vec4& p = pixels[s];
+      bool opaque = false;
+      if (hasPrevious)
+      {
+        ++count.Samples;
+        const int mid = this->Lookup.template operator()<T>(0.5f * (previous + value));
+        opaque = AccumulateSample<Perspective>(table, mid, u, p, terminate, threshold, count.SamplesTransparent);
+      }
+      if (!opaque)
+        opaque = AccumulateSample<Perspective>(table, this->Entries[i], u, p, terminate, threshold, count.SamplesTransparent);
+      if (opaque)
+      {
+        ++count.PixelsTerminated;
+        this->B.Opaque.MarkOpaque(s, bandRow);
+        this->B.Runs.MarkOpaque(s, bandRow);
+      }
+    }
+  }
+
   // Pixels resampled per call of the kernel, and the entries they give (room for the kernel's
   // last group of eight).
   static constexpr int RunChunk = 64;
   int Entries[RunChunk + 8];
   float Alphas[RunChunk + 8]; // perspective: the corrected opacities of the entries
+  float Values[RunChunk + 8]; // MidSlices: the interpolated scalars
 
   ObjectOrderRenderer& R;
   ObjectOrderRenderer::Band& B;
@@ -301,7 +355,13 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   }
   const int w = camera.Width, h = camera.Height;
   const double unit = scene.Transfer().UnitDistance;
-  this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() : unit);
+  const double share = settings.MidSlices ? 0.5 : 1.0; // of the spacing that each sample stands for
+  this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
+  if (settings.MidSlices)
+  {
+    this->PrevValue.assign(std::size_t(w) * h, 0.0f);
+    this->PrevSlice.assign(std::size_t(w) * h, std::numeric_limits<int>::min());
+  }
   if (!camera.Parallel)
   {
     this->PixelUnits.resize(std::size_t(w) * h + 8); // + what the AVX2 kernel reads past a run
@@ -331,7 +391,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
     {
       for (int t = band.Y0; t < band.Y1; ++t)
         for (int s = 0; s < w; ++s)
-          this->PixelUnits[std::size_t(t) * w + s] = static_cast<float>(this->Setup.SampleSpacing(s, t) / unit);
+          this->PixelUnits[std::size_t(t) * w + s] = static_cast<float>(this->Setup.SampleSpacing(s, t) / unit * share);
     }
     DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
       using T = decltype(tag);

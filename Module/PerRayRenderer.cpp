@@ -20,7 +20,6 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
     volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
   const T* data = static_cast<const T*>(volume.Scalars);
-  const double uMax = volume.Dimensions[au] - 1, vMax = volume.Dimensions[av] - 1;
   const int n = view.SliceCount();
   for (int t = 0; t < view.Height(); ++t)
   {
@@ -38,39 +37,38 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         split = view.Direction()[a] > 0.0 ? 0 : n;
       }
-      const float units =
-        Perspective ? static_cast<float>(view.SampleSpacing(s, t) / scene.Transfer().UnitDistance) : 0.0f;
+      const double share = settings.MidSlices ? 0.5 : 1.0;
+      const float units = Perspective
+        ? static_cast<float>(view.SampleSpacing(s, t) / scene.Transfer().UnitDistance * share)
+        : 0.0f;
       glm::vec4& pixel = image.At(s, t);
       bool done = false;
-      auto sampleSlice = [&](int c) {
+      std::uint64_t transparent = 0;
+      auto sampleSlice = [&](int c, int dir) {
         // The same membership the object-order renderer uses: the whole slice as one segment.
-        const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), 0.0, uMax, 0.0, vMax);
-        int s0, s1;
-        scanner.Interval(t, s0, s1);
-        if (s < s0 || s >= s1)
-        {
+        float value;
+        if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, data + c * volume.Stride(a), c, t, s, value))
           return;
-        }
-        int e;
-        SampleRun<T, I, Perspective>(resampler, lookup, data + c * volume.Stride(a), RowPoints(view.Slice(c), t, Perspective), s, 1, &e);
-        if (e < 0)
+        const bool terminate = settings.EarlyTermination;
+        const float threshold = settings.TerminationOpacity;
+        float previous;
+        if (settings.MidSlices && c - dir >= 0 && c - dir < n &&
+          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
-          return;
+          const int mid = lookup.template operator()<T>(0.5f * (previous + value));
+          done = AccumulateSample<Perspective>(table, mid, units, pixel, terminate, threshold, transparent);
+          if (done)
+            return;
         }
-        const glm::vec4 sample = Classify<Perspective>(table, e, units);
-        if (sample.a > 0.0f)
-        {
-          CompositeFrontToBack(pixel, sample);
-          done = settings.EarlyTermination && pixel.a >= settings.TerminationOpacity;
-        }
+        done = AccumulateSample<Perspective>(table, lookup.template operator()<T>(value), units, pixel, terminate, threshold, transparent);
       };
       for (int c = split; c < n && !done; ++c)
       {
-        sampleSlice(c);
+        sampleSlice(c, 1);
       }
       for (int c = split - 1; c >= 0 && !done; --c)
       {
-        sampleSlice(c);
+        sampleSlice(c, -1);
       }
     }
   }
@@ -88,7 +86,8 @@ bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSe
     return false;
   }
   ClassificationTable table;
-  table.Build(scene.Transfer(), camera.Parallel ? view.ParallelSpacing() : scene.Transfer().UnitDistance);
+  table.Build(scene.Transfer(),
+    camera.Parallel ? view.ParallelSpacing() * (settings.MidSlices ? 0.5 : 1.0) : scene.Transfer().UnitDistance);
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
     using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;

@@ -30,6 +30,12 @@ struct RenderSettings
   /// Threads rendering the frame, in bands of image rows; 0: one per hardware thread. The
   /// image is the same, bit for bit, whatever the count.
   int Threads = 1;
+  /// Also sample every ray halfway between consecutive slices, at the mean of its two slice
+  /// samples (linear along the ray), each sample then weighing half the spacing: twice the
+  /// samples, no more voxel reads, and less aliasing of steep transfer functions and thin
+  /// structures seen edge-on (the spacing along a ray is the slice spacing over the cosine of
+  /// its angle to the principal axis, up to 1.7 times the voxel spacing).
+  bool MidSlices = false;
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -80,6 +86,9 @@ public:
   /// NaN voxels of the volume; their samples are transparent.
   std::size_t NaNVoxels() const { return this->NaNs; }
   const MinMaxOctree& Octree() const { return this->Tree; }
+  /// The octree whose leaves also cover one voxel around their boxes, and so the samples
+  /// halfway to neighbouring slices, for RenderSettings::MidSlices (built with the other).
+  const MinMaxOctree& DilatedOctree() const { return this->WideTree; }
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
   const SolidNodes& Solid() const { return this->Solids; }
@@ -89,6 +98,7 @@ private:
   ScalarMapping Map;
   std::size_t NaNs = 0;
   MinMaxOctree Tree;
+  MinMaxOctree WideTree;
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;
@@ -131,6 +141,9 @@ private:
   ViewSetup Setup;
   ClassificationTable Table;
   std::vector<float> PixelUnits; // perspective: spacing of each pixel's ray in unit distances
+  // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
+  std::vector<float> PrevValue;
+  std::vector<int> PrevSlice;
   FrameCounters Count;
   WorkerPool Pool;
   std::vector<Band> Bands; // one per thread

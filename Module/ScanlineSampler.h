@@ -3,6 +3,7 @@
 // where the CPU has AVX2.
 #pragma once
 
+#include "SegmentScanner.h"
 #include "SliceResampler.h"
 #include "ViewSetup.h"
 
@@ -92,24 +93,66 @@ constexpr int VectorOverread()
 }
 
 /// The scalar code: entries[i] is the table entry of pixel s + i of the row, i < n, or -1 for
-/// a NaN sample.
+/// a NaN sample; values[i], unless `values` is null, the interpolated scalar.
 template <class T, Interpolation I, bool Perspective>
 void SampleRun(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
-  const RowPoints& row, int s, int n, int* entries)
+  const RowPoints& row, int s, int n, int* entries, float* values)
 {
   for (int i = 0; i < n; ++i)
   {
     float u, v;
     row.At<Perspective>(s + i, u, v);
-    entries[i] = lookup.template operator()<T>(resampler.Sample(slice, u, v));
+    const float value = resampler.Sample(slice, u, v);
+    entries[i] = lookup.template operator()<T>(value);
+    if (values)
+      values[i] = value;
   }
 }
 
 /// The same in AVX2 (ScanlineSamplerAVX2.cpp), for the types of HasVectorKernel. Writes
-/// entries up to n rounded up to a multiple of 8, so `entries` must have that room.
+/// entries (and values) up to n rounded up to a multiple of 8, so they must have that room.
 template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
-  const RowPoints& row, int s, int n, int* entries);
+  const RowPoints& row, int s, int n, int* entries, float* values);
+
+/// The ray of pixel (s, t) on slice c of the view, whose voxel (0, 0) is at `slice`: whether it
+/// meets the slice, as the whole slice's SegmentScanner decides (the union of the slice's
+/// segments, which the per-ray reference walks), and if so its interpolated value. One pixel
+/// at a time, with the scalar code.
+template <class T, Interpolation I, bool Perspective>
+bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const T* slice, int c, int t, int s, float& value)
+{
+  if (c < 0 || c >= view.SliceCount())
+    return false;
+  const SegmentScanner<Perspective> scanner(
+    view.Slice(c), view.Width(), 0.0, resampler.LastOfU(), 0.0, resampler.LastOfV());
+  int s0, s1;
+  scanner.Interval(t, s0, s1);
+  if (s < s0 || s >= s1)
+    return false;
+  int entry;
+  SampleRun<T, I, Perspective>(resampler, lookup, slice, RowPoints(view.Slice(c), t, Perspective), s, 1, &entry, &value);
+  return true;
+}
+
+/// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel;
+/// true when that makes the pixel opaque. Counts samples that add nothing in `transparent`.
+template <bool Perspective>
+inline bool AccumulateSample(const ClassificationTable& table, int e, float units, glm::vec4& pixel,
+  bool terminate, float threshold, std::uint64_t& transparent)
+{
+  if (e < 0)
+    return false;
+  const glm::vec4 sample = Classify<Perspective>(table, e, units);
+  if (!(sample.a > 0.0f))
+  {
+    ++transparent;
+    return false;
+  }
+  CompositeFrontToBack(pixel, sample);
+  return terminate && pixel.a >= threshold;
+}
 
 /// Perspective opacity correction for a run: alphas[i] = CorrectedOpacity(logT[entries[i]],
 /// units[i]) (0 for a NaN sample, entry -1). The scalar code, and the AVX2 kernel, which
@@ -131,7 +174,7 @@ inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
 
 template <class T, Interpolation I, bool Perspective>
 using SampleRunFunction = void (*)(
-  const SliceResampler<T, I>&, const EntryLookup&, const T*, const RowPoints&, int, int, int*);
+  const SliceResampler<T, I>&, const EntryLookup&, const T*, const RowPoints&, int, int, int*, float*);
 
 /// The kernel for `set`, falling back to the scalar code where the AVX2 one does not exist.
 template <class T, Interpolation I, bool Perspective>

@@ -77,7 +77,7 @@ SLICECAST_AVX2 inline __m256i ClampIndex(__m256i i, __m256i last)
 // first this template sees.
 template <class T, Interpolation I, bool Perspective>
 SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
-  const T* slice, const RowPoints& row, int s, int n, int* entries)
+  const T* slice, const RowPoints& row, int s, int n, int* entries, float* values)
 {
   const __m256 lanes = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
   const __m256 u0 = _mm256_set1_ps(row.U0), du = _mm256_set1_ps(row.dU);
@@ -140,6 +140,8 @@ SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLoo
       e = _mm256_or_si256(e, nan); // all ones: -1
     }
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(entries + i), e);
+    if (values)
+      _mm256_storeu_ps(values + i, value);
   }
 }
 
@@ -193,84 +195,84 @@ void CorrectRunAVX2(
 
 template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
-  const RowPoints& row, int s, int n, int* entries)
+  const RowPoints& row, int s, int n, int* entries, float* values)
 {
-  Kernel<T, I, Perspective>(resampler, lookup, slice, row, s, n, entries);
+  Kernel<T, I, Perspective>(resampler, lookup, slice, row, s, n, entries, values);
 }
 
 // The kernels, for each scalar type of HasVectorKernel, interpolation and projection.
 template void SampleRunAVX2<std::int8_t, Interpolation::Linear, false>(
   const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int8_t, Interpolation::Linear, true>(
   const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, false>(
   const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int8_t*, const RowPoints&, int, int, int*);
+  const std::int8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, true>(
   const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int8_t*, const RowPoints&, int, int, int*);
+  const std::int8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, false>(
   const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*);
+  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, true>(
   const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*);
+  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, false>(
   const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*);
+  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, true>(
   const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*);
+  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int16_t, Interpolation::Linear, false>(
   const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*);
+  const std::int16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int16_t, Interpolation::Linear, true>(
   const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*);
+  const std::int16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, false>(
   const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*);
+  const std::int16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, true>(
   const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*);
+  const std::int16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, false>(
   const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*);
+  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, true>(
   const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*);
+  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, false>(
   const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*);
+  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, true>(
   const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*);
+  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int32_t, Interpolation::Linear, false>(
   const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*);
+  const std::int32_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int32_t, Interpolation::Linear, true>(
   const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*);
+  const std::int32_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, false>(
   const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*);
+  const std::int32_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, true>(
   const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*);
+  const std::int32_t*, const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<float, Interpolation::Linear, false>(
   const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<float, Interpolation::Linear, true>(
   const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<float, Interpolation::Nearest, false>(
   const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 template void SampleRunAVX2<float, Interpolation::Nearest, true>(
   const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*);
+  const RowPoints&, int, int, int*, float*);
 
 #endif
 

@@ -32,6 +32,7 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
   this->NaNs = CountNaN(volume);
   this->Tree.Build(volume, this->Map, leafSize);
+  this->WideTree.Build(volume, this->Map, leafSize, 1);
   this->Function = TransferFunction{};
   return true;
 }

@@ -392,6 +392,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.EarlyTermination = this->EarlyRayTermination != 0;
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
+  settings.MidSlices = this->MidSlices != 0;
   if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
   {
     vtkErrorMacro("The camera cannot see the volume (degenerate view).");
@@ -461,6 +462,7 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
+  os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

@@ -168,7 +168,7 @@ std::string CountersAsJson(const std::string& summary)
   return json + "}";
 }
 
-const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "fixedpoint", "octree3d",
+const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid", "fixedpoint", "octree3d",
   "volpack-dynamic", "volpack-classified" };
 
 } // namespace
@@ -179,8 +179,8 @@ const char* BenchUsage()
          "                       [--reference-views N] [--cases BB,BH,...] [--phantom-shrink N]\n"
          "                       [--renderers slicecast,fixedpoint,...]\n"
          "  cases: BB BB-small BH BONESKIN ENGINE VHBONE VHSKIN (default: all)\n"
-         "  renderers: slicecast slicecast-nogl fixedpoint octree3d volpack-dynamic\n"
-         "             volpack-classified (default: all)\n"
+         "  renderers: slicecast slicecast-nogl slicecast-mid (no GL, MidSlices on) fixedpoint\n"
+         "             octree3d volpack-dynamic volpack-classified (default: all)\n"
          "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
          "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
          "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
@@ -381,10 +381,12 @@ int RunBench(const BenchOptions& o)
                 if (view >= 0 && view < int(references.size()))
                   rgb = ReadPixels(window);
               }
-              else if (name == "slicecast-nogl")
+              else if (name == "slicecast-nogl" || name == "slicecast-mid")
               {
                 auto out = vtkSmartPointer<vtkImageData>::New();
+                ours->SetMidSlices(name == "slicecast-mid");
                 ours->RenderImage(volume, cam, w, h, out);
+                ours->SetMidSlices(false);
                 elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
                 if (view >= 0 && view < int(references.size()))
                 {
@@ -492,8 +494,9 @@ int RunBench(const BenchOptions& o)
     md << "\n### " << t << " thread" << (t > 1 ? "s" : "") << " (median ms per frame over " << o.Views
        << " views; PSNR in dB against the reference)\n\n";
     md << "| data | volume | image | octree-3D | SliceCast | speed-up | SliceCast no GL | fixed point | speed-up "
-          "| VolPack dynamic | VolPack classified | PSNR SliceCast | PSNR fixed point | PSNR octree-3D | PSNR VolPack |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "| SliceCast mid-slices | speed-up | VolPack dynamic | VolPack classified | PSNR SliceCast | PSNR no GL "
+          "| PSNR mid-slices | PSNR fixed point | PSNR octree-3D | PSNR VolPack |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, bool> seen;
     for (const Row& row : rows)
     {
@@ -502,6 +505,7 @@ int RunBench(const BenchOptions& o)
         continue;
       seen[key] = true;
       const Row *ours = find(row.Case, row.Image, "slicecast", t), *nogl = find(row.Case, row.Image, "slicecast-nogl", t),
+                *mid = find(row.Case, row.Image, "slicecast-mid", t),
                 *fixed = find(row.Case, row.Image, "fixedpoint", t), *oct = find(row.Case, row.Image, "octree3d", t),
                 *vd = find(row.Case, row.Image, "volpack-dynamic", 1), *vc = find(row.Case, row.Image, "volpack-classified", 1);
       auto number = [](bool known, const char* format, double value) {
@@ -516,8 +520,9 @@ int RunBench(const BenchOptions& o)
       };
       auto db = [&](const Row* r) { return number(r && !std::isnan(r->PSNR), "%.1f", r ? r->PSNR : 0.0); };
       md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct) << " | " << ms(ours) << " | "
-         << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(vd)
-         << " | " << ms(vc) << " | " << db(ours) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";
+         << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(mid)
+         << " | " << ratio(fixed, mid) << " | " << ms(vd) << " | " << ms(vc) << " | " << db(ours) << " | " << db(nogl)
+         << " | " << db(mid) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";
     }
   }
   WriteSVG(o.Output + "/bench.svg", rows, renderers);
@@ -531,7 +536,8 @@ namespace
 // Two panels: median ms per frame per case and renderer (log scale), and ms against PSNR.
 void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::vector<std::string>& renderers)
 {
-  const char* colours[] = { "#1f77b4", "#17becf", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b" };
+  const char* palette[] = { "#1f77b4", "#17becf", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#7f7f7f" };
+  auto colours = [&](std::size_t k) { return palette[k % (sizeof palette / sizeof palette[0])]; };
   std::vector<std::string> groups;
   for (const Row& r : rows)
   {
@@ -560,11 +566,11 @@ void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::
       for (const Row& r : rows)
         if (r.Case + " " + r.Image + " " + std::to_string(r.Threads) + "t" == groups[g] && r.Renderer == renderers[k])
           svg << "<rect x='" << x0 + int(k) * bar << "' y='" << y(r.MedianMs) << "' width='" << bar - 1 << "' height='"
-              << top + height - y(r.MedianMs) << "' fill='" << colours[k] << "'/>\n";
+              << top + height - y(r.MedianMs) << "' fill='" << colours(k) << "'/>\n";
     svg << "<text transform='translate(" << x0 + 4 << "," << top + height + 8 << ") rotate(60)'>" << groups[g] << "</text>\n";
   }
   for (std::size_t k = 0; k < renderers.size(); ++k)
-    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112 << "' width='10' height='10' fill='" << colours[k]
+    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112 << "' width='10' height='10' fill='" << colours(k)
         << "'/><text x='" << left + int(k) * 110 + 14 << "' y='" << top + height + 121 << "'>" << renderers[k] << "</text>\n";
   // Speed against quality.
   const int py = top + height + 130, ph = 250, pw = 500;
@@ -586,7 +592,7 @@ void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::
     const std::size_t k = std::find(renderers.begin(), renderers.end(), r.Renderer) - renderers.begin();
     const double px = left + (std::log10(std::max(r.MedianMs, 1.0)) - logMin) / (logMax - logMin) * pw;
     const double pyy = py + ph - (r.PSNR - minDb) / (maxDb - minDb) * ph;
-    svg << "<circle cx='" << px << "' cy='" << pyy << "' r='3' fill='" << colours[k % 6] << "'/>\n";
+    svg << "<circle cx='" << px << "' cy='" << pyy << "' r='3' fill='" << colours(k) << "'/>\n";
   }
   svg << "<text x='" << left << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMin) << " ms</text><text x='" << left + pw - 40
       << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMax) << " ms</text>\n";

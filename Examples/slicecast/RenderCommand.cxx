@@ -94,6 +94,7 @@ const char* RenderUsage()
          "  --leaf-size N            octree leaf size 2, 4 or 8 (default 8)\n"
          "  --threads N              rendering threads (default: one per hardware thread)\n"
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
+         "  --mid-slices             also sample halfway between slices (slicecast only)\n"
          "Prints the milliseconds of each frame and their median.";
 }
 
@@ -143,6 +144,8 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
       o.Parallel = true;
     else if (arg == "--no-gl")
       o.NoGL = true;
+    else if (arg == "--mid-slices")
+      o.MidSlices = true;
     else if (arg == "--preset")
     {
       if (!value(v))
@@ -212,6 +215,11 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
     error = "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
     return false;
   }
+  if (o.MidSlices && o.Mapper != MapperKind::SliceCast)
+  {
+    error = "--mid-slices works with the slicecast mapper only";
+    return false;
+  }
   return true;
 }
 
@@ -232,6 +240,7 @@ int RunRender(const RenderOptions& o)
   {
     ours->SetLeafSize(o.LeafSize);
     ours->SetNumberOfThreads(o.Threads);
+    ours->SetMidSlices(o.MidSlices);
   }
   if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper); fixed && o.Threads > 0)
     fixed->SetNumberOfThreads(o.Threads);

@@ -25,6 +25,7 @@ struct RenderOptions
   MapperKind Mapper = MapperKind::SliceCast;
   int Frames = 1;
   bool NoGL = false;
+  bool MidSlices = false;
   int LeafSize = 8; // vtkSliceCastVolumeMapper's default
   int Threads = 0; // 0: the mapper's default (one per hardware thread)
 };

@@ -38,7 +38,9 @@ set(cases
   "CTSkin.Linear.512|${SLICECAST_CRANIUM}|ct-skin|512|512|linear|35"
   "CTSkin.Linear.301x300|${SLICECAST_CRANIUM}|ct-skin|301|300|linear|35"
   "CTBone.Linear.512|${SLICECAST_CRANIUM}|ct-bone|512|512|linear|35"
-  "CTBone.Nearest.301x300|${SLICECAST_CRANIUM}|ct-bone|301|300|nearest|30")
+  "CTBone.Nearest.301x300|${SLICECAST_CRANIUM}|ct-bone|301|300|nearest|30"
+  "Colin27.Linear.MidSlices.512|${SLICECAST_COLIN27}|mri-skin|512|512|linear|35|--mid-slices"
+  "CTSkin.Linear.MidSlices.301x300|${SLICECAST_CRANIUM}|ct-skin|301|300|linear|35|--mid-slices")
 foreach (case IN LISTS cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 label)
@@ -48,9 +50,14 @@ foreach (case IN LISTS cases)
   list(GET fields 4 height)
   list(GET fields 5 interpolation)
   list(GET fields 6 floor)
+  set(options "")
+  list(LENGTH fields count)
+  if (count GREATER 7)
+    list(SUBLIST fields 7 -1 options)
+  endif ()
   add_test(NAME SliceCast.MatchesFixedPoint.${label}
     COMMAND TestSliceCastMatchesFixedPoint ${data} ${preset} ${width} ${height} ${interpolation}
-      ${floor} ${views})
+      ${floor} ${views} ${options})
 endforeach ()
 
 add_test(NAME SliceCast.BadInput COMMAND TestSliceCastBadInput ${SLICECAST_COLIN27})
@@ -84,6 +91,7 @@ if (TARGET slicecast)
       "Usage|2|no input given|render"
       "BadSize|2|bad size|render;x.nii;--size;0x5"
       "NoGLFixedPoint|2|slicecast mapper only|render;x.nii;--no-gl;--mapper;fixedpoint"
+      "MidSlicesFixedPoint|2|slicecast mapper only|render;x.nii;--mid-slices;--mapper;fixedpoint"
       "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png")
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 label)

@@ -9,12 +9,14 @@
 // silhouette of the bounding box; the PSNR over the whole image is printed beside it.
 //
 // Usage: TestSliceCastMatchesFixedPoint DATA PRESET WIDTH HEIGHT linear|nearest MIN_PSNR
-//        VIEW... [--save DIR]
-// where each VIEW is azimuth,elevation,p|o (perspective or orthographic).
+//        VIEW... [--mid-slices] [--save DIR]
+// where each VIEW is azimuth,elevation,p|o (perspective or orthographic); --mid-slices turns
+// on vtkSliceCastVolumeMapper's MidSlices.
 #include "ImageComparison.h"
 #include "MapperComparison.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
+#include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkRendererCollection.h>
@@ -47,10 +49,13 @@ int main(int argc, char* argv[])
   const double minPSNR = std::atof(argv[6]);
   std::vector<std::string> views;
   std::string saveDir;
+  bool midSlices = false;
   for (int i = 7; i < argc; ++i)
   {
     if (std::string(argv[i]) == "--save" && i + 1 < argc)
       saveDir = argv[++i];
+    else if (std::string(argv[i]) == "--mid-slices")
+      midSlices = true;
     else
       views.push_back(argv[i]);
   }
@@ -68,6 +73,7 @@ int main(int argc, char* argv[])
   auto fixed = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
   ours->SetInputData(image);
   fixed->SetInputData(image);
+  vtkSliceCastVolumeMapper::SafeDownCast(ours)->SetMidSlices(midSlices);
   volume->SetMapper(fixed);
   vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(volume, width, height, true);
   vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();

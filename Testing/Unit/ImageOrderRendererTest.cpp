@@ -330,3 +330,39 @@ TEST(ImageOrderRenderer, RefusesBadStepsAndScenes)
   EXPECT_FALSE(renderer.Render(notReady, cam, RenderSettings{}, ImageOrderSettings{}, image));
   EXPECT_FALSE(RenderReference(notReady, cam, image));
 }
+
+// Sampling halfway between slices brings the object-order image closer to the reference
+// where slice sampling aliases: a thin translucent shell seen at 45 degrees to the slices.
+TEST(ObjectOrderRenderer, MidSlicesComeCloserToTheReference)
+{
+  const OwnedVolume vol = MakeSmoothVolume({ 48, 44, 40 });
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  TransferFunction shell;
+  const int n = scene.Mapping().TableSize;
+  shell.Color.assign(n, glm::vec3(0.9f, 0.7f, 0.4f));
+  shell.Opacity.assign(n, 0.0f);
+  for (int i = 0; i < n; ++i)
+  {
+    const double x = double(i) / (n - 1);
+    if (x > 0.40 && x < 0.44)
+      shell.Opacity[i] = 0.5f;
+  }
+  ASSERT_TRUE(scene.SetTransferFunction(shell));
+  for (bool parallel : { true, false })
+    for (const glm::dvec3& from : { glm::dvec3(1.0, 1.0, 0.3), glm::dvec3(-0.2, 1.0, -1.0) })
+    {
+      const Camera cam = MakeCamera(WorldCentre(vol.View), from, 80.0, parallel, 64, 60);
+      RGBAImage reference, plain, mid;
+      ASSERT_TRUE(RenderReference(scene, cam, reference, 0.05));
+      RenderSettings settings;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, plain));
+      settings.MidSlices = true;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, mid));
+      EXPECT_GT(CoveredPixels(reference), cam.Width * cam.Height / 10);
+      const double plainDb = PSNR(reference, plain), midDb = PSNR(reference, mid);
+      EXPECT_GT(midDb, plainDb + 1.0) << (parallel ? "parallel" : "perspective") << ": " << plainDb << " dB without, "
+                                      << midDb << " dB with";
+    }
+}

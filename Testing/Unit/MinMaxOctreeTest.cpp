@@ -27,15 +27,15 @@ double Voxel(const Volume& v, int i, int j, int k)
 
 // Brute-force table-entry range of the closed voxel box a node's samples may touch.
 bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, int i, int j, int k,
-  int& lo, int& hi)
+  int& lo, int& hi, int margin = 0)
 {
   const int size = leaf << level;
   const int idx[3] = { i, j, k };
   int b0[3], b1[3];
   for (int a = 0; a < 3; ++a)
   {
-    b0[a] = idx[a] * size;
-    b1[a] = std::min(b0[a] + size, v.Dimensions[a] - 1);
+    b0[a] = std::max(idx[a] * size - margin, 0);
+    b1[a] = std::min(idx[a] * size + size + margin, v.Dimensions[a] - 1);
   }
   double mn = std::numeric_limits<double>::infinity(), mx = -mn;
   for (int z = b0[2]; z <= b1[2]; ++z)
@@ -93,6 +93,39 @@ TEST(MinMaxOctree, BoundsCoverStencilForEveryScalarType)
       }
     }
   }
+}
+
+// With a margin of one voxel (MidSlices), a node's range is that of its stencil widened by
+// one voxel on every side.
+TEST(MinMaxOctree, MarginWidensTheStencilByOneVoxel)
+{
+  for (ScalarType type : { ScalarType::UInt8, ScalarType::Int16, ScalarType::Float32 })
+    for (int leaf : { 2, 4, 8 })
+    {
+      const OwnedVolume vol = MakeVolume(type, { 19, 11, 14 }, 3u + leaf, true);
+      const auto range = ScalarRange(vol.View);
+      const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
+      MinMaxOctree wide;
+      wide.Build(vol.View, m, leaf, 1);
+      for (int level = 0; level < wide.LevelCount(); ++level)
+      {
+        const auto& d = wide.LevelDimensions(level);
+        for (int k = 0; k < d[2]; ++k)
+          for (int j = 0; j < d[1]; ++j)
+            for (int i = 0; i < d[0]; ++i)
+            {
+              int lo, hi;
+              const EntryRange& r = wide.Node(level, i, j, k);
+              if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi, 1))
+              {
+                EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
+                continue;
+              }
+              EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
+              EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
+            }
+      }
+    }
 }
 
 // Every bilinear or nearest sample inside a leaf classifies to an entry within the leaf's range.

@@ -96,6 +96,39 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
   }
 }
 
+// With samples halfway between slices too: all six principal axes, both projections, early
+// termination on and off, and the eye inside the volume.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithMidSlices)
+{
+  const Case cases[] = { { ScalarType::UInt8, true, true, Interpolation::Linear },
+    { ScalarType::Int16, false, true, Interpolation::Linear },
+    { ScalarType::Float32, false, false, Interpolation::Nearest },
+    { ScalarType::UInt16, true, false, Interpolation::Linear } };
+  for (const Case& k : cases)
+  {
+    const OwnedVolume vol = MakeVolume(k.Type, { 23, 19, 17 }, 9u, true);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 1u, k.Terminate)));
+    RenderSettings settings;
+    settings.EarlyTermination = k.Terminate;
+    settings.Interpolate = k.Interp;
+    settings.MidSlices = true;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : { -1.0, 1.0 })
+      {
+        glm::dvec3 from(0.3, -0.2, 0.25);
+        from[axis] = sign;
+        const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
+        ExpectSameImage(scene, cam, settings,
+          std::string("mid slices ") + ScalarTypeName(k.Type) + (k.Parallel ? " parallel" : " perspective") +
+            " axis " + std::to_string(axis) + (sign > 0 ? "+" : "-"));
+      }
+    const Camera inside = MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 3.0, false, 35, 31, 60.0);
+    ExpectSameImage(scene, inside, settings, std::string("mid slices, eye inside, ") + ScalarTypeName(k.Type));
+  }
+}
+
 // The eye inside the volume: only what lies beyond the near plane is drawn, both ways alike.
 TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
 {
@@ -186,6 +219,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
   const OwnedVolume& vol = t->Data;
   const VolumeScene& scene = t->Scene;
   for (bool parallel : { true, false })
+  for (bool mid : { false, true })
   {
     const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.4, -1.0, 0.3 }, 70.0, parallel, 97, 203);
     RGBAImage images[3];
@@ -194,6 +228,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
     {
       RenderSettings settings;
       settings.Threads = threads;
+      settings.MidSlices = mid;
       ObjectOrderRenderer renderer;
       ASSERT_TRUE(renderer.Render(scene, cam, settings, images[threads - 1]));
       counters[threads - 1] = renderer.Counters();
@@ -205,13 +240,15 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
       ASSERT_EQ(images[i].Pixels.size(), images[0].Pixels.size());
       EXPECT_EQ(0, std::memcmp(images[i].Pixels.data(), images[0].Pixels.data(),
                      images[0].Pixels.size() * sizeof(glm::vec4)))
-        << (i + 1) << " threads, " << (parallel ? "parallel" : "perspective");
+        << (i + 1) << " threads, " << (parallel ? "parallel" : "perspective") << (mid ? ", mid slices" : "");
       EXPECT_EQ(counters[i].Samples, counters[0].Samples);
       EXPECT_EQ(counters[i].PixelsTerminated, counters[0].PixelsTerminated);
     }
     // And still the per-ray walk's image.
     RGBAImage perRay;
-    ASSERT_TRUE(RenderPerRay(scene, cam, RenderSettings{}, perRay));
+    RenderSettings reference;
+    reference.MidSlices = mid;
+    ASSERT_TRUE(RenderPerRay(scene, cam, reference, perRay));
     EXPECT_LE(MaxDifference(images[2], perRay), 1e-5f);
   }
 }

@@ -60,11 +60,15 @@ void ExpectKernelsAgree(const OwnedVolume& vol, std::mt19937& rng)
       row.dQ = Perspective ? slope(rng) * 0.01f : 0.0f;
       const int s = static_cast<int>(rng() % 40), count = 1 + static_cast<int>(rng() % 21);
       int scalar[32], vector[32];
-      SampleRun<T, I, Perspective>(resampler, lookup, slice, row, s, count, scalar);
-      SampleRunAVX2<T, I, Perspective>(resampler, lookup, slice, row, s, count, vector);
+      float scalarValues[32], vectorValues[32];
+      SampleRun<T, I, Perspective>(resampler, lookup, slice, row, s, count, scalar, scalarValues);
+      SampleRunAVX2<T, I, Perspective>(resampler, lookup, slice, row, s, count, vector, vectorValues);
       for (int i = 0; i < count; ++i)
-        ASSERT_EQ(scalar[i], vector[i])
+      {
+        ASSERT_EQ(0, std::memcmp(&scalarValues[i], &vectorValues[i], sizeof(float)))
           << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
+        ASSERT_EQ(scalar[i], vector[i]) << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
+      }
     }
   }
 }
@@ -123,6 +127,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
     ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, true)));
     for (Interpolation interpolation : { Interpolation::Linear, Interpolation::Nearest })
       for (bool parallel : { true, false })
+        for (bool mid : { false, true })
         for (int axis = 0; axis < 3; ++axis)
           for (double sign : { -1.0, 1.0 })
           {
@@ -135,6 +140,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
             {
               RenderSettings settings;
               settings.Interpolate = interpolation;
+              settings.MidSlices = mid;
               settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
               ObjectOrderRenderer renderer;
               ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
