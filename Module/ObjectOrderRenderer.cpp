@@ -287,14 +287,29 @@ private:
     int* prevSlice = &this->R.PrevSlice[row];
     const bool previousExists = c - dir >= 0 && c - dir < this->View.SliceCount();
     const T* previousPlane = this->Data + (previousExists ? c - dir : c) * this->SliceStride;
+    // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
+    int w0 = 0, w1 = -1;
+    auto sampleBefore = [&](int s, float& value) {
+      if (w1 < w0)
+      {
+        WholeSliceInterval<Perspective>(
+          this->View, this->Resampler.LastOfU(), this->Resampler.LastOfV(), c - dir, t, w0, w1);
+        w1 = std::max(w1, w0); // empty, but now known
+      }
+      if (s < w0 || s >= w1)
+        return false;
+      int entry;
+      SampleRun<T, I, Perspective>(this->Resampler, this->Lookup, previousPlane,
+        RowPoints(this->View.Slice(c - dir), t, Perspective), s, 1, &entry, &value);
+      return true;
+    };
     count.Samples += n;
     for (int i = 0; i < n; ++i)
     {
       const int s = first + i;
       const float value = this->Values[i];
       float previous = prevValue[s];
-      const bool hasPrevious = prevSlice[s] == c - dir ||
-        SampleOnSlice<T, I, Perspective>(this->View, this->Resampler, this->Lookup, previousPlane, c - dir, t, s, previous);
+      const bool hasPrevious = prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous));
       prevSlice[s] = c;
       prevValue[s] = value;
       const float u = Perspective ? units[s] : 0.0f;

@@ -115,20 +115,29 @@ template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
   const RowPoints& row, int s, int n, int* entries, float* values);
 
+/// The pixels [s0, s1) of row t whose rays meet slice c of the view at all: the whole slice's
+/// SegmentScanner interval (the union of the slice's segments, which the per-ray reference
+/// walks). False, with an empty interval, for a slice outside the volume.
+template <bool Perspective>
+bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, int c, int t, int& s0, int& s1)
+{
+  s0 = s1 = 0;
+  if (c < 0 || c >= view.SliceCount())
+    return false;
+  const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), 0.0, lastU, 0.0, lastV);
+  scanner.Interval(t, s0, s1);
+  return true;
+}
+
 /// The ray of pixel (s, t) on slice c of the view, whose voxel (0, 0) is at `slice`: whether it
-/// meets the slice, as the whole slice's SegmentScanner decides (the union of the slice's
-/// segments, which the per-ray reference walks), and if so its interpolated value. One pixel
-/// at a time, with the scalar code.
+/// meets the slice (WholeSliceInterval) and if so its interpolated value. One pixel at a time,
+/// with the scalar code.
 template <class T, Interpolation I, bool Perspective>
 bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
   const T* slice, int c, int t, int s, float& value)
 {
-  if (c < 0 || c >= view.SliceCount())
-    return false;
-  const SegmentScanner<Perspective> scanner(
-    view.Slice(c), view.Width(), 0.0, resampler.LastOfU(), 0.0, resampler.LastOfV());
   int s0, s1;
-  scanner.Interval(t, s0, s1);
+  WholeSliceInterval<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), c, t, s0, s1);
   if (s < s0 || s >= s1)
     return false;
   int entry;
