@@ -65,6 +65,11 @@ private:
       box.Lo[a] = lo[a];
       box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
     }
+    if (this->WhollyClipped(box))
+    {
+      ++count.NodesClipped;
+      return;
+    }
     PixelRect footprint = this->View.Footprint(box);
     footprint.Y0 = std::max(footprint.Y0, this->B.Y0) - this->B.Y0; // band rows
     footprint.Y1 = std::min(footprint.Y1, this->B.Y1) - this->B.Y0;
@@ -158,6 +163,27 @@ private:
       this->RenderSegment(c, -1, u0, u1, v0, v1);
   }
 
+  // Whether the box lies wholly outside one clipping plane: the plane's largest value over
+  // the box, term by term, is below zero by more than round-off, so that no point the
+  // scanner would keep is lost.
+  bool WhollyClipped(const IndexBox& box) const
+  {
+    const int axes[3] = { this->View.Axis(), this->View.AxisU(), this->View.AxisV() };
+    for (const glm::dvec4& p : this->R.Planes)
+    {
+      double most = p.w, scale = std::abs(p.w);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double lo = p[k] * box.Lo[axes[k]], hi = p[k] * box.Hi[axes[k]];
+        most += std::max(lo, hi);
+        scale += std::max(std::abs(lo), std::abs(hi));
+      }
+      if (most < -1e-9 * scale)
+        return true;
+    }
+    return false;
+  }
+
   // Asks for the cache lines of the leaf's voxels, its (L + 1)^3 block, all at once: the
   // slices then read them in an order (one plane after another, across x rows) that the
   // hardware prefetcher does not foresee, and each miss would otherwise wait alone.
@@ -196,7 +222,8 @@ private:
       c * this->SliceStride + this->LastInSlice + VectorOverread<T>() < this->VoxelCount ? this->FastRun : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
     const bool terminate = this->Settings.EarlyTermination;
-    const SegmentScanner<Perspective> scanner(slice, width, u0, u1, v0, v1, depthInside);
+    const SegmentScanner<Perspective> scanner(
+      slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->R.Planes, c));
     for (int t = t0; t < t1; ++t)
     {
       int s0, s1;
@@ -293,7 +320,7 @@ private:
       if (w1 < w0)
       {
         WholeSliceInterval<Perspective>(
-          this->View, this->Resampler.LastOfU(), this->Resampler.LastOfV(), c - dir, t, w0, w1);
+          this->View, this->Resampler.LastOfU(), this->Resampler.LastOfV(), this->R.Planes, c - dir, t, w0, w1);
         w1 = std::max(w1, w0); // empty, but now known
       }
       if (s < w0 || s >= w1)
@@ -370,6 +397,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   }
   const int w = camera.Width, h = camera.Height;
   const double unit = scene.Transfer().UnitDistance;
+  this->Planes = this->Setup.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
   const double share = settings.MidSlices ? 0.5 : 1.0; // of the spacing that each sample stands for
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
   if (settings.MidSlices)

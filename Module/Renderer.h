@@ -36,6 +36,9 @@ struct RenderSettings
   /// structures seen edge-on (the spacing along a ray is the slice spacing over the cosine of
   /// its angle to the principal axis, up to 1.7 times the voxel spacing).
   bool MidSlices = false;
+  /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly
+  /// outside one are skipped.
+  std::vector<glm::dvec4> ClipPlanes;
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -48,6 +51,7 @@ struct FrameCounters
   std::uint64_t NodesSkippedEmpty = 0;  // transparent over their whole entry range
   std::uint64_t NodesSkippedOpaque = 0; // footprint already opaque (range-tree query, line B)
   std::uint64_t NodesCulled = 0;        // footprint outside the image
+  std::uint64_t NodesClipped = 0;       // wholly outside a clipping plane
   std::uint64_t RangeQueries = 0;       // 2D range-tree queries
   std::uint64_t LeavesRendered = 0;    // leaves, or solid nodes rendered as one block
   std::uint64_t SliceSegments = 0;
@@ -141,6 +145,7 @@ private:
   ViewSetup Setup;
   ClassificationTable Table;
   std::vector<float> PixelUnits; // perspective: spacing of each pixel's ray in unit distances
+  std::vector<glm::dvec4> Planes; // the clipping planes in slice terms (ViewSetup::SlicePlanes)
   // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;

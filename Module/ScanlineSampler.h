@@ -115,16 +115,19 @@ template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
   const RowPoints& row, int s, int n, int* entries, float* values);
 
-/// The pixels [s0, s1) of row t whose rays meet slice c of the view at all: the whole slice's
-/// SegmentScanner interval (the union of the slice's segments, which the per-ray reference
-/// walks). False, with an empty interval, for a slice outside the volume.
+/// The pixels [s0, s1) of row t whose rays meet slice c of the view at all, inside the clipping
+/// planes (ViewSetup::SlicePlanes): the whole slice's SegmentScanner interval (the union of the
+/// slice's segments, which the per-ray reference walks). False, with an empty interval, for a
+/// slice outside the volume.
 template <bool Perspective>
-bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, int c, int t, int& s0, int& s1)
+bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes, int c,
+  int t, int& s0, int& s1)
 {
   s0 = s1 = 0;
   if (c < 0 || c >= view.SliceCount())
     return false;
-  const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), 0.0, lastU, 0.0, lastV);
+  const SegmentScanner<Perspective> scanner(
+    view.Slice(c), view.Width(), 0.0, lastU, 0.0, lastV, false, SliceClipping::Of(planes, c));
   scanner.Interval(t, s0, s1);
   return true;
 }
@@ -134,10 +137,10 @@ bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, int c, int 
 /// with the scalar code.
 template <class T, Interpolation I, bool Perspective>
 bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
-  const T* slice, int c, int t, int s, float& value)
+  const std::vector<glm::dvec4>& planes, const T* slice, int c, int t, int s, float& value)
 {
   int s0, s1;
-  WholeSliceInterval<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), c, t, s0, s1);
+  WholeSliceInterval<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), planes, c, t, s0, s1);
   if (s < s0 || s >= s1)
     return false;
   int entry;

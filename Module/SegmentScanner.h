@@ -30,16 +30,40 @@ namespace slicecast
 /// planes and in front of the eye (`depthInside`: true at the four corners, hence
 /// everywhere, since depth is a linear-fractional function of the point), those conditions
 /// hold for every pixel and are left out.
+/// Clipping planes for one slice (ViewSetup::SlicePlanes) and the slice's index: a point
+/// (u, v) is kept when every plane's a c + b u + c v + d >= 0.
+struct SliceClipping
+{
+  const glm::dvec4* Planes = nullptr;
+  int Count = 0;
+  double Slice = 0.0;
+
+  static SliceClipping Of(const std::vector<glm::dvec4>& planes, int slice)
+  {
+    return { planes.data(), static_cast<int>(planes.size()), static_cast<double>(slice) };
+  }
+};
+
 template <bool Perspective>
 class SegmentScanner
 {
 public:
+  static constexpr int MaximumPlanes = MaximumClipPlanes;
+
   SegmentScanner(const SliceMap& slice, int width, double u0, double u1, double v0, double v1,
-    bool depthInside = false)
+    bool depthInside = false, SliceClipping clipping = {})
     : Slice(slice)
     , Width(width)
   {
     const SliceMap::Form &U = slice.U, &V = slice.V, &Q = slice.Q, &Z = slice.Z;
+    // Clipping planes: a c + b U/Q + c V/Q + d >= 0 is, times Q > 0, (a c + d) Q + b U + c V >= 0.
+    for (int i = 0; i < std::min(clipping.Count, MaximumPlanes); ++i)
+    {
+      const glm::dvec4& p = clipping.Planes[i];
+      const double k = p.x * clipping.Slice + p.w;
+      this->Add({ k * Q.S + p.y * U.S + p.z * V.S, k * Q.T + p.y * U.T + p.z * V.T, k * Q.C + p.y * U.C + p.z * V.C },
+        Test::AtLeastZero);
+    }
     if (!depthInside)
     {
       this->Add({ Z.S, Z.T, Z.C + 1.0 }, Test::AtLeastZero);   // z >= -1
@@ -157,9 +181,10 @@ private:
 
   const SliceMap& Slice;
   int Width;
-  Bound Bounds[KindCount][7];
+  // Three depth conditions, four edges and the clipping planes.
+  Bound Bounds[KindCount][7 + MaximumPlanes];
   int Count[KindCount] = { 0, 0, 0, 0 };
-  Constant Constants[7];
+  Constant Constants[7 + MaximumPlanes];
   int ConstantCount = 0;
 };
 

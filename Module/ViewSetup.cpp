@@ -184,4 +184,18 @@ bool ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, i
   return depthInside;
 }
 
+std::vector<glm::dvec4> ViewSetup::SlicePlanes(const Volume& volume, const std::vector<glm::dvec4>& world) const
+{
+  // A plane is a row vector: P (M q) = (M^T P) q for q in index space.
+  const glm::dmat4 indexToWorld = volume.DataToWorld * volume.IndexToData;
+  std::vector<glm::dvec4> out;
+  for (std::size_t i = 0; i < world.size() && i < std::size_t(MaximumClipPlanes); ++i)
+  {
+    const glm::dvec4& p = world[i];
+    const glm::dvec4 q = glm::transpose(indexToWorld) * p;
+    out.push_back({ q[this->Principal], q[this->AxisU()], q[this->AxisV()], q.w });
+  }
+  return out;
+}
+
 } // namespace slicecast

@@ -11,6 +11,9 @@
 namespace slicecast
 {
 
+/// Clipping planes the engine honours (as vtkVolumeMapper allows); further ones are ignored.
+constexpr int MaximumClipPlanes = 6;
+
 /// The camera as the engine needs it: VTK's composite projection (world -> clip coordinates,
 /// normalized device coordinates in [-1, 1]^3 after the divide) and the image size. Pixel
 /// (s, t) covers [s, s + 1] x [t, t + 1] of the image, t upward, and its ray goes through the
@@ -141,6 +144,12 @@ public:
   bool SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
 
   const glm::dmat4& IndexToDisplay() const { return this->P; }
+
+  /// Clipping planes given in world space (a plane P keeps the points x with dot(P.xyz, x) +
+  /// P.w >= 0), in this view's slice terms: for each, (a, b, c, d) such that the point (u, v)
+  /// of slice k is kept when a k + b u + c v + d >= 0 (index space, principal axis first).
+  /// The first MaximumClipPlanes only.
+  std::vector<glm::dvec4> SlicePlanes(const Volume& volume, const std::vector<glm::dvec4>& world) const;
 
 private:
   int W = 0, H = 0;

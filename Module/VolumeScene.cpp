@@ -71,7 +71,7 @@ std::string FrameCounters::ToString() const
 {
   std::ostringstream os;
   os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
-     << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled
+     << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled << " clipped=" << this->NodesClipped
      << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
      << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines
      << " scanlines_opaque=" << this->ScanlinesOpaque << " samples=" << this->Samples
@@ -86,6 +86,7 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
   this->NodesSkippedEmpty += o.NodesSkippedEmpty;
   this->NodesSkippedOpaque += o.NodesSkippedOpaque;
   this->NodesCulled += o.NodesCulled;
+  this->NodesClipped += o.NodesClipped;
   this->RangeQueries += o.RangeQueries;
   this->LeavesRendered += o.LeavesRendered;
   this->SliceSegments += o.SliceSegments;

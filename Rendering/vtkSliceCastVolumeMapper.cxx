@@ -9,6 +9,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
@@ -347,9 +348,11 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     {
       vtkWarningMacro("Cropping is not supported yet; it is ignored.");
     }
-    if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0)
+    if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
     {
-      vtkWarningMacro("Clipping planes are not supported yet; they are ignored.");
+      vtkWarningMacro("Only the first " << slicecast::MaximumClipPlanes << " of the "
+                                        << this->ClippingPlanes->GetNumberOfItems()
+                                        << " clipping planes are used.");
     }
   }
 
@@ -393,6 +396,19 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
   settings.MidSlices = this->MidSlices != 0;
+  // Clipping planes, world space: each keeps the side its normal points to.
+  if (this->ClippingPlanes)
+  {
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+    {
+      double n[3], o[3];
+      plane->GetNormal(n);
+      plane->GetOrigin(o);
+      settings.ClipPlanes.push_back(glm::dvec4(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2])));
+    }
+  }
   if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
   {
     vtkErrorMacro("The camera cannot see the volume (degenerate view).");

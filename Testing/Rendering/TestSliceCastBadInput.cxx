@@ -190,8 +190,17 @@ int main(int argc, char* argv[])
   unsupported("gradient opacity", "Gradient opacity", [&] { property->SetGradientOpacity(gradient); },
     [&] { property->DisableGradientOpacityOn(); });
   unsupported("cropping", "Cropping", [&] { mapper->CroppingOn(); }, [&] { mapper->CroppingOff(); });
-  auto plane = vtkSmartPointer<vtkPlane>::New();
-  unsupported("clipping planes", "Clipping planes", [&] { mapper->AddClippingPlane(plane); },
+  // Seven clipping planes, one more than the engine takes (each keeps the whole volume).
+  unsupported("seven clipping planes", "first 6",
+    [&] {
+      for (int i = 0; i < 7; ++i)
+      {
+        auto plane = vtkSmartPointer<vtkPlane>::New();
+        plane->SetOrigin(-1000.0, -1000.0, -1000.0);
+        plane->SetNormal(1.0, 1.0, 1.0);
+        mapper->AddClippingPlane(plane);
+      }
+    },
     [&] { mapper->RemoveAllClippingPlanes(); });
 
   // NaN scalars in an empty corner: a warning, and the same image as zeros there.

@@ -272,3 +272,75 @@ TEST(ObjectOrderRenderer, ThreadCountCanChangeBetweenFrames)
     EXPECT_EQ(MaxDifference(first, image), 0.0f) << threads << " threads";
   }
 }
+
+// Clipping planes: the object-order image is the per-ray walk's over the points the planes
+// keep, for every principal axis, both projections, with and without MidSlices; nodes wholly
+// outside a plane are skipped.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithClippingPlanes)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 27, 23, 21 }, 4u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 2));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 6u, false)));
+  const glm::dvec3 centre = WorldCentre(vol.View);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial)
+  {
+    RenderSettings settings;
+    settings.MidSlices = trial % 3 == 2;
+    settings.EarlyTermination = trial % 2 == 0;
+    const int planes = 1 + trial % 3;
+    for (int k = 0; k < planes; ++k)
+    {
+      const glm::dvec3 n = glm::normalize(glm::dvec3(d(rng), d(rng), d(rng)));
+      // Through a point 1 to 5 units from the centre, on the side the plane clips.
+      const glm::dvec3 through = centre - (3.0 + 2.0 * d(rng)) * n;
+      settings.ClipPlanes.push_back(glm::dvec4(n, -glm::dot(n, through)));
+    }
+    glm::dvec3 from(d(rng), d(rng), d(rng));
+    from[trial % 3] = trial % 2 ? 1.0 : -1.0;
+    const Camera cam = MakeCamera(centre, from, 50.0, trial % 4 < 2, 43, 39);
+    FrameCounters counters;
+    ExpectSameImage(scene, cam, settings, "clipping, trial " + std::to_string(trial), &counters);
+    EXPECT_GT(counters.NodesClipped, 0u) << "trial " << trial;
+  }
+}
+
+// Independent of the reference: a plane through the centre, seen edge-on from the front,
+// blanks the half of the image it clips and leaves the other half as it was.
+TEST(ObjectOrderRenderer, ClippingPlaneKeepsOneHalf)
+{
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 32, 30, 28 }, 3u, 4, 2u, false);
+  ASSERT_TRUE(t);
+  const glm::dvec3 centre = WorldCentre(t->Data.View);
+  // Parallel view down -z; world x grows with the image's s.
+  const Camera cam = MakeCamera(centre, { 0.0, 0.0, 1.0 }, 60.0, true, 64, 64);
+  RGBAImage whole, clipped;
+  ObjectOrderRenderer renderer;
+  RenderSettings settings;
+  ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, whole));
+  settings.ClipPlanes = { glm::dvec4(1.0, 0.0, 0.0, -centre.x) }; // keep x >= centre
+  ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, clipped));
+  int kept = 0, blanked = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+    {
+      if (x == 31 || x == 32)
+        continue; // the plane's own column
+      const glm::vec4 &a = whole.At(x, y), &b = clipped.At(x, y);
+      const bool keptSide = (x < 32) == (cam.WorldToClip[0][0] < 0.0);
+      if (keptSide)
+      {
+        EXPECT_EQ(a, b) << x << "," << y;
+        kept += a.a > 0.0f;
+      }
+      else
+      {
+        EXPECT_EQ(b.a, 0.0f) << x << "," << y;
+        blanked += a.a > 0.0f;
+      }
+    }
+  EXPECT_GT(kept, 300);
+  EXPECT_GT(blanked, 300); // the clipped half did have something to clip
+}

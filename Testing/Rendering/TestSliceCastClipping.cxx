@@ -1,0 +1,92 @@
+// vtkVolumeMapper's clipping planes against vtkFixedPointVolumeRayCastMapper on the Colin27
+// head: one plane through the head, two planes at an angle, and the same under a vtkVolume
+// matrix (the planes are in world space), from a perspective and a parallel view each. Each
+// view must also show the cut: the clipped image differs from the unclipped one.
+//
+// Usage: TestSliceCastClipping COLIN27
+#include "ImageComparison.h"
+#include "MapperComparison.h"
+#include "SceneSetup.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkPlane.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+vtkSmartPointer<vtkPlane> Plane(const double origin[3], double nx, double ny, double nz)
+{
+  auto plane = vtkSmartPointer<vtkPlane>::New();
+  plane->SetOrigin(origin[0], origin[1], origin[2]);
+  plane->SetNormal(nx, ny, nz);
+  return plane;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  if (!head.Data)
+  {
+    return 1;
+  }
+  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  fixedMapper->SetInputData(head.Data);
+  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+
+  int failures = 0;
+  auto check = [&](const std::string& what, const std::vector<vtkSmartPointer<vtkPlane>>& planes) {
+    for (bool parallel : { false, true })
+    {
+      slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel);
+      head.Mapper->RemoveAllClippingPlanes();
+      fixedMapper->RemoveAllClippingPlanes();
+      const slicecast::testing::MapperComparison whole =
+        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      for (const auto& p : planes)
+      {
+        head.Mapper->AddClippingPlane(p);
+        fixedMapper->AddClippingPlane(p);
+      }
+      const slicecast::testing::MapperComparison m =
+        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      // The cut shows: our clipped image is not our whole one.
+      const double cut = slicecast::testing::PSNR(whole.Candidate, m.Candidate, m.Width, m.Height);
+      const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && cut < 30.0;
+      std::printf("%s, %s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), "
+                  "%.2f dB whole; %.2f dB against the unclipped image (below 30): %s\n",
+        what.c_str(), parallel ? "parallel" : "perspective", m.PSNR, m.WholePSNR, cut, ok ? "ok" : "FAIL");
+      failures += ok ? 0 : 1;
+    }
+    head.Mapper->RemoveAllClippingPlanes();
+    fixedMapper->RemoveAllClippingPlanes();
+  };
+
+  double centre[3];
+  const double* c = head.Volume->GetCenter();
+  std::copy(c, c + 3, centre);
+  check("one plane through the centre", { Plane(centre, 1.0, 0.2, 0.1) });
+  const double above[3] = { centre[0], centre[1], centre[2] + 20.0 };
+  check("two planes", { Plane(centre, -0.3, 1.0, 0.0), Plane(above, 0.2, 0.1, -1.0) });
+  head.Volume->SetOrientation(10.0, 25.0, -15.0);
+  head.Volume->SetPosition(5.0, -8.0, 2.0);
+  c = head.Volume->GetCenter();
+  std::copy(c, c + 3, centre);
+  check("one plane, rotated volume", { Plane(centre, 0.5, -1.0, 0.3) });
+  return failures == 0 ? 0 : 1;
+}
