@@ -128,9 +128,8 @@ private:
     }
   }
 
-  // A block's slice segments, front to back: a leaf, or a solid node of `size` voxels. For
-  // perspective the slices on the far side of the eye plane go outward from it in both
-  // directions; each ray meets only one side.
+  // A block's slice segments, front to back: a leaf, or a solid node of `size` voxels; with
+  // cropping, the parts of it in each drawn region, front to back.
   void RenderBlock(const glm::ivec3& lo, int size)
   {
     ++this->B.Count.LeavesRendered;
@@ -144,6 +143,62 @@ private:
     }
     const int c0 = lo[a], c1 = std::min(lo[a] + L, this->Dims[a]); // slices [c0, c1)
     this->Prefetch(lo, size);
+    const Cropping& crop = this->Settings.Crop;
+    if (!crop.On)
+    {
+      this->RenderBox(c0, c1, u0, u1, v0, v1);
+      return;
+    }
+    // The block's range along each index axis (slices as whole numbers), cut by the region
+    // planes into up to three pieces, put in front-to-back order: a grid of boxes, and the
+    // nested loops below visit it front to back for every ray, as the octree's children.
+    struct Piece
+    {
+      int Region;
+      double From, To;
+    };
+    Piece pieces[3][3];
+    int counts[3] = { 0, 0, 0 };
+    double from[3], to[3];
+    from[a] = c0, to[a] = c1, from[au] = u0, to[au] = u1, from[av] = v0, to[av] = v1;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        double f = from[axis], e = to[axis];
+        crop.Clip(axis, r, f, e);
+        if (axis == a) // slices c with f <= c < e
+          f = std::ceil(f), e = std::ceil(e);
+        if (f < e)
+          pieces[axis][counts[axis]++] = { r, f, e };
+      }
+      auto key = [&](const Piece& p) {
+        if (!Perspective)
+          return this->View.Direction()[axis] > 0.0 ? p.From : -p.From;
+        const double eye = this->View.Eye()[axis];
+        return eye < p.From ? p.From - eye : (eye >= p.To ? eye - p.To : -1.0);
+      };
+      std::stable_sort(pieces[axis], pieces[axis] + counts[axis],
+        [&](const Piece& x, const Piece& y) { return key(x) < key(y); });
+    }
+    for (int i = 0; i < counts[2]; ++i)
+      for (int j = 0; j < counts[1]; ++j)
+        for (int k = 0; k < counts[0]; ++k)
+        {
+          const Piece* p[3] = { &pieces[0][k], &pieces[1][j], &pieces[2][i] };
+          if (!crop.Drawn(p[0]->Region, p[1]->Region, p[2]->Region))
+            continue;
+          this->RenderBox(static_cast<int>(p[a]->From), static_cast<int>(p[a]->To), p[au]->From, p[au]->To,
+            p[av]->From, p[av]->To);
+        }
+  }
+
+  // The slice segments of a box: slices [c0, c1), [u0, u1) x [v0, v1) on each, front to back.
+  // For perspective the slices on the far side of the eye plane go outward from it in both
+  // directions; each ray meets only one side.
+  void RenderBox(int c0, int c1, double u0, double u1, double v0, double v1)
+  {
+    const int a = this->View.Axis();
     if (!Perspective)
     {
       if (this->View.Direction()[a] > 0.0)
@@ -168,6 +223,24 @@ private:
   // scanner would keep is lost.
   bool WhollyClipped(const IndexBox& box) const
   {
+    const Cropping& crop = this->Settings.Crop;
+    if (crop.On)
+    {
+      // The regions the closed box touches along each axis (one more at a plane it ends on).
+      int first[3], last[3];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        first[axis] = crop.Region(axis, box.Lo[axis]);
+        last[axis] = crop.Region(axis, box.Hi[axis]);
+      }
+      bool any = false;
+      for (int k = first[2]; k <= last[2] && !any; ++k)
+        for (int j = first[1]; j <= last[1] && !any; ++j)
+          for (int i = first[0]; i <= last[0] && !any; ++i)
+            any = crop.Drawn(i, j, k);
+      if (!any)
+        return true;
+    }
     const int axes[3] = { this->View.Axis(), this->View.AxisU(), this->View.AxisV() };
     for (const glm::dvec4& p : this->R.Planes)
     {
@@ -317,6 +390,9 @@ private:
     // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
     int w0 = 0, w1 = -1;
     auto sampleBefore = [&](int s, float& value) {
+      if (this->Settings.Crop.On)
+        return SampleOnSlice<T, I, Perspective>(this->View, this->Resampler, this->Lookup, this->R.Planes,
+          this->Settings.Crop, previousPlane, c - dir, t, s, value);
       if (w1 < w0)
       {
         WholeSliceInterval<Perspective>(

@@ -48,13 +48,13 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       auto sampleSlice = [&](int c, int dir) {
         // The same membership the object-order renderer uses: the whole slice as one segment.
         float value;
-        if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, data + c * volume.Stride(a), c, t, s, value))
+        if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + c * volume.Stride(a), c, t, s, value))
           return;
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
         float previous;
         if (settings.MidSlices && c - dir >= 0 && c - dir < n &&
-          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
+          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
           const int mid = lookup.template operator()<T>(0.5f * (previous + value));
           done = AccumulateSample<Perspective>(table, mid, units, pixel, terminate, threshold, transparent);

@@ -39,6 +39,8 @@ struct RenderSettings
   /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly
   /// outside one are skipped.
   std::vector<glm::dvec4> ClipPlanes;
+  /// Cropping regions (index space); nodes wholly in regions that are not drawn are skipped.
+  Cropping Crop;
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -51,7 +53,7 @@ struct FrameCounters
   std::uint64_t NodesSkippedEmpty = 0;  // transparent over their whole entry range
   std::uint64_t NodesSkippedOpaque = 0; // footprint already opaque (range-tree query, line B)
   std::uint64_t NodesCulled = 0;        // footprint outside the image
-  std::uint64_t NodesClipped = 0;       // wholly outside a clipping plane
+  std::uint64_t NodesClipped = 0;       // wholly outside a clipping plane or the cropped regions
   std::uint64_t RangeQueries = 0;       // 2D range-tree queries
   std::uint64_t LeavesRendered = 0;    // leaves, or solid nodes rendered as one block
   std::uint64_t SliceSegments = 0;

@@ -132,16 +132,51 @@ bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, const std::
   return true;
 }
 
-/// The ray of pixel (s, t) on slice c of the view, whose voxel (0, 0) is at `slice`: whether it
-/// meets the slice (WholeSliceInterval) and if so its interpolated value. One pixel at a time,
-/// with the scalar code.
-template <class T, Interpolation I, bool Perspective>
-bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
-  const std::vector<glm::dvec4>& planes, const T* slice, int c, int t, int s, float& value)
+/// Whether the ray of pixel (s, t) meets slice c inside the clipping planes and a drawn
+/// cropping region: the whole slice's SegmentScanner interval, or with cropping the union of
+/// the intervals of the slice's drawn region rectangles (the union of the slice's segments,
+/// which the per-ray reference walks).
+template <bool Perspective>
+bool MemberOfSlice(const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes,
+  const Cropping& crop, int c, int t, int s)
 {
   int s0, s1;
-  WholeSliceInterval<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), planes, c, t, s0, s1);
-  if (s < s0 || s >= s1)
+  if (!crop.On)
+    return WholeSliceInterval<Perspective>(view, lastU, lastV, planes, c, t, s0, s1) && s >= s0 && s < s1;
+  if (c < 0 || c >= view.SliceCount())
+    return false;
+  const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
+  int region[3];
+  region[a] = crop.Region(a, c);
+  for (int ru = 0; ru < 3; ++ru)
+    for (int rv = 0; rv < 3; ++rv)
+    {
+      region[au] = ru;
+      region[av] = rv;
+      if (!crop.Drawn(region[0], region[1], region[2]))
+        continue;
+      double u0 = 0.0, u1 = lastU, v0 = 0.0, v1 = lastV;
+      crop.Clip(au, ru, u0, u1);
+      crop.Clip(av, rv, v0, v1);
+      if (!(u0 < u1 && v0 < v1))
+        continue;
+      const SegmentScanner<Perspective> scanner(
+        view.Slice(c), view.Width(), u0, u1, v0, v1, false, SliceClipping::Of(planes, c));
+      scanner.Interval(t, s0, s1);
+      if (s >= s0 && s < s1)
+        return true;
+    }
+  return false;
+}
+
+/// The ray of pixel (s, t) on slice c of the view, whose voxel (0, 0) is at `slice`: whether it
+/// meets the slice (MemberOfSlice) and if so its interpolated value. One pixel at a time, with
+/// the scalar code.
+template <class T, Interpolation I, bool Perspective>
+bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const std::vector<glm::dvec4>& planes, const Cropping& crop, const T* slice, int c, int t, int s, float& value)
+{
+  if (!MemberOfSlice<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), planes, crop, c, t, s))
     return false;
   int entry;
   SampleRun<T, I, Perspective>(resampler, lookup, slice, RowPoints(view.Slice(c), t, Perspective), s, 1, &entry, &value);

@@ -4,6 +4,7 @@
 #include "ViewSetup.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace slicecast
@@ -30,6 +31,31 @@ namespace slicecast
 /// planes and in front of the eye (`depthInside`: true at the four corners, hence
 /// everywhere, since depth is a linear-fractional function of the point), those conditions
 /// hold for every pixel and are left out.
+/// VTK's cropping regions in index space: two planes per axis, Planes[2a] <= Planes[2a + 1],
+/// cut the volume into 27 regions, region (i, j, k) (i along x) drawn when bit i + 3j + 9k of
+/// Flags is set. Along an axis, region 0 is below the first plane, 1 from it up to the second,
+/// 2 from the second on, half-open like the slice segments, so that a point belongs to one.
+struct Cropping
+{
+  bool On = false;
+  std::array<double, 6> Planes = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  int Flags = 0x0002000; // VTK_CROP_SUBVOLUME: the middle region only
+
+  bool Drawn(int i, int j, int k) const { return (this->Flags >> (i + 3 * j + 9 * k)) & 1; }
+  int Region(int axis, double x) const
+  {
+    return x < this->Planes[2 * axis] ? 0 : (x < this->Planes[2 * axis + 1] ? 1 : 2);
+  }
+  /// Region r of an axis, [lo, hi), clipped to [from, to).
+  void Clip(int axis, int r, double& from, double& to) const
+  {
+    if (r > 0)
+      from = std::max(from, this->Planes[2 * axis + r - 1]);
+    if (r < 2)
+      to = std::min(to, this->Planes[2 * axis + r]);
+  }
+};
+
 /// Clipping planes for one slice (ViewSetup::SlicePlanes) and the slice's index: a point
 /// (u, v) is kept when every plane's a c + b u + c v + d >= 0.
 struct SliceClipping

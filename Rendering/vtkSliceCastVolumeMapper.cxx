@@ -344,10 +344,6 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     {
       vtkWarningMacro("Gradient opacity is not supported yet; it is ignored.");
     }
-    if (this->Cropping)
-    {
-      vtkWarningMacro("Cropping is not supported yet; it is ignored.");
-    }
     if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
     {
       vtkWarningMacro("Only the first " << slicecast::MaximumClipPlanes << " of the "
@@ -396,6 +392,28 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
   settings.MidSlices = this->MidSlices != 0;
+  // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin
+  // plus index times spacing, without the direction matrix, as the fixed-point mapper takes
+  // them); the engine's index space starts at the extent's first point.
+  settings.Crop.On = this->Cropping != 0;
+  if (settings.Crop.On)
+  {
+    double origin[3], spacing[3];
+    vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+    input->GetOrigin(origin);
+    input->GetSpacing(spacing);
+    const int* extent = input->GetExtent();
+    for (int a = 0; a < 3; ++a)
+    {
+      double p0 = (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
+      double p1 = (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
+      if (p0 > p1)
+        std::swap(p0, p1);
+      settings.Crop.Planes[2 * a] = p0;
+      settings.Crop.Planes[2 * a + 1] = p1;
+    }
+    settings.Crop.Flags = this->CroppingRegionFlags;
+  }
   // Clipping planes, world space: each keeps the side its normal points to.
   if (this->ClippingPlanes)
   {

@@ -27,8 +27,7 @@
  * Not supported yet (each gives one warning or error, never a crash): more than one
  * component (error, nothing drawn); cell scalars (error); blend modes other than composite
  * (error); shading and gradient opacity (warning, drawn unshaded without gradient
- * opacity); cropping (warning, ignored); clipping planes beyond the sixth (warning,
- * ignored); intermixed geometry (the
+ * opacity); clipping planes beyond the sixth (warning, ignored); intermixed geometry (the
  * image is drawn over the scene without depth); a volume with fewer than two voxels along
  * an axis (error).
  *

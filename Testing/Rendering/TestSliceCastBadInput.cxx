@@ -189,7 +189,6 @@ int main(int argc, char* argv[])
   gradient->AddPoint(50.0, 1.0);
   unsupported("gradient opacity", "Gradient opacity", [&] { property->SetGradientOpacity(gradient); },
     [&] { property->DisableGradientOpacityOn(); });
-  unsupported("cropping", "Cropping", [&] { mapper->CroppingOn(); }, [&] { mapper->CroppingOff(); });
   // Seven clipping planes, one more than the engine takes (each keeps the whole volume).
   unsupported("seven clipping planes", "first 6",
     [&] {

@@ -344,3 +344,73 @@ TEST(ObjectOrderRenderer, ClippingPlaneKeepsOneHalf)
   EXPECT_GT(kept, 300);
   EXPECT_GT(blanked, 300); // the clipped half did have something to clip
 }
+
+// Cropping: the object-order image is the per-ray walk's over the points in drawn regions,
+// for VTK's five named flag sets and random ones, every principal axis, both projections,
+// with and without MidSlices and a clipping plane; nodes wholly in hidden regions are skipped.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithCropping)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::UInt8, { 26, 24, 22 }, 5u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 2));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 3u, false)));
+  const glm::dvec3 centre = WorldCentre(vol.View);
+  // VTK_CROP_SUBVOLUME, _FENCE, _INVERTED_FENCE, _CROSS, _INVERTED_CROSS, then random sets.
+  std::vector<int> flags = { 0x0002000, 0x2ebfeba, 0x5140145, 0x0417410, 0x7be8bef };
+  std::mt19937 rng(8);
+  for (int i = 0; i < 4; ++i)
+    flags.push_back(static_cast<int>(rng() & 0x7ffffff));
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (std::size_t f = 0; f < flags.size(); ++f)
+    for (int view = 0; view < 3; ++view)
+    {
+      RenderSettings settings;
+      settings.Crop.On = true;
+      settings.Crop.Flags = flags[f];
+      // Planes inside the volume, one of them on a voxel plane.
+      settings.Crop.Planes = { 7.3, 17.0, 6.0, 15.6, 5.5, 14.2 };
+      settings.MidSlices = view == 2;
+      settings.EarlyTermination = f % 2 == 0;
+      if (f == 3)
+        settings.ClipPlanes = { glm::dvec4(glm::normalize(glm::dvec3(1.0, 0.3, -0.2)), 0.0) };
+      if (f == 3)
+        settings.ClipPlanes[0].w = -glm::dot(glm::dvec3(settings.ClipPlanes[0]), centre - glm::dvec3(4.0, 0.0, 0.0));
+      glm::dvec3 from(d(rng), d(rng), d(rng));
+      from[view] = f % 2 ? 1.0 : -1.0;
+      const Camera cam = MakeCamera(centre, from, 50.0, (f + view) % 2 == 0, 45, 41);
+      const std::string what = "cropping flags " + std::to_string(flags[f]) + ", view " + std::to_string(view);
+      RGBAImage objectOrder, perRay;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder)) << what;
+      ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay)) << what;
+      EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
+      EXPECT_GT(CoveredPixels(perRay), 40) << what;
+      if (f < 5)
+        EXPECT_GT(renderer.Counters().NodesClipped, 0u) << what;
+    }
+}
+
+// Cropping with every region drawn is no cropping, and with none draws nothing.
+TEST(ObjectOrderRenderer, CroppingAllOrNothing)
+{
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 24, 22, 20 }, 9u, 4, 4u, false);
+  ASSERT_TRUE(t);
+  for (bool parallel : { true, false })
+  {
+    const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.3, -1.0, 0.4 }, 50.0, parallel, 40, 40);
+    RenderSettings settings;
+    RGBAImage plain, all, none;
+    ObjectOrderRenderer renderer;
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, plain));
+    settings.Crop.On = true;
+    settings.Crop.Planes = { 5.0, 12.5, 4.2, 15.0, 6.0, 9.0 };
+    settings.Crop.Flags = 0x7ffffff;
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, all));
+    settings.Crop.Flags = 0;
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, none));
+    EXPECT_GT(CoveredPixels(plain), 200);
+    EXPECT_EQ(MaxDifference(plain, all), 0.0f);
+    EXPECT_EQ(CoveredPixels(none), 0);
+    EXPECT_GT(renderer.Counters().NodesClipped, 0u);
+  }
+}

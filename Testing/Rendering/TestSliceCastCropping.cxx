@@ -1,0 +1,79 @@
+// vtkVolumeMapper's cropping regions against vtkFixedPointVolumeRayCastMapper on the Colin27
+// head: VTK's five named flag sets (subvolume, fence, inverted fence, cross, inverted cross)
+// with planes through the head, from a perspective and a parallel view each. Each view must
+// also show the cropping: the cropped image differs from the uncropped one.
+//
+// Usage: TestSliceCastCropping COLIN27
+#include "ImageComparison.h"
+#include "MapperComparison.h"
+#include "SceneSetup.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <cstdio>
+#include <string>
+
+int main(int argc, char* argv[])
+{
+  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  if (!head.Data)
+  {
+    return 1;
+  }
+  vtkSmartPointer<vtkVolumeMapper> fixed = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  fixed->SetInputData(head.Data);
+  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+
+  // Planes at about a third and two thirds of the head along each axis, in data coordinates.
+  double bounds[6];
+  head.Data->GetBounds(bounds);
+  double planes[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    planes[2 * a] = bounds[2 * a] + 0.37 * (bounds[2 * a + 1] - bounds[2 * a]);
+    planes[2 * a + 1] = bounds[2 * a] + 0.71 * (bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  struct Flags
+  {
+    const char* Name;
+    void (vtkVolumeMapper::*Set)();
+  };
+  const Flags sets[] = { { "subvolume", &vtkVolumeMapper::SetCroppingRegionFlagsToSubVolume },
+    { "fence", &vtkVolumeMapper::SetCroppingRegionFlagsToFence },
+    { "inverted fence", &vtkVolumeMapper::SetCroppingRegionFlagsToInvertedFence },
+    { "cross", &vtkVolumeMapper::SetCroppingRegionFlagsToCross },
+    { "inverted cross", &vtkVolumeMapper::SetCroppingRegionFlagsToInvertedCross } };
+
+  int failures = 0;
+  for (const Flags& flags : sets)
+    for (bool parallel : { false, true })
+    {
+      slicecast::SetupCamera(renderer, head.Volume, 35.0, 25.0, parallel);
+      head.Mapper->CroppingOff();
+      fixed->CroppingOff();
+      const slicecast::testing::MapperComparison whole =
+        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
+      for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), fixed.GetPointer() })
+      {
+        m->CroppingOn();
+        m->SetCroppingRegionPlanes(planes);
+        (m->*flags.Set)();
+      }
+      const slicecast::testing::MapperComparison m =
+        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
+      const double cut = slicecast::testing::PSNR(whole.Candidate, m.Candidate, m.Width, m.Height);
+      const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 50 && cut < 40.0;
+      std::printf("%s, %s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), "
+                  "%.2f dB whole; %.2f dB against the uncropped image (below 40: not the same): %s\n",
+        flags.Name, parallel ? "parallel" : "perspective", m.PSNR, m.WholePSNR, cut, ok ? "ok" : "FAIL");
+      failures += ok ? 0 : 1;
+    }
+  return failures == 0 ? 0 : 1;
+}
