@@ -147,14 +147,15 @@ private:
     EndAfterFloor,
     KindCount
   };
+  // No default member values: the arrays below are not zeroed on every construction.
   struct Bound
   {
-    double T = 0.0, C = 0.0; // crossing(t) = T (t + 1/2) + C
+    double T, C; // crossing(t) = T (t + 1/2) + C
   };
   struct Constant // beta = 0: the same answer along the whole row
   {
-    double T = 0.0, C = 0.0; // alpha(t) = T (t + 1/2) + C
-    Test Kind = Test::AtLeastZero;
+    double T, C; // alpha(t) = T (t + 1/2) + C
+    Test Kind;
   };
 
   // The form U - e Q of the plane u = e, the same for both segments it separates.
