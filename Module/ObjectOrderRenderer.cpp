@@ -81,7 +81,7 @@ private:
     // Line (B), asked of leaves too: about a fifth of the leaves of a head behind its skin
     // are wholly covered by the time the walk reaches them, and a query costs far less than
     // scanning their slices' rows to find every pixel closed.
-    if (this->Settings.EarlyTermination)
+    if (this->Settings.EarlyTermination || this->Settings.DepthLimits)
     {
       ++count.RangeQueries;
       if (this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
@@ -294,7 +294,8 @@ private:
     const SampleRunFunction<T, I, Perspective> sampleRun =
       c * this->SliceStride + this->LastInSlice + VectorOverread<T>() < this->VoxelCount ? this->FastRun : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
-    const bool terminate = this->Settings.EarlyTermination;
+    // Pixels close when their rays saturate or meet opaque geometry.
+    const bool closing = this->Settings.EarlyTermination || this->Settings.DepthLimits;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->R.Planes, c));
     for (int t = t0; t < t1; ++t)
@@ -308,12 +309,14 @@ private:
       glm::vec4* pixels = &this->Image.At(0, t);
       const float* units = Perspective ? &this->R.PixelUnits[std::size_t(t) * width] : nullptr;
       const int bandRow = t - this->B.Y0;
-      int s = terminate ? this->B.Runs.NextOpen(s0, bandRow) : s0;
+      if (this->Settings.DepthLimits)
+        this->StopAtGeometry(slice.Z.Row(t), t, s0, s1, bandRow);
+      int s = closing ? this->B.Runs.NextOpen(s0, bandRow) : s0;
       if (s >= s1)
         ++count.ScanlinesOpaque;
       while (s < s1)
       {
-        const int end = terminate ? this->B.Runs.OpenRunEnd(s, s1, bandRow) : s1;
+        const int end = closing ? this->B.Runs.OpenRunEnd(s, s1, bandRow) : s1;
         for (int first = s; first < end; first += RunChunk)
         {
           const int n = std::min(RunChunk, end - first);
@@ -329,6 +332,22 @@ private:
           }
         }
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
+      }
+    }
+  }
+
+  // Closes the open pixels of [s0, s1) on row t whose slice point (depth z) lies beyond the
+  // geometry in front of them: their rays stop there, before this slice's samples.
+  void StopAtGeometry(const ScanlineForm& z, int t, int s0, int s1, int bandRow)
+  {
+    const float* limits = this->Settings.DepthLimits + std::size_t(t) * this->View.Width();
+    for (int s = this->B.Runs.NextOpen(s0, bandRow); s < s1; s = this->B.Runs.NextOpen(s + 1, bandRow))
+    {
+      if (z.At(s) > limits[s])
+      {
+        ++this->B.Count.PixelsAtGeometry;
+        this->B.Opaque.MarkOpaque(s, bandRow);
+        this->B.Runs.MarkOpaque(s, bandRow);
       }
     }
   }
@@ -483,7 +502,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   }
   if (!camera.Parallel)
   {
-    this->PixelUnits.resize(std::size_t(w) * h + 8); // + what the AVX2 kernel reads past a run
+    this->PixelUnits.resize(std::size_t(w) * h);
   }
 
   // Bands: one per thread and frame when single-threaded; otherwise about four per thread
@@ -501,7 +520,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
     Band& band = this->Bands[thread];
     band.Y0 = index * bandRows;
     band.Y1 = std::min(h, band.Y0 + bandRows);
-    if (settings.EarlyTermination)
+    if (settings.EarlyTermination || settings.DepthLimits)
     {
       band.Opaque.Reset(w, band.Y1 - band.Y0);
       band.Runs.Reset(w, band.Y1 - band.Y0);

@@ -50,6 +50,13 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         float value;
         if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + c * volume.Stride(a), c, t, s, value))
           return;
+        // Geometry in front of this slice point: the ray stops.
+        if (settings.DepthLimits &&
+          view.Slice(c).Z.Row(t).At(s) > settings.DepthLimits[std::size_t(t) * view.Width() + s])
+        {
+          done = true;
+          return;
+        }
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
         float previous;

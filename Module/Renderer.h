@@ -41,6 +41,10 @@ struct RenderSettings
   std::vector<glm::dvec4> ClipPlanes;
   /// Cropping regions (index space); nodes wholly in regions that are not drawn are skipped.
   Cropping Crop;
+  /// Opaque geometry in the scene: per pixel (width x height, rows from the bottom) the
+  /// normalized-device depth of the nearest surface, or null for none. A ray stops at its first
+  /// slice beyond its pixel's depth, before that slice's samples.
+  const float* DepthLimits = nullptr;
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -62,6 +66,7 @@ struct FrameCounters
   std::uint64_t Samples = 0;            // resampling points interpolated
   std::uint64_t SamplesTransparent = 0; // of those, samples whose opacity is zero
   std::uint64_t PixelsTerminated = 0;   // rays stopped early
+  std::uint64_t PixelsAtGeometry = 0;   // rays stopped by opaque geometry (DepthLimits)
 
   std::string ToString() const;
   FrameCounters& operator+=(const FrameCounters& o);

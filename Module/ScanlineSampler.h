@@ -203,7 +203,8 @@ inline bool AccumulateSample(const ClassificationTable& table, int e, float unit
 
 /// Perspective opacity correction for a run: alphas[i] = CorrectedOpacity(logT[entries[i]],
 /// units[i]) (0 for a NaN sample, entry -1). The scalar code, and the AVX2 kernel, which
-/// writes up to n rounded up to a multiple of 8 and reads `units` that far.
+/// writes `alphas` and reads `entries` up to n rounded up to a multiple of 8, but reads
+/// `units` only up to n.
 void CorrectRun(
   const float* logTransparency, const int* entries, const float* units, int n, float* alphas);
 void CorrectRunAVX2(

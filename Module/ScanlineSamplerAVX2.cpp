@@ -179,7 +179,8 @@ SLICECAST_AVX2 void CorrectKernel(
     const __m256i nan = _mm256_cmpgt_epi32(_mm256_setzero_si256(), e); // entry -1
     const __m256 logT =
       _mm256_i32gather_ps(logTransparency, _mm256_max_epi32(e, _mm256_setzero_si256()), 4);
-    const __m256 x = _mm256_mul_ps(logT, _mm256_loadu_ps(units + i));
+    // Only the run's own units: past its end they belong to other rows, maybe other threads.
+    const __m256 x = _mm256_mul_ps(logT, _mm256_maskload_ps(units + i, valid));
     const __m256 alpha = _mm256_sub_ps(_mm256_set1_ps(1.0f), ExpNonPositive8(x));
     _mm256_storeu_ps(alphas + i, _mm256_andnot_ps(_mm256_castsi256_ps(nan), alpha));
   }

@@ -76,7 +76,7 @@ std::string FrameCounters::ToString() const
      << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines
      << " scanlines_opaque=" << this->ScanlinesOpaque << " samples=" << this->Samples
      << " samples_transparent=" << this->SamplesTransparent
-     << " pixels_terminated=" << this->PixelsTerminated;
+     << " pixels_terminated=" << this->PixelsTerminated << " pixels_at_geometry=" << this->PixelsAtGeometry;
   return os.str();
 }
 
@@ -95,6 +95,7 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
   this->Samples += o.Samples;
   this->SamplesTransparent += o.SamplesTransparent;
   this->PixelsTerminated += o.PixelsTerminated;
+  this->PixelsAtGeometry += o.PixelsAtGeometry;
   return *this;
 }
 

@@ -146,6 +146,7 @@ struct vtkSliceCastVolumeMapper::Internals
   slicecast::ObjectOrderRenderer Renderer;
   slicecast::RGBAImage Image;
   std::vector<unsigned char> Bytes;
+  std::vector<float> DepthLimits; // IntermixIntersectingGeometry: NDC depth per image pixel
 
   vtkMTimeType VolumeTime = 0;
   vtkDataArray* VolumeArray = nullptr;
@@ -392,6 +393,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
   settings.MidSlices = this->MidSlices != 0;
+  if (in.DepthLimits.size() == std::size_t(width) * height)
+    settings.DepthLimits = in.DepthLimits.data();
   // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin
   // plus index times spacing, without the direction matrix, as the fixed-point mapper takes
   // them); the engine's index space starts at the extent's first point.
@@ -448,7 +451,30 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // a zero-sized viewport: nothing to draw into
   }
-  if (!this->RenderFrame(vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio()))
+  // Opaque geometry drawn before the volume: the depth buffer over the viewport, taken at
+  // the image's pixel centres, stops the rays.
+  std::vector<float>& limits = this->Internal->DepthLimits;
+  limits.clear();
+  if (this->IntermixIntersectingGeometry && ren->GetNumberOfPropsRendered() > 0)
+  {
+    int vw = 0, vh = 0, vx = 0, vy = 0;
+    ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
+    if (float* z = ren->GetRenderWindow()->GetZbufferData(vx, vy, vx + vw - 1, vy + vh - 1))
+    {
+      limits.resize(std::size_t(w) * h);
+      for (int t = 0; t < h; ++t)
+        for (int s = 0; s < w; ++s)
+        {
+          const int sx = std::min(vw - 1, static_cast<int>((s + 0.5) * vw / w));
+          const int sy = std::min(vh - 1, static_cast<int>((t + 0.5) * vh / h));
+          limits[std::size_t(t) * w + s] = 2.0f * z[std::size_t(sy) * vw + sx] - 1.0f;
+        }
+      delete[] z;
+    }
+  }
+  const bool rendered = this->RenderFrame(vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio());
+  limits.clear();
+  if (!rendered)
   {
     return;
   }
@@ -497,6 +523,7 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
+  os << indent << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off") << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

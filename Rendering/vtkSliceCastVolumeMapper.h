@@ -27,9 +27,8 @@
  * Not supported yet (each gives one warning or error, never a crash): more than one
  * component (error, nothing drawn); cell scalars (error); blend modes other than composite
  * (error); shading and gradient opacity (warning, drawn unshaded without gradient
- * opacity); clipping planes beyond the sixth (warning, ignored); intermixed geometry (the
- * image is drawn over the scene without depth); a volume with fewer than two voxels along
- * an axis (error).
+ * opacity); clipping planes beyond the sixth (warning, ignored); a volume with fewer than
+ * two voxels along an axis (error).
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread
@@ -103,6 +102,18 @@ public:
   vtkSetMacro(FixedPointNearest, vtkTypeBool);
   vtkGetMacro(FixedPointNearest, vtkTypeBool);
   vtkBooleanMacro(FixedPointNearest, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Opaque geometry in the same renderer (drawn before volumes) stops the rays at the depth
+   * buffer, as in vtkFixedPointVolumeRayCastMapper: a surface inside the volume cuts it.
+   * On by default, as there. Off: the image is drawn over the scene at the depth of the
+   * volume's nearest corner.
+   */
+  vtkSetClampMacro(IntermixIntersectingGeometry, vtkTypeBool, 0, 1);
+  vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkBooleanMacro(IntermixIntersectingGeometry, vtkTypeBool);
   ///@}
 
   ///@{
@@ -201,6 +212,7 @@ protected:
   double ImageSampleDistance = 1.0;
   vtkTypeBool FixedPointNearest = 1;
   vtkTypeBool MidSlices = 0;
+  vtkTypeBool IntermixIntersectingGeometry = 1;
   int NumberOfThreads = 0;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 

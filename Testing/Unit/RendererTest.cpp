@@ -414,3 +414,61 @@ TEST(ObjectOrderRenderer, CroppingAllOrNothing)
     EXPECT_GT(renderer.Counters().NodesClipped, 0u);
   }
 }
+
+// Opaque geometry: with a depth limit per pixel (here a tilted surface cutting through the
+// volume, and a hole where nothing is), the object-order image is the per-ray walk's, for
+// every principal axis, both projections, with and without early termination and MidSlices.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithDepthLimits)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::UInt16, { 25, 23, 21 }, 12u);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 7u, false)));
+  const glm::dvec3 centre = WorldCentre(vol.View);
+  const int w = 47, h = 43;
+  for (int view = 0; view < 12; ++view)
+  {
+    glm::dvec3 from(0.3, -0.25, 0.2);
+    from[view % 3] = view % 2 ? 1.0 : -1.0;
+    const bool parallel = view % 4 < 2;
+    const Camera cam = MakeCamera(centre, from, 50.0, parallel, w, h);
+    // The depth of the volume's centre, and a surface tilted about it.
+    const glm::dvec4 c = cam.WorldToClip * glm::dvec4(centre, 1.0);
+    const double zc = c.z / c.w;
+    std::vector<float> limits(std::size_t(w) * h);
+    for (int t = 0; t < h; ++t)
+      for (int s = 0; s < w; ++s)
+        limits[std::size_t(t) * w + s] =
+          (s > 30 && t > 25) ? 1.0f : static_cast<float>(zc + 0.01 * (s - w / 2) * (parallel ? 1.0 : 0.1));
+    RenderSettings settings;
+    settings.DepthLimits = limits.data();
+    settings.EarlyTermination = view % 3 != 0;
+    settings.MidSlices = view % 5 == 1;
+    FrameCounters counters;
+    ExpectSameImage(scene, cam, settings, "depth limits, view " + std::to_string(view), &counters);
+    EXPECT_GT(counters.PixelsAtGeometry, 50u) << "view " << view;
+  }
+}
+
+// Geometry at the near plane hides the volume; at the far plane it changes nothing.
+TEST(ObjectOrderRenderer, DepthLimitsAtNearAndFar)
+{
+  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 24, 22, 20 }, 5u, 4, 3u, false);
+  ASSERT_TRUE(t);
+  for (bool parallel : { true, false })
+  {
+    const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.4, 0.9, -0.3 }, 50.0, parallel, 36, 34);
+    RenderSettings settings;
+    RGBAImage plain, far, near;
+    ObjectOrderRenderer renderer;
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, plain));
+    std::vector<float> limits(36 * 34, 1.0f);
+    settings.DepthLimits = limits.data();
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, far));
+    std::fill(limits.begin(), limits.end(), -1.0f);
+    ASSERT_TRUE(renderer.Render(t->Scene, cam, settings, near));
+    EXPECT_GT(CoveredPixels(plain), 100);
+    EXPECT_EQ(MaxDifference(plain, far), 0.0f);
+    EXPECT_EQ(CoveredPixels(near), 0);
+  }
+}
