@@ -33,7 +33,11 @@ public:
     , LastInSlice((Dims[r.Setup.AxisU()] - 1) * scene.GetVolume().Stride(r.Setup.AxisU()) +
         (Dims[r.Setup.AxisV()] - 1) * scene.GetVolume().Stride(r.Setup.AxisV()))
     , VoxelCount(std::ptrdiff_t(Dims[0]) * Dims[1] * Dims[2])
-    , FastRun(ChooseSampleRun<T, I, Perspective>(settings.Instructions))
+    // The AVX2 kernel addresses a slice with 32-bit offsets: slices of more than 2^31 voxels
+    // (volumes far beyond memory today) take the scalar code.
+    , FastRun(LastInSlice + VectorOverread<T>() < std::numeric_limits<std::int32_t>::max()
+          ? ChooseSampleRun<T, I, Perspective>(settings.Instructions)
+          : &SampleRun<T, I, Perspective>)
     , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
   {
   }
