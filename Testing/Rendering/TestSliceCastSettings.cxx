@@ -1,0 +1,71 @@
+// The mapper's own settings: their defaults, set and get round trips (with the clamps), and
+// PrintSelf printing each as "Name: value". No window.
+//
+// Usage: TestSliceCastSettings
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <vtkSmartPointer.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+int failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  std::printf("%s: %s\n", what.c_str(), ok ? "ok" : "FAIL");
+  failures += ok ? 0 : 1;
+}
+
+std::string Printed(vtkSliceCastVolumeMapper* m)
+{
+  std::ostringstream os;
+  m->Print(os);
+  return os.str();
+}
+
+} // namespace
+
+int main()
+{
+  auto m = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  Check(m->GetLeafSize() == 8 && m->GetEarlyRayTermination() == 1 && m->GetNumberOfThreads() == 0 &&
+      m->GetFixedPointNearest() == 1 && m->GetMidSlices() == 0 && m->GetIntermixIntersectingGeometry() == 1 &&
+      m->GetImageSampleDistance() == 1.0 && m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0,
+    "defaults");
+  const std::string defaults = Printed(m);
+  for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0", "FixedPointNearest: On",
+         "MidSlices: Off", "IntermixIntersectingGeometry: On", "ImageSampleDistance: 1", "TerminationOpacity: ",
+         "LastFrame: " })
+    Check(defaults.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
+
+  m->SetLeafSize(4);
+  m->EarlyRayTerminationOff();
+  m->SetNumberOfThreads(3);
+  m->FixedPointNearestOff();
+  m->MidSlicesOn();
+  m->IntermixIntersectingGeometryOff();
+  m->SetImageSampleDistance(2.5);
+  m->SetTerminationOpacity(0.9);
+  Check(m->GetLeafSize() == 4 && m->GetEarlyRayTermination() == 0 && m->GetNumberOfThreads() == 3 &&
+      m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 && m->GetIntermixIntersectingGeometry() == 0 &&
+      m->GetImageSampleDistance() == 2.5 && m->GetTerminationOpacity() == 0.9,
+    "set and get");
+  const std::string set = Printed(m);
+  for (const char* line : { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3", "FixedPointNearest: Off",
+         "MidSlices: On", "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9" })
+    Check(set.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
+
+  m->SetNumberOfThreads(1000);
+  m->SetImageSampleDistance(0.0);
+  m->SetTerminationOpacity(2.0);
+  m->SetIntermixIntersectingGeometry(5);
+  Check(m->GetNumberOfThreads() == 256 && m->GetImageSampleDistance() == 0.1 && m->GetTerminationOpacity() == 1.0 &&
+      m->GetIntermixIntersectingGeometry() == 1,
+    "clamps");
+  return failures == 0 ? 0 : 1;
+}
