@@ -442,12 +442,14 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
 void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->Timer->StartTimer();
+  const double lastTime = this->TimeToDraw;
   this->TimeToDraw = 0.0;
   int width = 0, height = 0;
   ren->GetTiledSize(&width, &height);
-  const int w = static_cast<int>(width / this->ImageSampleDistance);
-  const int h = static_cast<int>(height / this->ImageSampleDistance);
-  if (w < 1 || h < 1)
+  const double distance = this->NextImageSampleDistance(vol, lastTime);
+  const int w = std::max(1, static_cast<int>(width / distance));
+  const int h = std::max(1, static_cast<int>(height / distance));
+  if (width < 1 || height < 1)
   {
     return; // a zero-sized viewport: nothing to draw into
   }
@@ -491,6 +493,23 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }
 
+double vtkSliceCastVolumeMapper::NextImageSampleDistance(vtkVolume* vol, double lastTime)
+{
+  double distance = this->ImageSampleDistance;
+  const double allocated = vol->GetAllocatedRenderTime();
+  if (this->AutoAdjustSampleDistances && allocated > 0.0 && allocated < 1.0)
+  {
+    const double lo = std::min(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
+    const double hi = std::max(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
+    const double last = std::clamp(this->LastImageSampleDistance, lo, hi);
+    // The last frame's time scales with the pixels, 1 / distance^2.
+    const double wanted = lastTime > 0.0 ? last * std::sqrt(lastTime / allocated) : last;
+    distance = std::clamp(std::clamp(wanted, last / 1.5, last * 1.5), lo, hi);
+  }
+  this->LastImageSampleDistance = distance;
+  return distance;
+}
+
 bool vtkSliceCastVolumeMapper::RenderImage(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkImageData* output)
 {
@@ -524,6 +543,10 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
   os << indent << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off") << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << (this->AutoAdjustSampleDistances ? "On" : "Off") << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

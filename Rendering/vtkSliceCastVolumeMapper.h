@@ -144,6 +144,27 @@ public:
 
   ///@{
   /**
+   * Level of detail, as vtkFixedPointVolumeRayCastMapper's AutoAdjustSampleDistances (on by
+   * default, as there). When the volume's allocated render time is below one second (an
+   * interactor sets it from its desired update rate while the user drags), each frame's
+   * image sample distance is the last one times sqrt(last frame's time / allocated time),
+   * within [MinimumImageSampleDistance, MaximumImageSampleDistance] (defaults 1 and 10) and
+   * at most a factor of 1.5 from the last, so that the resolution changes smoothly. Other
+   * frames (a still render) use ImageSampleDistance, at full quality. Off: always
+   * ImageSampleDistance. GetLastImageSampleDistance() gives what the last frame used.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MinimumImageSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  vtkGetMacro(LastImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
    * What the accelerators did in the last frame: octree nodes entered, nodes skipped as
    * transparent, nodes skipped because their footprint was already opaque, resampling
    * points taken, rays terminated early.
@@ -213,6 +234,10 @@ protected:
   vtkTypeBool FixedPointNearest = 1;
   vtkTypeBool MidSlices = 0;
   vtkTypeBool IntermixIntersectingGeometry = 1;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  double MinimumImageSampleDistance = 1.0;
+  double MaximumImageSampleDistance = 10.0;
+  double LastImageSampleDistance = 1.0;
   int NumberOfThreads = 0;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
@@ -224,6 +249,9 @@ private:
   bool UpdateScene(vtkVolume* vol);
   // UpdateScene, then renders into Internal's byte image.
   bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
+  // The image sample distance of the next window frame (AutoAdjustSampleDistances), from the
+  // last frame's time; records it as LastImageSampleDistance.
+  double NextImageSampleDistance(vtkVolume* vol, double lastTime);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -35,12 +35,15 @@ int main()
   auto m = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
   Check(m->GetLeafSize() == 8 && m->GetEarlyRayTermination() == 1 && m->GetNumberOfThreads() == 0 &&
       m->GetFixedPointNearest() == 1 && m->GetMidSlices() == 0 && m->GetIntermixIntersectingGeometry() == 1 &&
-      m->GetImageSampleDistance() == 1.0 && m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0,
+      m->GetImageSampleDistance() == 1.0 && m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0 &&
+      m->GetAutoAdjustSampleDistances() == 1 && m->GetMinimumImageSampleDistance() == 1.0 &&
+      m->GetMaximumImageSampleDistance() == 10.0,
     "defaults");
   const std::string defaults = Printed(m);
   for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0", "FixedPointNearest: On",
          "MidSlices: Off", "IntermixIntersectingGeometry: On", "ImageSampleDistance: 1", "TerminationOpacity: ",
-         "LastFrame: " })
+         "AutoAdjustSampleDistances: On", "MinimumImageSampleDistance: 1", "MaximumImageSampleDistance: 10",
+         "LastImageSampleDistance: 1", "LastFrame: " })
     Check(defaults.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
   m->SetLeafSize(4);
@@ -51,13 +54,20 @@ int main()
   m->IntermixIntersectingGeometryOff();
   m->SetImageSampleDistance(2.5);
   m->SetTerminationOpacity(0.9);
+  m->AutoAdjustSampleDistancesOff();
+  m->SetMinimumImageSampleDistance(2.0);
+  m->SetMaximumImageSampleDistance(6.0);
+  Check(m->GetAutoAdjustSampleDistances() == 0 && m->GetMinimumImageSampleDistance() == 2.0 &&
+      m->GetMaximumImageSampleDistance() == 6.0,
+    "set and get, level of detail");
   Check(m->GetLeafSize() == 4 && m->GetEarlyRayTermination() == 0 && m->GetNumberOfThreads() == 3 &&
       m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 && m->GetIntermixIntersectingGeometry() == 0 &&
       m->GetImageSampleDistance() == 2.5 && m->GetTerminationOpacity() == 0.9,
     "set and get");
   const std::string set = Printed(m);
   for (const char* line : { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3", "FixedPointNearest: Off",
-         "MidSlices: On", "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9" })
+         "MidSlices: On", "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9",
+         "AutoAdjustSampleDistances: Off", "MinimumImageSampleDistance: 2", "MaximumImageSampleDistance: 6" })
     Check(set.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
   m->SetNumberOfThreads(1000);
