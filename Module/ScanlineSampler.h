@@ -1,6 +1,8 @@
 // Resampling and table lookup for a run of pixels of one scanline: the part of the per-sample
 // work that does not depend on the pixels already composited, done eight pixels at a time
-// where the CPU has AVX2.
+// where the CPU has AVX2. Also the one-pixel helpers that the object-order renderer and the
+// per-ray reference share, so that both decide alike: whether a ray meets a slice (clipping
+// planes and cropping included), its sample there, and compositing one sample.
 #pragma once
 
 #include "SegmentScanner.h"
