@@ -56,6 +56,31 @@ bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, 
   return true;
 }
 
+// Every node of `tree` holds exactly its stencil's entries (its box widened by `margin`
+// voxels), widened by one against round-off; nodes of NaN only hold an empty range.
+void ExpectStencilRanges(const OwnedVolume& vol, const ScalarMapping& m, const MinMaxOctree& tree, int leaf, int margin)
+{
+  const ScalarType type = vol.View.Type;
+  for (int level = 0; level < tree.LevelCount(); ++level)
+  {
+    const auto& d = tree.LevelDimensions(level);
+    for (int k = 0; k < d[2]; ++k)
+      for (int j = 0; j < d[1]; ++j)
+        for (int i = 0; i < d[0]; ++i)
+        {
+          int lo, hi;
+          const EntryRange& r = tree.Node(level, i, j, k);
+          if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi, margin))
+          {
+            EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
+            continue;
+          }
+          EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
+          EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
+        }
+  }
+}
+
 } // namespace
 
 // A node's range must contain every voxel its interpolation stencil can reach, at every
@@ -72,25 +97,7 @@ TEST(MinMaxOctree, BoundsCoverStencilForEveryScalarType)
       MinMaxOctree tree;
       tree.Build(vol.View, m, leaf);
       ASSERT_EQ(tree.LevelDimensions(tree.LevelCount() - 1), (std::array<int, 3>{ 1, 1, 1 }));
-      for (int level = 0; level < tree.LevelCount(); ++level)
-      {
-        const auto& d = tree.LevelDimensions(level);
-        for (int k = 0; k < d[2]; ++k)
-          for (int j = 0; j < d[1]; ++j)
-            for (int i = 0; i < d[0]; ++i)
-            {
-              int lo, hi;
-              const EntryRange& r = tree.Node(level, i, j, k);
-              if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi))
-              {
-                EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
-                continue;
-              }
-              // Exactly the stencil's entries, widened by one against round-off.
-              EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
-              EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
-            }
-      }
+      ExpectStencilRanges(vol, m, tree, leaf, 0);
     }
   }
 }
@@ -107,24 +114,7 @@ TEST(MinMaxOctree, MarginWidensTheStencilByOneVoxel)
       const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
       MinMaxOctree wide;
       wide.Build(vol.View, m, leaf, 1);
-      for (int level = 0; level < wide.LevelCount(); ++level)
-      {
-        const auto& d = wide.LevelDimensions(level);
-        for (int k = 0; k < d[2]; ++k)
-          for (int j = 0; j < d[1]; ++j)
-            for (int i = 0; i < d[0]; ++i)
-            {
-              int lo, hi;
-              const EntryRange& r = wide.Node(level, i, j, k);
-              if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi, 1))
-              {
-                EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
-                continue;
-              }
-              EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
-              EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
-            }
-      }
+      ExpectStencilRanges(vol, m, wide, leaf, 1);
     }
 }
 
