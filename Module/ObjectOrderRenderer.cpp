@@ -340,6 +340,14 @@ private:
     }
   }
 
+  // Pixel s of band row bandRow takes no more samples: the range tree and the opaque runs
+  // learn it together.
+  void Close(int s, int bandRow)
+  {
+    this->B.Opaque.MarkOpaque(s, bandRow);
+    this->B.Runs.MarkOpaque(s, bandRow);
+  }
+
   // Closes the open pixels of [s0, s1) on row t whose slice point (depth z) lies beyond the
   // geometry in front of them: their rays stop there, before this slice's samples.
   void StopAtGeometry(const ScanlineForm& z, int t, int s0, int s1, int bandRow)
@@ -350,8 +358,7 @@ private:
       if (z.At(s) > limits[s])
       {
         ++this->B.Count.PixelsAtGeometry;
-        this->B.Opaque.MarkOpaque(s, bandRow);
-        this->B.Runs.MarkOpaque(s, bandRow);
+        this->Close(s, bandRow);
       }
     }
   }
@@ -384,8 +391,7 @@ private:
       if (terminate && p.a >= threshold)
       {
         ++count.PixelsTerminated;
-        this->B.Opaque.MarkOpaque(s, bandRow);
-        this->B.Runs.MarkOpaque(s, bandRow);
+        this->Close(s, bandRow);
       }
     }
   }
@@ -452,8 +458,7 @@ private:
       if (opaque)
       {
         ++count.PixelsTerminated;
-        this->B.Opaque.MarkOpaque(s, bandRow);
-        this->B.Runs.MarkOpaque(s, bandRow);
+        this->Close(s, bandRow);
       }
     }
   }

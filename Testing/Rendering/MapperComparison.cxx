@@ -81,5 +81,16 @@ MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, 
   return r;
 }
 
+bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with, const MapperComparison& without,
+  const char* offName, long litDivisor)
+{
+  const double apart = PSNR(without.Candidate, with.Candidate, with.Width, with.Height);
+  const bool ok = with.PSNR >= 33.0 && with.LitChannels > long(with.Width) * with.Height / litDivisor && apart < 40.0;
+  std::printf("%s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), %.2f dB whole; "
+              "%.2f dB against %s (below 40: not the same): %s\n",
+    what.c_str(), with.PSNR, with.WholePSNR, apart, offName, ok ? "ok" : "FAIL");
+  return ok;
+}
+
 } // namespace testing
 } // namespace slicecast

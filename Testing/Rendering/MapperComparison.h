@@ -8,6 +8,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
+#include <string>
 #include <vector>
 
 class vtkRenderWindow;
@@ -48,6 +49,14 @@ HeadScene MakeHeadScene(int argc, char* argv[]);
 /// volume's input already) and compares the two images.
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
   vtkVolumeMapper* reference, vtkVolumeMapper* candidate);
+
+/// The verdict of a feature test (clipping, cropping, intermixed geometry): `with` compares
+/// the feature's image with the fixed-point mapper's, which must reach 33 dB off the box
+/// silhouette with more than width * height / litDivisor lit channels; `without` is the same
+/// scene with the feature off, whose SliceCast image must differ (below 40 dB), so that the
+/// feature shows. Prints one line naming `what` and `offName`; true when it passed.
+bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with, const MapperComparison& without,
+  const char* offName, long litDivisor);
 
 } // namespace testing
 } // namespace slicecast

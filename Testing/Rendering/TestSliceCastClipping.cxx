@@ -65,12 +65,8 @@ int main(int argc, char* argv[])
       }
       const slicecast::testing::MapperComparison m =
         slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
-      // The cut shows: our clipped image is not our whole one.
-      const double cut = slicecast::testing::PSNR(whole.Candidate, m.Candidate, m.Width, m.Height);
-      const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && cut < 40.0;
-      std::printf("%s, %s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), "
-                  "%.2f dB whole; %.2f dB against the unclipped image (below 40: not the same): %s\n",
-        what.c_str(), parallel ? "parallel" : "perspective", m.PSNR, m.WholePSNR, cut, ok ? "ok" : "FAIL");
+      const bool ok = slicecast::testing::FeatureShowsAndMatches(
+        what + ", " + (parallel ? "parallel" : "perspective"), m, whole, "the unclipped image", 20);
       failures += ok ? 0 : 1;
     }
     head.Mapper->RemoveAllClippingPlanes();

@@ -68,11 +68,8 @@ int main(int argc, char* argv[])
       }
       const slicecast::testing::MapperComparison m =
         slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
-      const double cut = slicecast::testing::PSNR(whole.Candidate, m.Candidate, m.Width, m.Height);
-      const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 50 && cut < 40.0;
-      std::printf("%s, %s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), "
-                  "%.2f dB whole; %.2f dB against the uncropped image (below 40: not the same): %s\n",
-        flags.Name, parallel ? "parallel" : "perspective", m.PSNR, m.WholePSNR, cut, ok ? "ok" : "FAIL");
+      const bool ok = slicecast::testing::FeatureShowsAndMatches(
+        std::string(flags.Name) + ", " + (parallel ? "parallel" : "perspective"), m, whole, "the uncropped image", 50);
       failures += ok ? 0 : 1;
     }
   return failures == 0 ? 0 : 1;

@@ -66,11 +66,8 @@ int main(int argc, char* argv[])
     const slicecast::testing::MapperComparison off =
       slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
     head.Mapper->IntermixIntersectingGeometryOn();
-    const double cut = slicecast::testing::PSNR(off.Candidate, m.Candidate, m.Width, m.Height);
-    const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && cut < 40.0;
-    std::printf("sphere half inside, %s: PSNR %.2f dB against the fixed-point mapper off the box silhouette "
-                "(floor 33), %.2f dB whole; %.2f dB against intermixing off (below 40: not the same): %s\n",
-      parallel ? "parallel" : "perspective", m.PSNR, m.WholePSNR, cut, ok ? "ok" : "FAIL");
+    const bool ok = slicecast::testing::FeatureShowsAndMatches(
+      std::string("sphere half inside, ") + (parallel ? "parallel" : "perspective"), m, off, "intermixing off", 20);
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;
