@@ -20,7 +20,7 @@ namespace slicecast
 /// evaluates them: pixel s maps to (U0 + s dU, V0 + s dV), divided by Q0 + s dQ for
 /// perspective. A pure function of (slice, t, s), so that the object-order renderer and the
 /// per-ray reference take the same points whatever pixels each call covers. They lie within
-/// about 1e-4 voxel of ResamplingPoint's exact ones (ViewSetup tests).
+/// about 1e-4 voxel of the exact points (U / Q, V / Q) in double precision (ViewSetup tests).
 struct RowPoints
 {
   float U0 = 0.0f, dU = 0.0f, V0 = 0.0f, dV = 0.0f, Q0 = 1.0f, dQ = 0.0f;

@@ -76,22 +76,6 @@ struct SliceMap
   ScanlineMap Row(int t) const { return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) }; }
 };
 
-/// The resampling point of pixel s on a scanline, (U / Q, V / Q), exactly (in double
-/// precision). The renderers take RowPoints' single-precision points instead. Which pixels
-/// have a point on a slice segment is SegmentScanner's business.
-template <bool Perspective>
-inline void ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
-{
-  u = m.U.At(s);
-  v = m.V.At(s);
-  if (Perspective)
-  {
-    const double r = 1.0 / m.Q.At(s); // the one division per sample
-    u *= r;
-    v *= r;
-  }
-}
-
 /// Everything about a view that does not change from node to node: computed once a frame.
 ///
 /// Principal axis: the voxel axis most parallel to the view direction in index space (for

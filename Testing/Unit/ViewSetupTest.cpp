@@ -25,6 +25,22 @@ Volume BoxVolume(std::array<int, 3> dims)
   return v;
 }
 
+// The resampling point of pixel s on a scanline, (U / Q, V / Q), exactly (in double
+// precision): what the slice maps mean, against which the renderers' single-precision
+// RowPoints are checked.
+template <bool Perspective>
+void ResamplingPoint(const ScanlineMap& m, int s, double& u, double& v)
+{
+  u = m.U.At(s);
+  v = m.V.At(s);
+  if (Perspective)
+  {
+    const double r = 1.0 / m.Q.At(s);
+    u *= r;
+    v *= r;
+  }
+}
+
 } // namespace
 
 // The point a slice map gives for pixel (s, t) projects, through the full camera matrix
