@@ -14,6 +14,7 @@
 #include "WorkerPool.h"
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -98,8 +99,10 @@ public:
   std::size_t NaNVoxels() const { return this->NaNs; }
   const MinMaxOctree& Octree() const { return this->Tree; }
   /// The octree whose leaves also cover one voxel around their boxes, and so the samples
-  /// halfway to neighbouring slices, for RenderSettings::MidSlices (built with the other).
-  const MinMaxOctree& DilatedOctree() const { return this->WideTree; }
+  /// halfway to neighbouring slices, for RenderSettings::MidSlices. Built on first use (a
+  /// second pass over the volume, which scenes that never use MidSlices do not pay), under a
+  /// lock, and kept until the volume changes.
+  const MinMaxOctree& DilatedOctree() const;
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
   const SolidNodes& Solid() const { return this->Solids; }
@@ -109,7 +112,10 @@ private:
   ScalarMapping Map;
   std::size_t NaNs = 0;
   MinMaxOctree Tree;
-  MinMaxOctree WideTree;
+  int LeafSize = DefaultLeafSize;
+  mutable std::mutex WideLock;
+  mutable bool WideBuilt = false;
+  mutable MinMaxOctree WideTree;
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;

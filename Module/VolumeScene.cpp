@@ -7,6 +7,11 @@ namespace slicecast
 
 bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why)
 {
+  {
+    const std::lock_guard<std::mutex> lock(this->WideLock);
+    this->WideBuilt = false;
+    this->WideTree = MinMaxOctree{};
+  }
   auto fail = [&](const char* reason) {
     if (why)
     {
@@ -32,9 +37,20 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
   this->NaNs = CountNaN(volume);
   this->Tree.Build(volume, this->Map, leafSize);
-  this->WideTree.Build(volume, this->Map, leafSize, 1);
+  this->LeafSize = leafSize;
   this->Function = TransferFunction{};
   return true;
+}
+
+const MinMaxOctree& VolumeScene::DilatedOctree() const
+{
+  const std::lock_guard<std::mutex> lock(this->WideLock);
+  if (!this->WideBuilt)
+  {
+    this->WideTree.Build(this->Data, this->Map, this->LeafSize, 1);
+    this->WideBuilt = true;
+  }
+  return this->WideTree;
 }
 
 bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* why)
