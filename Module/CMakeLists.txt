@@ -10,6 +10,7 @@ set(engine_sources
   RangeTree2D.cpp
   Scalars.cpp
   ScanlineSamplerAVX2.cpp
+  Shading.cpp
   TransferFunction.cpp
   ViewSetup.cpp
   Volume.cpp
@@ -25,6 +26,7 @@ set(engine_headers
   Scalars.h
   ScanlineSampler.h
   SegmentScanner.h
+  Shading.h
   SliceResampler.h
   TransferFunction.h
   ViewSetup.h

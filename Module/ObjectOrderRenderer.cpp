@@ -327,12 +327,15 @@ private:
           if (this->Settings.MidSlices)
           {
             sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
-            this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow);
+            this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow, points);
           }
           else
           {
             sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, nullptr);
-            this->Composite(first, n, pixels, units, bandRow);
+            if (this->R.Light.IsOn())
+              this->Composite<true>(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+            else
+              this->Composite<false>(first, n, pixels, units, bandRow, points, 0);
           }
         }
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
@@ -363,8 +366,11 @@ private:
     }
   }
 
-  // Classifies and composites pixels [first, first + n) of a row from their table entries.
-  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow)
+  // Classifies and composites pixels [first, first + n) of a row from their table entries;
+  // Lit: with shading or gradient opacity, from the gradients of the slice at sliceOffset.
+  template <bool Lit>
+  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points,
+    std::ptrdiff_t sliceOffset)
   {
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->R.Table;
@@ -385,7 +391,18 @@ private:
         ++count.SamplesTransparent;
         continue;
       }
-      const glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
+      glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
+      if constexpr (Lit)
+      {
+        float u, v;
+        points.At<Perspective>(s, u, v);
+        sample = this->R.Light.At(this->Resampler, sliceOffset, u, v).Apply(sample);
+        if (!(sample.a > 0.0f))
+        {
+          ++count.SamplesTransparent;
+          continue;
+        }
+      }
       glm::vec4& p = pixels[s];
       CompositeFrontToBack(p, sample);
       if (terminate && p.a >= threshold)
@@ -405,8 +422,11 @@ private:
   // MidSlices: before each pixel's slice sample, its ray's sample halfway back to slice
   // c - dir, the mean of the two slice samples. The ray's sample on c - dir was taken just
   // before, unless that slice's block was skipped as empty; then it is taken here.
-  void CompositeMid(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units, int bandRow)
+  void CompositeMid(
+    int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points)
   {
+    const SampleLight& light = this->R.Light;
+    const bool lit = light.IsOn();
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->R.Table;
     const bool terminate = this->Settings.EarlyTermination;
@@ -447,14 +467,29 @@ private:
       const float u = Perspective ? units[s] : 0.0f;
       glm::vec4& p = pixels[s];
       bool opaque = false;
+      // Lit: the slice sample's light, and the mid sample's, the mean of its two slice samples'.
+      LightFactors here, between;
+      if (lit)
+      {
+        float su, sv;
+        points.At<Perspective>(s, su, sv);
+        here = light.At(this->Resampler, c * this->SliceStride, su, sv);
+        if (hasPrevious)
+        {
+          RowPoints(this->View.Slice(c - dir), t, Perspective).At<Perspective>(s, su, sv);
+          between = light.At(this->Resampler, (c - dir) * this->SliceStride, su, sv).Mean(here);
+        }
+      }
       if (hasPrevious)
       {
         ++count.Samples;
         const int mid = this->Lookup.template operator()<T>(0.5f * (previous + value));
-        opaque = AccumulateSample<Perspective>(table, mid, u, p, terminate, threshold, count.SamplesTransparent);
+        opaque = AccumulateSample<Perspective>(
+          table, mid, u, lit ? &between : nullptr, p, terminate, threshold, count.SamplesTransparent);
       }
       if (!opaque)
-        opaque = AccumulateSample<Perspective>(table, this->Entries[i], u, p, terminate, threshold, count.SamplesTransparent);
+        opaque = AccumulateSample<Perspective>(
+          table, this->Entries[i], u, lit ? &here : nullptr, p, terminate, threshold, count.SamplesTransparent);
       if (opaque)
       {
         ++count.PixelsTerminated;
@@ -504,6 +539,7 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   this->Planes = this->Setup.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
   const double share = settings.MidSlices ? 0.5 : 1.0; // of the spacing that each sample stands for
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
+  this->Light = PrepareLight(scene, settings, this->Shades);
   if (settings.MidSlices)
   {
     this->PrevValue.assign(std::size_t(w) * h, 0.0f);

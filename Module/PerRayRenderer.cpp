@@ -12,7 +12,7 @@ namespace
 
 template <class T, Interpolation I, bool Perspective>
 void WalkRays(const VolumeScene& scene, const ViewSetup& view, const ClassificationTable& table,
-  const RenderSettings& settings, RGBAImage& image)
+  const SampleLight& light, const RenderSettings& settings, RGBAImage& image)
 {
   const Volume& volume = scene.GetVolume();
   const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
@@ -59,16 +59,26 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         }
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
+        // The light at slice c' of the ray, as the object-order renderer finds it.
+        auto lightOn = [&](int slice) {
+          float u, v;
+          RowPoints(view.Slice(slice), t, Perspective).At<Perspective>(s, u, v);
+          return light.At(resampler, slice * volume.Stride(a), u, v);
+        };
+        const LightFactors here = light.IsOn() ? lightOn(c) : LightFactors{};
         float previous;
         if (settings.MidSlices && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
           const int mid = lookup.template operator()<T>(0.5f * (previous + value));
-          done = AccumulateSample<Perspective>(table, mid, units, pixel, terminate, threshold, transparent);
+          const LightFactors between = light.IsOn() ? lightOn(c - dir).Mean(here) : LightFactors{};
+          done = AccumulateSample<Perspective>(
+            table, mid, units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
           if (done)
             return;
         }
-        done = AccumulateSample<Perspective>(table, lookup.template operator()<T>(value), units, pixel, terminate, threshold, transparent);
+        done = AccumulateSample<Perspective>(table, lookup.template operator()<T>(value), units,
+          light.IsOn() ? &here : nullptr, pixel, terminate, threshold, transparent);
       };
       for (int c = split; c < n && !done; ++c)
       {
@@ -96,22 +106,24 @@ bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSe
   ClassificationTable table;
   table.Build(scene.Transfer(),
     camera.Parallel ? view.ParallelSpacing() * (settings.MidSlices ? 0.5 : 1.0) : scene.Transfer().UnitDistance);
+  ShadingTable shades;
+  const SampleLight light = PrepareLight(scene, settings, shades);
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
     using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;
     if (camera.Parallel)
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, false>(scene, view, table, settings, image);
+        WalkRays<T, Interpolation::Linear, false>(scene, view, table, light, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, false>(scene, view, table, settings, image);
+        WalkRays<T, Interpolation::Nearest, false>(scene, view, table, light, settings, image);
     }
     else
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, true>(scene, view, table, settings, image);
+        WalkRays<T, Interpolation::Linear, true>(scene, view, table, light, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, true>(scene, view, table, settings, image);
+        WalkRays<T, Interpolation::Nearest, true>(scene, view, table, light, settings, image);
     }
   });
   return true;

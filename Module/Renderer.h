@@ -7,6 +7,7 @@
 #include "OpaqueRuns.h"
 #include "RangeTree2D.h"
 #include "ScanlineSampler.h"
+#include "Shading.h"
 #include "SliceResampler.h"
 #include "TransferFunction.h"
 #include "ViewSetup.h"
@@ -46,6 +47,8 @@ struct RenderSettings
   /// normalized-device depth of the nearest surface, or null for none. A ray stops at its first
   /// slice beyond its pixel's depth, before that slice's samples.
   const float* DepthLimits = nullptr;
+  /// Shading (Lighting::Shade) with the frame's lights, from the scene's gradients.
+  Lighting Light;
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -103,6 +106,9 @@ public:
   /// second pass over the volume, which scenes that never use MidSlices do not pay), under a
   /// lock, and kept until the volume changes.
   const MinMaxOctree& DilatedOctree() const;
+  /// The gradients of the volume, for shading and gradient opacity: built on first use (with
+  /// `threads` threads), under a lock, and kept until the volume changes.
+  const GradientField& Gradients(int threads = 1) const;
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
   const SolidNodes& Solid() const { return this->Solids; }
@@ -116,10 +122,17 @@ private:
   mutable std::mutex WideLock;
   mutable bool WideBuilt = false;
   mutable MinMaxOctree WideTree;
+  mutable std::mutex GradientLock;
+  mutable GradientField Field;
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;
 };
+
+/// The frame's SampleLight: off unless the settings shade or the transfer function has
+/// gradient opacity; then the scene's gradients (built on first use) and, for shading,
+/// `shades` built for the settings' lights and the scene's matrix.
+SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades);
 
 /// Object-order ray casting with 2D resampling (Lee and Ihm 2000): walks the octree once,
 /// front to back; at each leaf visits its slice segments front to back, finds per scanline
@@ -159,6 +172,8 @@ private:
   ClassificationTable Table;
   std::vector<float> PixelUnits; // perspective: spacing of each pixel's ray in unit distances
   std::vector<glm::dvec4> Planes; // the clipping planes in slice terms (ViewSetup::SlicePlanes)
+  ShadingTable Shades;
+  SampleLight Light; // the frame's shading and gradient opacity (off when neither is on)
   // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "SegmentScanner.h"
+#include "Shading.h"
 #include "SliceResampler.h"
 #include "ViewSetup.h"
 
@@ -186,15 +187,94 @@ bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler,
   return true;
 }
 
-/// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel;
-/// true when that makes the pixel opaque. Counts samples that add nothing in `transparent`.
+/// What shading and gradient opacity make of a sample: the factor of its opacity (gradient
+/// opacity; 1 without), its diffuse factor and its specular light (ShadingTable).
+struct LightFactors
+{
+  float Opacity = 1.0f;
+  glm::vec3 Diffuse{ 1.0f };
+  glm::vec3 Specular{ 0.0f };
+
+  LightFactors Mean(const LightFactors& o) const
+  {
+    return { 0.5f * (this->Opacity + o.Opacity), 0.5f * (this->Diffuse + o.Diffuse),
+      0.5f * (this->Specular + o.Specular) };
+  }
+  /// The premultiplied sample lit: opacity times the factor, then colour times the diffuse
+  /// factor plus opacity times the specular light (ShadingTable).
+  glm::vec4 Apply(const glm::vec4& premultiplied) const
+  {
+    const glm::vec4 p = premultiplied * this->Opacity;
+    return glm::vec4(glm::vec3(p) * this->Diffuse + p.a * this->Specular, p.a);
+  }
+};
+
+/// The light of a frame's samples: per voxel gradients (GradientField) through the frame's
+/// ShadingTable and gradient-opacity table. A sample's factors are those of its stencil's
+/// voxels interpolated with its own weights (bilinear on the slice, or the nearest voxel's),
+/// as vtkFixedPointVolumeRayCastMapper interpolates the shading of its eight voxels.
+struct SampleLight
+{
+  const ShadingTable* Shades = nullptr;  // null: unshaded
+  const float* GradientOpacity = nullptr; // 256 entries per magnitude code; null: none
+  const std::uint16_t* Normals = nullptr; // the field's arrays, voxel (0, 0, 0) first
+  const std::uint8_t* Magnitudes = nullptr;
+
+  bool IsOn() const { return this->Shades || this->GradientOpacity; }
+
+  /// At point (u, v) of the slice whose voxel (0, 0) is at `sliceOffset`.
+  template <class T, Interpolation I>
+  LightFactors At(const SliceResampler<T, I>& resampler, std::ptrdiff_t sliceOffset, float u, float v) const
+  {
+    float fu, fv;
+    const std::ptrdiff_t p = sliceOffset + resampler.Stencil(u, v, fu, fv);
+    LightFactors f;
+    if (I == Interpolation::Nearest)
+    {
+      if (this->GradientOpacity)
+        f.Opacity = this->GradientOpacity[this->Magnitudes[p]];
+      if (this->Shades)
+      {
+        f.Diffuse = this->Shades->Diffuse[this->Normals[p]];
+        f.Specular = this->Shades->Specular[this->Normals[p]];
+      }
+      return f;
+    }
+    const std::ptrdiff_t su = resampler.StrideOfU(), sv = resampler.StrideOfV();
+    const std::ptrdiff_t q[4] = { p, p + su, p + sv, p + su + sv };
+    const float w[4] = { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv };
+    if (this->GradientOpacity)
+    {
+      float m = 0.0f;
+      for (int k = 0; k < 4; ++k)
+        m += w[k] * static_cast<float>(this->Magnitudes[q[k]]);
+      f.Opacity = this->GradientOpacity[std::min(255, static_cast<int>(m + 0.5f))];
+    }
+    if (this->Shades)
+    {
+      f.Diffuse = glm::vec3(0.0f);
+      for (int k = 0; k < 4; ++k)
+      {
+        f.Diffuse += w[k] * this->Shades->Diffuse[this->Normals[q[k]]];
+        f.Specular += w[k] * this->Shades->Specular[this->Normals[q[k]]];
+      }
+    }
+    return f;
+  }
+};
+
+/// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel,
+/// lit by `light` unless it is null; true when that makes the pixel opaque. Counts samples that
+/// add nothing in `transparent`.
 template <bool Perspective>
-inline bool AccumulateSample(const ClassificationTable& table, int e, float units, glm::vec4& pixel,
-  bool terminate, float threshold, std::uint64_t& transparent)
+inline bool AccumulateSample(const ClassificationTable& table, int e, float units, const LightFactors* light,
+  glm::vec4& pixel, bool terminate, float threshold, std::uint64_t& transparent)
 {
   if (e < 0)
     return false;
-  const glm::vec4 sample = Classify<Perspective>(table, e, units);
+  glm::vec4 sample = Classify<Perspective>(table, e, units);
+  if (light && sample.a > 0.0f)
+    sample = light->Apply(sample);
   if (!(sample.a > 0.0f))
   {
     ++transparent;

@@ -64,15 +64,32 @@ public:
       const int iv = Clamp(static_cast<int>(v + this->NearestShift), this->LastV);
       return static_cast<float>(slice[iu * this->StrideU + iv * this->StrideV]);
     }
-    const int iu = Clamp(static_cast<int>(u), this->LastU - 1);
-    const int iv = Clamp(static_cast<int>(v), this->LastV - 1);
-    const float fu = u - static_cast<float>(iu), fv = v - static_cast<float>(iv);
-    const T* p = slice + iu * this->StrideU + iv * this->StrideV;
+    float fu, fv;
+    const T* p = slice + this->Stencil(u, v, fu, fv);
     const float a = static_cast<float>(p[0]), b = static_cast<float>(p[this->StrideU]);
     const float c = static_cast<float>(p[this->StrideV]);
     const float d = static_cast<float>(p[this->StrideU + this->StrideV]);
     const float lower = a + fu * (b - a), upper = c + fu * (d - c);
     return lower + fv * (upper - lower);
+  }
+
+  /// The voxels a sample at (u, v) reads: the offset from voxel (0, 0) of the nearest voxel,
+  /// or of the first of the four around the point, with the point's weights along u and v
+  /// (for nearest sampling 0). The same operations as Sample.
+  std::ptrdiff_t Stencil(float u, float v, float& fu, float& fv) const
+  {
+    if (I == Interpolation::Nearest)
+    {
+      fu = fv = 0.0f;
+      const int iu = Clamp(static_cast<int>(u + this->NearestShift), this->LastU);
+      const int iv = Clamp(static_cast<int>(v + this->NearestShift), this->LastV);
+      return iu * this->StrideU + iv * this->StrideV;
+    }
+    const int iu = Clamp(static_cast<int>(u), this->LastU - 1);
+    const int iv = Clamp(static_cast<int>(v), this->LastV - 1);
+    fu = u - static_cast<float>(iu);
+    fv = v - static_cast<float>(iv);
+    return iu * this->StrideU + iv * this->StrideV;
   }
 
   float Shift() const { return this->NearestShift; }

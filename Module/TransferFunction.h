@@ -21,6 +21,9 @@ struct TransferFunction
   std::vector<glm::vec3> Color;
   std::vector<float> Opacity;
   double UnitDistance = 1.0;
+  /// Gradient opacity: the factor of the opacity per gradient-magnitude code
+  /// (GradientField), 256 entries in [0, 1]; empty when it is off.
+  std::vector<float> GradientOpacity;
 
   int Size() const { return static_cast<int>(this->Opacity.size()); }
 };

@@ -1,5 +1,6 @@
 #include "Renderer.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace slicecast
@@ -11,6 +12,10 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
     const std::lock_guard<std::mutex> lock(this->WideLock);
     this->WideBuilt = false;
     this->WideTree = MinMaxOctree{};
+  }
+  {
+    const std::lock_guard<std::mutex> lock(this->GradientLock);
+    this->Field = GradientField{};
   }
   auto fail = [&](const char* reason) {
     if (why)
@@ -53,6 +58,39 @@ const MinMaxOctree& VolumeScene::DilatedOctree() const
   return this->WideTree;
 }
 
+const GradientField& VolumeScene::Gradients(int threads) const
+{
+  const std::lock_guard<std::mutex> lock(this->GradientLock);
+  if (!this->Field.IsBuilt() && this->Data.IsRenderable())
+  {
+    this->Field.Build(this->Data, threads);
+  }
+  return this->Field;
+}
+
+SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades)
+{
+  SampleLight light;
+  const bool gradientOpacity = !scene.Transfer().GradientOpacity.empty();
+  if (!settings.Light.Shade && !gradientOpacity)
+  {
+    return light;
+  }
+  const GradientField& field = scene.Gradients(settings.Threads);
+  light.Normals = field.Normals.data();
+  light.Magnitudes = field.Magnitudes.data();
+  if (gradientOpacity)
+  {
+    light.GradientOpacity = scene.Transfer().GradientOpacity.data();
+  }
+  if (settings.Light.Shade)
+  {
+    shades.Build(settings.Light, scene.GetVolume().DataToWorld);
+    light.Shades = &shades;
+  }
+  return light;
+}
+
 bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* why)
 {
   if (tf.Size() != this->Map.TableSize || tf.Color.size() != tf.Opacity.size())
@@ -71,7 +109,19 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
     }
     return false;
   }
+  if (!tf.GradientOpacity.empty() && tf.GradientOpacity.size() != 256)
+  {
+    if (why)
+    {
+      *why = "the gradient opacity table must have 256 entries";
+    }
+    return false;
+  }
   this->Function = tf;
+  for (float& g : this->Function.GradientOpacity)
+  {
+    g = std::clamp(g, 0.0f, 1.0f); // at most 1, so that the octree's emptiness test holds
+  }
   this->Empty.Build(tf);
   this->Solids.Build(this->Tree, this->Empty);
   return true;

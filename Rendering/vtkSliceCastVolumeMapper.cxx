@@ -6,6 +6,8 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -69,6 +71,26 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
   return g;
 }
 
+// True when a gradient opacity function has no effect: absent, or 1 everywhere (the
+// default that vtkVolumeProperty creates on first use).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  if (!f)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The property's transfer functions sampled at the mapping's table entries, the way
 // vtkFixedPointVolumeRayCastMapper samples them (GetTable over the data range).
 slicecast::TransferFunction SampleTransferFunction(
@@ -92,27 +114,66 @@ slicecast::TransferFunction SampleTransferFunction(
     property->GetRGBTransferFunction(0)->GetTable(lo, hi, n, &tf.Color[0].x);
   }
   tf.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  // Gradient opacity, when on, over magnitudes [0, range / 4] in 256 entries, as the
+  // fixed-point mapper samples it (GradientField's magnitude codes).
+  if (!property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetStoredGradientOpacity(0)))
+  {
+    vtkPiecewiseFunction* go = property->GetStoredGradientOpacity(0);
+    tf.GradientOpacity.resize(256);
+    const double top = 0.25 * (hi - lo);
+    if (top > 0.0)
+      go->GetTable(0.0, top, 256, tf.GradientOpacity.data());
+    else
+      std::fill(tf.GradientOpacity.begin(), tf.GradientOpacity.end(), static_cast<float>(go->GetValue(0.0)));
+  }
   return tf;
 }
 
-// True when a gradient opacity function has no effect: absent, or 1 everywhere (the
-// default that vtkVolumeProperty creates on first use).
-bool IsConstantOne(vtkPiecewiseFunction* f)
+// The renderer's lights that are on, as directional lights (the fixed-point mapper treats
+// every light so), and the property's material; without a renderer (RenderImage) one white
+// headlight, as a renderer with no lights of its own creates.
+slicecast::Lighting ToLighting(vtkRenderer* ren, vtkCamera* cam, vtkVolumeProperty* property)
 {
-  if (!f)
+  slicecast::Lighting lighting;
+  lighting.Shade = property->GetShade(0) != 0;
+  if (!lighting.Shade)
   {
-    return true;
+    return lighting;
   }
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
+  lighting.Ambient = property->GetAmbient(0);
+  lighting.Diffuse = property->GetDiffuse(0);
+  lighting.Specular = property->GetSpecular(0);
+  lighting.SpecularPower = property->GetSpecularPower(0);
+  double position[3], focal[3];
+  cam->GetPosition(position);
+  cam->GetFocalPoint(focal);
+  lighting.ToEye = glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+  lighting.TwoSided = ren ? ren->GetTwoSidedLighting() != 0 : true;
+  auto color = [](const double* c, double intensity) { return glm::dvec3(c[0], c[1], c[2]) * intensity; };
+  if (!ren)
   {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
+    slicecast::DirectionalLight head;
+    head.Direction = lighting.ToEye;
+    lighting.Lights.push_back(head);
+    return lighting;
   }
-  return true;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+      continue;
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    slicecast::DirectionalLight d;
+    d.Direction = glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+    d.Ambient = color(light->GetAmbientColor(), light->GetIntensity());
+    d.Diffuse = color(light->GetDiffuseColor(), light->GetIntensity());
+    d.Specular = color(light->GetSpecularColor(), light->GetIntensity());
+    lighting.Lights.push_back(d);
+  }
+  return lighting;
 }
 
 // Where the display helper draws the image: the normalized depth of the volume's nearest
@@ -337,14 +398,6 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   if (settingsTime != in.WarnedPropertyTime)
   {
     in.WarnedPropertyTime = settingsTime;
-    if (property->GetShade(0))
-    {
-      vtkWarningMacro("Shading is not supported yet; rendering unshaded.");
-    }
-    if (!property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetStoredGradientOpacity(0)))
-    {
-      vtkWarningMacro("Gradient opacity is not supported yet; it is ignored.");
-    }
     if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
     {
       vtkWarningMacro("Only the first " << slicecast::MaximumClipPlanes << " of the "
@@ -369,7 +422,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   return true;
 }
 
-bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
+bool vtkSliceCastVolumeMapper::RenderFrame(
+  vtkRenderer* ren, vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
 {
   Internals& in = *this->Internal;
   if (!this->UpdateScene(vol))
@@ -393,6 +447,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
   settings.MidSlices = this->MidSlices != 0;
+  settings.Light = ToLighting(ren, cam, property);
   if (in.DepthLimits.size() == std::size_t(width) * height)
     settings.DepthLimits = in.DepthLimits.data();
   // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin
@@ -474,7 +529,7 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
-  const bool rendered = this->RenderFrame(vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio());
+  const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio());
   limits.clear();
   if (!rendered)
   {
@@ -519,7 +574,7 @@ bool vtkSliceCastVolumeMapper::RenderImage(
     return false;
   }
   this->Timer->StartTimer();
-  if (!this->RenderFrame(vol, camera, width, height, static_cast<double>(width) / height))
+  if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height))
   {
     return false;
   }

@@ -16,6 +16,15 @@
  * vtkVolume's matrix; the image's origin, spacing and direction matrix (the fixed-point
  * mapper ignores the direction); any viewport size; ImageSampleDistance.
  *
+ * Shading and gradient opacity, as the fixed-point mapper does them: gradients by central
+ * differences in the data's coordinates (anisotropic spacing and direction honoured),
+ * computed once per data change on first use and kept in three bytes a voxel (a 16-bit
+ * normal code and an 8-bit magnitude); the property's ambient, diffuse, specular and
+ * specular power, from every light of the renderer that is on, each taken as directional,
+ * and the renderer's two-sided lighting (RenderImage lights with one headlight); a sample's
+ * shading and gradient magnitude are those of its voxels on the slice, interpolated with
+ * its own weights. The gradient opacity function is taken over magnitudes [0, range / 4].
+ *
  * Sampling: samples lie on the slices, so the spacing along a ray is the distance between
  * slices along it (one slice spacing divided by the cosine of the ray's angle to the
  * principal axis), not SampleDistance; opacity is corrected for it, as the fixed-point
@@ -26,8 +35,7 @@
  *
  * Not supported yet (each gives one warning or error, never a crash): more than one
  * component (error, nothing drawn); cell scalars (error); blend modes other than composite
- * (error); shading and gradient opacity (warning, drawn unshaded without gradient
- * opacity); clipping planes beyond the sixth (warning, ignored); a volume with fewer than
+ * (error); clipping planes beyond the sixth (warning, ignored); a volume with fewer than
  * two voxels along an axis (error).
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
@@ -248,7 +256,8 @@ private:
   // Checks the input and property and updates the caches (octree, tables, prop matrix).
   bool UpdateScene(vtkVolume* vol);
   // UpdateScene, then renders into Internal's byte image.
-  bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
+  // (`ren` gives the lights; null for RenderImage, which lights with a headlight.)
+  bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
   // The image sample distance of the next window frame (AutoAdjustSampleDistances), from the
   // last frame's time; records it as LastImageSampleDistance.
   double NextImageSampleDistance(vtkVolume* vol, double lastTime);

@@ -13,6 +13,7 @@
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 #include <chrono>
@@ -95,6 +96,7 @@ const char* RenderUsage()
          "  --threads N              rendering threads (default: one per hardware thread)\n"
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
          "  --mid-slices             also sample halfway between slices (slicecast only)\n"
+         "  --shade                  shade under the renderer's headlight (either mapper)\n"
          "Prints the milliseconds of each frame and their median.";
 }
 
@@ -146,6 +148,8 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
       o.NoGL = true;
     else if (arg == "--mid-slices")
       o.MidSlices = true;
+    else if (arg == "--shade")
+      o.Shade = true;
     else if (arg == "--preset")
     {
       if (!value(v))
@@ -235,6 +239,7 @@ int RunRender(const RenderOptions& o)
   const Preset preset = o.PresetGiven ? o.TransferFunction : DefaultPreset(image);
   auto volume = vtkSmartPointer<vtkVolume>::New();
   volume->SetProperty(MakeProperty(preset, o.Linear));
+  volume->GetProperty()->SetShade(o.Shade ? 1 : 0);
   vtkSmartPointer<vtkVolumeMapper> mapper = MakeMapper(o.Mapper);
   if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
   {
@@ -248,9 +253,9 @@ int RunRender(const RenderOptions& o)
   volume->SetMapper(mapper);
   int dims[3];
   image->GetDimensions(dims);
-  std::printf("%s: %dx%dx%d %s, preset %s, mapper %s%s, %dx%d %s\n", o.Input.c_str(), dims[0],
-    dims[1], dims[2], image->GetScalarTypeAsString(), PresetName(preset), MapperName(o.Mapper),
-    o.NoGL ? " (no GL)" : "", o.Width, o.Height, o.Parallel ? "parallel" : "perspective");
+  std::printf("%s: %dx%dx%d %s, preset %s%s, mapper %s%s, %dx%d %s\n", o.Input.c_str(), dims[0],
+    dims[1], dims[2], image->GetScalarTypeAsString(), PresetName(preset), o.Shade ? " shaded" : "",
+    MapperName(o.Mapper), o.NoGL ? " (no GL)" : "", o.Width, o.Height, o.Parallel ? "parallel" : "perspective");
 
   std::vector<double> times;
   std::vector<unsigned char> first;

@@ -26,6 +26,7 @@ struct RenderOptions
   int Frames = 1;
   bool NoGL = false;
   bool MidSlices = false;
+  bool Shade = false;
   int LeafSize = 8; // vtkSliceCastVolumeMapper's default
   int Threads = 0; // 0: the mapper's default (one per hardware thread)
 };

@@ -13,7 +13,6 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkVolumeProperty.h>
 #include <vtkImageData.h>
@@ -166,7 +165,7 @@ int main(int argc, char* argv[])
   Check(!renderImage(32, 32) && messages.ErrorHas("composite"), "maximum intensity: error");
   mapper->SetBlendModeToComposite();
 
-  // Features not supported yet: one warning each, and the volume still drawn.
+  // What is ignored gives one warning, and the volume is still drawn.
   mapper->SetInputData(Sphere(24, VTK_UNSIGNED_CHAR, 1));
   slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
   auto unsupported = [&](const char* what, const char* text, auto on, auto off) {
@@ -182,13 +181,6 @@ int main(int argc, char* argv[])
         std::to_string(lit) + " lit)");
     off();
   };
-  vtkVolumeProperty* property = volume->GetProperty();
-  unsupported("shading", "Shading", [&] { property->ShadeOn(); }, [&] { property->ShadeOff(); });
-  auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  gradient->AddPoint(0.0, 0.0);
-  gradient->AddPoint(50.0, 1.0);
-  unsupported("gradient opacity", "Gradient opacity", [&] { property->SetGradientOpacity(gradient); },
-    [&] { property->DisableGradientOpacityOn(); });
   // Seven clipping planes, one more than the engine takes (each keeps the whole volume).
   unsupported("seven clipping planes", "first 6",
     [&] {

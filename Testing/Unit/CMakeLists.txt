@@ -7,6 +7,7 @@ add_executable(SliceCastEngineTests
   RangeTree2DTest.cpp
   RendererTest.cpp
   ScanlineSamplerTest.cpp
+  ShadingTest.cpp
   ViewSetupTest.cpp)
 target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine GTest::gtest GTest::gtest_main)
 include(GoogleTest)
