@@ -276,6 +276,13 @@ private:
         const T* row = this->Data + z * sz + y * sy;
         __builtin_prefetch(row + lo.x);
         __builtin_prefetch(row + hi.x);
+        if (this->R.Light.IsOn()) // and its gradients
+        {
+          const std::ptrdiff_t at = z * sz + y * sy;
+          __builtin_prefetch(this->R.Light.Normals + at + lo.x);
+          __builtin_prefetch(this->R.Light.Normals + at + hi.x);
+          __builtin_prefetch(this->R.Light.Magnitudes + at + lo.x);
+        }
       }
   }
 

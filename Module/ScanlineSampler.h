@@ -235,8 +235,9 @@ struct SampleLight
         f.Opacity = this->GradientOpacity[this->Magnitudes[p]];
       if (this->Shades)
       {
-        f.Diffuse = this->Shades->Diffuse[this->Normals[p]];
-        f.Specular = this->Shades->Specular[this->Normals[p]];
+        const ShadingTable::Entry& e = (*this->Shades)[this->Normals[p]];
+        f.Diffuse = e.Diffuse;
+        f.Specular = e.Specular;
       }
       return f;
     }
@@ -255,8 +256,9 @@ struct SampleLight
       f.Diffuse = glm::vec3(0.0f);
       for (int k = 0; k < 4; ++k)
       {
-        f.Diffuse += w[k] * this->Shades->Diffuse[this->Normals[q[k]]];
-        f.Specular += w[k] * this->Shades->Specular[this->Normals[q[k]]];
+        const ShadingTable::Entry& e = (*this->Shades)[this->Normals[q[k]]];
+        f.Diffuse += w[k] * e.Diffuse;
+        f.Specular += w[k] * e.Specular;
       }
     }
     return f;

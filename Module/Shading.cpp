@@ -13,7 +13,7 @@ namespace slicecast
 std::uint16_t NormalCode::Encode(const glm::dvec3& d)
 {
   const double sum = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
-  if (!(sum > 0.0) || !std::isfinite(sum))
+  if (!(sum > 0.0) || !(sum < HUGE_VAL))
   {
     return Zero;
   }
@@ -24,9 +24,10 @@ std::uint16_t NormalCode::Encode(const glm::dvec3& d)
     const double fy = (1.0 - std::abs(x)) * (y < 0.0 ? -1.0 : 1.0);
     x = fx, y = fy;
   }
-  const int u = static_cast<int>(std::lround((x * 0.5 + 0.5) * 255.0));
-  const int v = static_cast<int>(std::lround((y * 0.5 + 0.5) * 255.0));
-  const int code = (std::clamp(v, 0, 255) << 8) | std::clamp(u, 0, 255);
+  // x, y in [-1, 1]: to [0, 255], rounded to nearest (the values are not negative).
+  const int u = std::min(255, static_cast<int>((x * 0.5 + 0.5) * 255.0 + 0.5));
+  const int v = std::min(255, static_cast<int>((y * 0.5 + 0.5) * 255.0 + 0.5));
+  const int code = (v << 8) | u;
   return code == Zero ? 0xFFFF : static_cast<std::uint16_t>(code); // both corners are -z
 }
 
@@ -51,31 +52,40 @@ namespace
 {
 
 // Central differences in index units, one-sided where a neighbour is missing; the
-// derivative along an axis of one voxel is 0.
+// derivative along an axis of one voxel is 0. Row by row, the x neighbours from the row and
+// the y and z ones from the rows around it.
 template <class T>
 void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient, double magnitudeScale, int z0,
   int z1, GradientField& field)
 {
   const T* data = static_cast<const T*>(volume.Scalars);
   const std::array<int, 3>& d = volume.Dimensions;
-  const std::ptrdiff_t stride[3] = { volume.Stride(0), volume.Stride(1), volume.Stride(2) };
+  const std::ptrdiff_t sy = volume.Stride(1), sz = volume.Stride(2);
   for (int z = z0; z < z1; ++z)
+  {
+    const int zlo = std::max(z - 1, 0), zhi = std::min(z + 1, d[2] - 1);
+    const double wz = zhi > zlo ? 1.0 / (zhi - zlo) : 0.0;
     for (int y = 0; y < d[1]; ++y)
+    {
+      const int ylo = std::max(y - 1, 0), yhi = std::min(y + 1, d[1] - 1);
+      const double wy = yhi > ylo ? 1.0 / (yhi - ylo) : 0.0;
+      const std::ptrdiff_t row = y * sy + z * sz;
+      const T* at = data + row;
+      const T* below = data + ylo * sy + z * sz;
+      const T* above = data + yhi * sy + z * sz;
+      const T* before = data + y * sy + zlo * sz;
+      const T* after = data + y * sy + zhi * sz;
       for (int x = 0; x < d[0]; ++x)
       {
-        const int at[3] = { x, y, z };
-        const std::ptrdiff_t i = x + y * stride[1] + z * stride[2];
-        glm::dvec3 g;
-        for (int a = 0; a < 3; ++a)
-        {
-          const int lo = std::max(at[a] - 1, 0), hi = std::min(at[a] + 1, d[a] - 1);
-          const double vlo = static_cast<double>(data[i + (lo - at[a]) * stride[a]]);
-          const double vhi = static_cast<double>(data[i + (hi - at[a]) * stride[a]]);
-          g[a] = hi > lo ? (vhi - vlo) / (hi - lo) : 0.0;
-        }
+        const int xlo = std::max(x - 1, 0), xhi = std::min(x + 1, d[0] - 1);
+        const double wx = xhi > xlo ? 1.0 / (xhi - xlo) : 0.0;
+        const glm::dvec3 g((static_cast<double>(at[xhi]) - static_cast<double>(at[xlo])) * wx,
+          (static_cast<double>(above[x]) - static_cast<double>(below[x])) * wy,
+          (static_cast<double>(after[x]) - static_cast<double>(before[x])) * wz);
         const glm::dvec3 inData = indexToDataGradient * g;
-        const double magnitude = glm::length(inData);
-        if (!std::isfinite(magnitude))
+        const double magnitude = std::sqrt(glm::dot(inData, inData));
+        const std::ptrdiff_t i = row + x;
+        if (!(magnitude < HUGE_VAL)) // NaN (a NaN neighbour) or infinite
         {
           field.Normals[i] = NormalCode::Zero;
           field.Magnitudes[i] = 0;
@@ -84,6 +94,8 @@ void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient
         field.Normals[i] = NormalCode::Encode(inData);
         field.Magnitudes[i] = static_cast<std::uint8_t>(std::min(255.0, magnitude * magnitudeScale) + 0.5);
       }
+    }
+  }
 }
 
 } // namespace
@@ -124,8 +136,7 @@ void GradientField::Build(const Volume& volume, int threads)
 
 void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld)
 {
-  this->Diffuse.resize(NormalCode::Count);
-  this->Specular.resize(NormalCode::Count);
+  this->Entries.resize(NormalCode::Count);
   const glm::dmat3 normalToWorld = glm::transpose(glm::inverse(glm::dmat3(dataToWorld)));
   struct Lit
   {
@@ -164,8 +175,7 @@ void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld
         }
       }
     }
-    this->Diffuse[code] = glm::vec3(diffuse);
-    this->Specular[code] = glm::vec3(specular);
+    this->Entries[code] = { glm::vec3(diffuse), glm::vec3(specular) };
   }
 }
 

@@ -84,10 +84,19 @@ struct Lighting
 /// turned round first. One view direction for the whole frame, perspective too. A shaded
 /// sample of colour c and opacity a adds (c a diffuse + a specular, a), not clamped (the
 /// pixel is, at the end, as there). The zero normal gets the ambient light only.
+///
+/// Memory layout: one 24-byte entry a code, diffuse and specular together, so that a voxel's
+/// lookup touches one cache line (the table, 1.5 MB, outgrows the L2 cache, and a sample
+/// reads four entries).
 struct ShadingTable
 {
-  std::vector<glm::vec3> Diffuse;
-  std::vector<glm::vec3> Specular;
+  struct Entry
+  {
+    glm::vec3 Diffuse;
+    glm::vec3 Specular;
+  };
+  std::vector<Entry> Entries;
+  const Entry& operator[](std::uint16_t code) const { return this->Entries[code]; }
 
   /// `dataToWorld`: the volume's DataToWorld; normals go to world space by its inverse
   /// transpose.

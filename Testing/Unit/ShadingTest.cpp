@@ -147,26 +147,26 @@ TEST(ShadingTable, FollowsThePhongTermsOfTheFixedPointMapper)
   table.Build(l, glm::dmat4(1.0));
   const float ambient = 0.3f * 0.5f;
   const std::uint16_t facing = NormalCode::Encode(toEye);
-  EXPECT_NEAR(table.Diffuse[facing].x, ambient + 0.6f, 1e-3f);
-  EXPECT_NEAR(table.Specular[facing].y, 0.25f, 1e-3f);
+  EXPECT_NEAR(table[facing].Diffuse.x, ambient + 0.6f, 1e-3f);
+  EXPECT_NEAR(table[facing].Specular.y, 0.25f, 1e-3f);
   const glm::dvec3 tilted(std::sin(3.14159265358979 / 3), 0.0, 0.5);
   const std::uint16_t at60 = NormalCode::Encode(tilted);
   const glm::dvec3 n(NormalCode::Decode(at60));
-  EXPECT_NEAR(table.Diffuse[at60].z, ambient + 0.6 * n.z, 1e-4);
-  EXPECT_NEAR(table.Specular[at60].z, 0.25 * std::pow(n.z, 12.0), 1e-4);
+  EXPECT_NEAR(table[at60].Diffuse.z, ambient + 0.6 * n.z, 1e-4);
+  EXPECT_NEAR(table[at60].Specular.z, 0.25 * std::pow(n.z, 12.0), 1e-4);
   const std::uint16_t away = NormalCode::Encode(-toEye);
-  EXPECT_NEAR(table.Diffuse[away].x, ambient, 1e-6f);
-  EXPECT_EQ(table.Specular[away].x, 0.0f);
-  EXPECT_NEAR(table.Diffuse[NormalCode::Zero].x, ambient, 1e-6f);
+  EXPECT_NEAR(table[away].Diffuse.x, ambient, 1e-6f);
+  EXPECT_EQ(table[away].Specular.x, 0.0f);
+  EXPECT_NEAR(table[NormalCode::Zero].Diffuse.x, ambient, 1e-6f);
   l.TwoSided = true;
   table.Build(l, glm::dmat4(1.0));
-  EXPECT_NEAR(table.Diffuse[away].x, ambient + 0.6f, 1e-3f);
+  EXPECT_NEAR(table[away].Diffuse.x, ambient + 0.6f, 1e-3f);
   // The prop's matrix turns the normals: a quarter turn about y takes the normal -x in data
   // space to +z in the world, facing the eye, and +z away from it.
   l.TwoSided = false;
   table.Build(l, glm::rotate(glm::dmat4(1.0), 3.14159265358979 / 2, glm::dvec3(0.0, 1.0, 0.0)));
-  EXPECT_NEAR(table.Diffuse[NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))].x, ambient + 0.6f, 1e-3f);
-  EXPECT_NEAR(table.Diffuse[facing].x, ambient, 1e-3f);
+  EXPECT_NEAR(table[NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))].Diffuse.x, ambient + 0.6f, 1e-3f);
+  EXPECT_NEAR(table[facing].Diffuse.x, ambient, 1e-3f);
 }
 
 // Independent of the shared sampling code: an opaque slab whose values rise along +z, seen
