@@ -17,8 +17,10 @@ set(engine_sources
   VolumeScene.cpp
   WorkerPool.cpp)
 set(engine_headers
+  ExtremeTiles.h
   Image.h
   ImageOrderRenderer.h
+  IntensityProjection.h
   MinMaxOctree.h
   OpaqueRuns.h
   RangeTree2D.h

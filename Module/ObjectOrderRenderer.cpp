@@ -20,8 +20,9 @@ public:
     , B(band)
     , View(r.Setup)
     , Scene(scene)
-    , Tree(settings.MidSlices ? scene.DilatedOctree() : scene.Octree())
     , Settings(settings)
+    , Mid(settings.MidSlices && settings.Blend == BlendMode::Composite)
+    , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
     , Image(image)
     , Lookup(scene.Mapping())
     , Resampler(scene.GetVolume().Stride(r.Setup.AxisU()), scene.GetVolume().Stride(r.Setup.AxisV()),
@@ -39,6 +40,7 @@ public:
           ? ChooseSampleRun<T, I, Perspective>(settings.Instructions)
           : &SampleRun<T, I, Perspective>)
     , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
+    , Projection(settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi)
   {
   }
 
@@ -56,7 +58,11 @@ private:
     FrameCounters& count = this->B.Count;
     ++count.NodesVisited;
     const EntryRange& range = this->Tree.Node(level, i, j, k);
-    if (this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi))
+    // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
+    // average take every sample.
+    const BlendMode blend = this->Settings.Blend;
+    if ((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
+      this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi))
     {
       ++count.NodesSkippedEmpty;
       return;
@@ -94,10 +100,19 @@ private:
         return;
       }
     }
+    // Maximum and minimum: nothing in the node goes beyond what its footprint's rays have.
+    if (this->Projection.IsExtreme() &&
+      this->B.Extremes.CannotChange(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1, range.Lo, range.Hi))
+    {
+      ++count.NodesSkippedIntensity;
+      return;
+    }
     // A leaf, or a node of solid leaves small enough to render as one block (MaxBlock).
     // (Rendering minified non-solid nodes whole, to save the per-segment work of their
     // children, took more time in transparent samples than it saved on the phantom.)
-    if (level == 0 || (size <= MaxBlock && this->Scene.Solid().IsSolid(level, i, j, k)))
+    // (Not for maximum and minimum intensity, whose skipping needs the finer nodes.)
+    if (level == 0 ||
+      (!this->Projection.IsExtreme() && size <= MaxBlock && this->Scene.Solid().IsSolid(level, i, j, k)))
     {
       this->RenderBlock(lo, size);
       return;
@@ -305,8 +320,9 @@ private:
     const SampleRunFunction<T, I, Perspective> sampleRun =
       c * this->SliceStride + this->LastInSlice + VectorOverread<T>() < this->VoxelCount ? this->FastRun : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
-    // Pixels close when their rays saturate or meet opaque geometry.
-    const bool closing = this->Settings.EarlyTermination || this->Settings.DepthLimits;
+    // Pixels close when their rays meet opaque geometry, or saturate (composite and additive).
+    const bool saturate = this->Settings.Blend == BlendMode::Composite || this->Settings.Blend == BlendMode::Additive;
+    const bool closing = (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->R.Planes, c));
     for (int t = t0; t < t1; ++t)
@@ -331,7 +347,12 @@ private:
         for (int first = s; first < end; first += RunChunk)
         {
           const int n = std::min(RunChunk, end - first);
-          if (this->Settings.MidSlices)
+          if (this->Projection.Blend() != BlendMode::Composite)
+          {
+            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+            this->Project(first, n, t, units, bandRow);
+          }
+          else if (this->Mid)
           {
             sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
             this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow, points);
@@ -417,6 +438,57 @@ private:
         ++count.PixelsTerminated;
         this->Close(s, bandRow);
       }
+    }
+  }
+
+  // The other blend modes: pixels [first, first + n) of row t take their samples' values.
+  void Project(int first, int n, int t, const float* units, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    count.Samples += n;
+    RayTally* tallies = &this->R.Tallies[std::size_t(t) * this->View.Width()];
+    const IntensityProjection& projection = this->Projection;
+    switch (projection.Blend())
+    {
+      case BlendMode::Maximum:
+      case BlendMode::Minimum:
+        for (int i = 0; i < n; ++i)
+        {
+          const int e = this->Entries[i];
+          if (e >= 0 && projection.Extreme(tallies[first + i], this->Values[i]))
+            this->B.Extremes.Reach(first + i, bandRow, e);
+        }
+        break;
+      case BlendMode::Additive:
+      {
+        const ClassificationTable& table = this->R.Table;
+        if (Perspective)
+          this->CorrectOpacity(table.LogTransparency.data(), this->Entries, units + first, n, this->Alphas);
+        for (int i = 0; i < n; ++i)
+        {
+          const int e = this->Entries[i];
+          if (e < 0)
+            continue;
+          const float alpha = Perspective ? this->Alphas[i] : table.Corrected[e].a;
+          if (!(alpha > 0.0f))
+          {
+            ++count.SamplesTransparent;
+            continue;
+          }
+          if (projection.Add(tallies[first + i], this->Values[i], alpha) && this->Settings.EarlyTermination)
+          {
+            ++count.PixelsTerminated;
+            this->Close(first + i, bandRow);
+          }
+        }
+        break;
+      }
+      case BlendMode::Average:
+        for (int i = 0; i < n; ++i)
+          if (this->Entries[i] >= 0)
+            projection.Average(tallies[first + i], this->Values[i], this->Entries[i]);
+        break;
+      case BlendMode::Composite: break;
     }
   }
 
@@ -516,8 +588,9 @@ private:
   ObjectOrderRenderer::Band& B;
   const ViewSetup& View;
   const VolumeScene& Scene;
-  const MinMaxOctree& Tree;
   const RenderSettings& Settings;
+  const bool Mid; // MidSlices, which only compositing samples
+  const MinMaxOctree& Tree;
   RGBAImage& Image;
   const EntryLookup Lookup;
   const SliceResampler<T, I> Resampler;
@@ -530,6 +603,7 @@ private:
   const std::ptrdiff_t VoxelCount;
   const SampleRunFunction<T, I, Perspective> FastRun;
   const CorrectRunFunction CorrectOpacity;
+  const IntensityProjection Projection;
 };
 
 bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
@@ -544,10 +618,15 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   const int w = camera.Width, h = camera.Height;
   const double unit = scene.Transfer().UnitDistance;
   this->Planes = this->Setup.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
-  const double share = settings.MidSlices ? 0.5 : 1.0; // of the spacing that each sample stands for
+  const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite;
+  const double share = mid ? 0.5 : 1.0; // of the spacing that each sample stands for
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
   this->Light = PrepareLight(scene, settings, this->Shades);
-  if (settings.MidSlices)
+  if (settings.Blend != BlendMode::Composite)
+  {
+    this->Tallies.assign(std::size_t(w) * h, RayTally{});
+  }
+  if (mid)
   {
     this->PrevValue.assign(std::size_t(w) * h, 0.0f);
     this->PrevSlice.assign(std::size_t(w) * h, std::numeric_limits<int>::min());
@@ -576,6 +655,10 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
     {
       band.Opaque.Reset(w, band.Y1 - band.Y0);
       band.Runs.Reset(w, band.Y1 - band.Y0);
+    }
+    if (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum)
+    {
+      band.Extremes.Reset(w, band.Y1 - band.Y0, settings.Blend == BlendMode::Maximum);
     }
     if (!camera.Parallel)
     {
@@ -610,6 +693,15 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   for (const Band& band : this->Bands)
   {
     this->Count += band.Count;
+  }
+  if (settings.Blend != BlendMode::Composite)
+  {
+    const IntensityProjection projection(
+      settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
+    for (std::size_t p = 0; p < this->Tallies.size(); ++p)
+    {
+      image.Pixels[p] = projection.Pixel(this->Tallies[p]);
+    }
   }
   return true;
 }

@@ -20,6 +20,8 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
     volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
   const T* data = static_cast<const T*>(volume.Scalars);
+  const IntensityProjection projection(
+    settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
   const std::vector<glm::dvec4> planes = view.SlicePlanes(volume, settings.ClipPlanes);
   const int n = view.SliceCount();
   for (int t = 0; t < view.Height(); ++t)
@@ -38,11 +40,13 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         split = view.Direction()[a] > 0.0 ? 0 : n;
       }
-      const double share = settings.MidSlices ? 0.5 : 1.0;
+      const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite;
+      const double share = mid ? 0.5 : 1.0;
       const float units = Perspective
         ? static_cast<float>(view.SampleSpacing(s, t) / scene.Transfer().UnitDistance * share)
         : 0.0f;
       glm::vec4& pixel = image.At(s, t);
+      RayTally tally;
       bool done = false;
       std::uint64_t transparent = 0;
       auto sampleSlice = [&](int c, int dir) {
@@ -59,6 +63,19 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         }
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
+        if (settings.Blend != BlendMode::Composite)
+        {
+          const int e = lookup.template operator()<T>(value);
+          if (e < 0)
+            return;
+          if (projection.IsExtreme())
+            projection.Extreme(tally, value);
+          else if (settings.Blend == BlendMode::Average)
+            projection.Average(tally, value, e);
+          else if (const float alpha = Classify<Perspective>(table, e, units).a; alpha > 0.0f)
+            done = projection.Add(tally, value, alpha) && terminate;
+          return;
+        }
         // The light at slice c' of the ray, as the object-order renderer finds it.
         auto lightOn = [&](int slice) {
           float u, v;
@@ -67,7 +84,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         };
         const LightFactors here = light.IsOn() ? lightOn(c) : LightFactors{};
         float previous;
-        if (settings.MidSlices && c - dir >= 0 && c - dir < n &&
+        if (mid && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
           const int mid = lookup.template operator()<T>(0.5f * (previous + value));
@@ -88,6 +105,8 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         sampleSlice(c, -1);
       }
+      if (settings.Blend != BlendMode::Composite)
+        pixel = projection.Pixel(tally);
     }
   }
 }
@@ -105,7 +124,8 @@ bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSe
   }
   ClassificationTable table;
   table.Build(scene.Transfer(),
-    camera.Parallel ? view.ParallelSpacing() * (settings.MidSlices ? 0.5 : 1.0) : scene.Transfer().UnitDistance);
+    camera.Parallel ? view.ParallelSpacing() * (settings.MidSlices && settings.Blend == BlendMode::Composite ? 0.5 : 1.0)
+                    : scene.Transfer().UnitDistance);
   ShadingTable shades;
   const SampleLight light = PrepareLight(scene, settings, shades);
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {

@@ -2,7 +2,9 @@
 // that draw it into an RGBA buffer without any window or graphics library.
 #pragma once
 
+#include "ExtremeTiles.h"
 #include "Image.h"
+#include "IntensityProjection.h"
 #include "MinMaxOctree.h"
 #include "OpaqueRuns.h"
 #include "RangeTree2D.h"
@@ -15,6 +17,7 @@
 #include "WorkerPool.h"
 
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -24,6 +27,12 @@ namespace slicecast
 
 struct RenderSettings
 {
+  /// How samples make a pixel (IntensityProjection). Composite is the only mode that shades,
+  /// applies gradient opacity and samples MidSlices; the others take one sample per slice.
+  BlendMode Blend = BlendMode::Composite;
+  /// BlendMode::Average counts only the samples whose scalars lie in [AverageLo, AverageHi].
+  double AverageLo = -std::numeric_limits<double>::infinity();
+  double AverageHi = std::numeric_limits<double>::infinity();
   Interpolation Interpolate = Interpolation::Linear;
   NearestVoxel Nearest = NearestVoxel::LowerCorner;
   bool EarlyTermination = true;
@@ -60,6 +69,7 @@ struct FrameCounters
   std::uint64_t NodesVisited = 0;       // octree nodes entered
   std::uint64_t NodesSkippedEmpty = 0;  // transparent over their whole entry range
   std::uint64_t NodesSkippedOpaque = 0; // footprint already opaque (range-tree query, line B)
+  std::uint64_t NodesSkippedIntensity = 0; // maximum/minimum: cannot change its footprint's pixels
   std::uint64_t NodesCulled = 0;        // footprint outside the image
   std::uint64_t NodesClipped = 0;       // wholly outside a clipping plane or the cropped regions
   std::uint64_t RangeQueries = 0;       // 2D range-tree queries
@@ -161,6 +171,7 @@ public:
     int Y0 = 0, Y1 = 0; // rows [Y0, Y1) of the image
     RangeTree2D Opaque;
     OpaqueRuns Runs;
+    ExtremeTiles Extremes; // maximum and minimum intensity
     FrameCounters Count;
   };
 
@@ -177,6 +188,7 @@ private:
   // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;
+  std::vector<RayTally> Tallies; // blend modes other than composite: per pixel
   FrameCounters Count;
   WorkerPool Pool;
   std::vector<Band> Bands; // one per thread

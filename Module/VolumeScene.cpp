@@ -72,7 +72,7 @@ SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& setting
 {
   SampleLight light;
   const bool gradientOpacity = !scene.Transfer().GradientOpacity.empty();
-  if (!settings.Light.Shade && !gradientOpacity)
+  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
   {
     return light;
   }
@@ -137,7 +137,7 @@ std::string FrameCounters::ToString() const
 {
   std::ostringstream os;
   os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
-     << " skipped_opaque=" << this->NodesSkippedOpaque << " culled=" << this->NodesCulled << " clipped=" << this->NodesClipped
+     << " skipped_opaque=" << this->NodesSkippedOpaque << " skipped_intensity=" << this->NodesSkippedIntensity << " culled=" << this->NodesCulled << " clipped=" << this->NodesClipped
      << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
      << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines
      << " scanlines_opaque=" << this->ScanlinesOpaque << " samples=" << this->Samples
@@ -151,6 +151,7 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
   this->NodesVisited += o.NodesVisited;
   this->NodesSkippedEmpty += o.NodesSkippedEmpty;
   this->NodesSkippedOpaque += o.NodesSkippedOpaque;
+  this->NodesSkippedIntensity += o.NodesSkippedIntensity;
   this->NodesCulled += o.NodesCulled;
   this->NodesClipped += o.NodesClipped;
   this->RangeQueries += o.RangeQueries;

@@ -1,5 +1,6 @@
 # Engine unit tests: GoogleTest, no VTK, one binary.
 add_executable(SliceCastEngineTests
+  BlendModeTest.cpp
   EngineTestData.cpp
   ImageOrderRendererTest.cpp
   MinMaxOctreeTest.cpp
