@@ -18,4 +18,21 @@ void RGBAImage::ToBytes(std::vector<std::uint8_t>& out) const
   }
 }
 
+void ApplyColorWindowLevel(RGBAImage& image, float window, float level)
+{
+  if (window == 0.0f || (window == 1.0f && level == 0.5f))
+  {
+    return;
+  }
+  const float scale = 1.0f / window;
+  const float bias = 0.5f - level / window;
+  for (glm::vec4& p : image.Pixels)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] = std::clamp(p[c] * scale + bias * p.a, 0.0f, 1.0f);
+    }
+  }
+}
+
 } // namespace slicecast

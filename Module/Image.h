@@ -30,4 +30,13 @@ struct RGBAImage
   void ToBytes(std::vector<std::uint8_t>& out) const;
 };
 
+/// vtkFixedPointVolumeRayCastMapper's FinalColorWindow / FinalColorLevel, in place: each
+/// colour channel c of a pixel of opacity a becomes clamp(c / window + (0.5 - level / window) a,
+/// 0, 1), which is the unpremultiplied colour c / a mapped through the window, (c / a - level)
+/// / window + 0.5, premultiplied again and clamped as the fixed-point mapper clamps it (so a
+/// channel may exceed its alpha); alpha is left as it is. A negative window inverts the colours.
+/// Window 1 and level 0.5 are the identity; a window of 0 is not a window, and leaves the
+/// image as it is.
+void ApplyColorWindowLevel(RGBAImage& image, float window, float level);
+
 } // namespace slicecast

@@ -2,6 +2,7 @@
 add_executable(SliceCastEngineTests
   EngineTestData.cpp
   ImageOrderRendererTest.cpp
+  ImageTest.cpp
   MinMaxOctreeTest.cpp
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp
