@@ -9,6 +9,20 @@
 namespace slicecast
 {
 
+namespace
+{
+
+// The slices a sample stands for (RenderSettings::SliceStride; 1 with MidSlices).
+int SlicesPerSample(const RenderSettings& settings)
+{
+  return settings.MidSlices ? 1 : std::max(1, settings.SliceStride);
+}
+
+// Progress is reported when the frame has advanced by this share since the last report.
+constexpr double ProgressStep = 0.01;
+
+} // namespace
+
 /// One frame's walk, specialised on scalar type, interpolation and projection.
 template <class T, Interpolation I, bool Perspective>
 class Traversal
@@ -53,6 +67,9 @@ private:
   // to back, render leaves.
   void Visit(int level, int i, int j, int k)
   {
+    const Checkpoint checkpoint(*this, level);
+    if (checkpoint.Stop)
+      return;
     FrameCounters& count = this->B.Count;
     ++count.NodesVisited;
     const EntryRange& range = this->Tree.Node(level, i, j, k);
@@ -199,26 +216,30 @@ private:
 
   // The slice segments of a box: slices [c0, c1), [u0, u1) x [v0, v1) on each, front to back.
   // For perspective the slices on the far side of the eye plane go outward from it in both
-  // directions; each ray meets only one side.
+  // directions; each ray meets only one side. With a slice stride k, only the slices that are
+  // multiples of k.
   void RenderBox(int c0, int c1, double u0, double u1, double v0, double v1)
   {
     const int a = this->View.Axis();
+    const int k = this->Stride;
+    auto up = [k](int c) { return (c + k - 1) / k * k; };        // c >= 0
+    auto down = [k](int c) { return c < 0 ? -k : c / k * k; };   // c >= -1
     if (!Perspective)
     {
       if (this->View.Direction()[a] > 0.0)
-        for (int c = c0; c < c1; ++c)
+        for (int c = up(c0); c < c1; c += k)
           this->RenderSegment(c, 1, u0, u1, v0, v1);
       else
-        for (int c = c1 - 1; c >= c0; --c)
+        for (int c = down(c1 - 1); c >= c0; c -= k)
           this->RenderSegment(c, -1, u0, u1, v0, v1);
       return;
     }
     const double eye = this->View.Eye()[a];
     // The first slice at or beyond the eye plane (clamped in double: the eye may be far away).
     const int split = static_cast<int>(std::clamp(std::ceil(eye), double(c0), double(c1)));
-    for (int c = split; c < c1; ++c)
+    for (int c = up(split); c < c1; c += k)
       this->RenderSegment(c, 1, u0, u1, v0, v1);
-    for (int c = split - 1; c >= c0; --c)
+    for (int c = down(split - 1); c >= c0; c -= k)
       this->RenderSegment(c, -1, u0, u1, v0, v1);
   }
 
@@ -488,12 +509,42 @@ private:
   const std::ptrdiff_t VoxelCount;
   const SampleRunFunction<T, I, Perspective> FastRun;
   const CorrectRunFunction CorrectOpacity;
+  const int Stride = SlicesPerSample(Settings);
+
+  // Progress and abort between nodes (RenderSettings::Progress). The walk's position in its
+  // band: each node stands for an eighth of its parent's share, whether it is rendered or
+  // skipped. The calling thread's walk reports (bands done + position) / bands; every walk
+  // stops at its next node once a report has returned false.
+  const bool Reporting = static_cast<bool>(Settings.Progress);
+  const bool Caller = &B == &R.Bands[0]; // thread 0 of the pool: the one that called Render
+  double Position = 0.0;
+  struct Checkpoint
+  {
+    Checkpoint(Traversal& t, int level)
+      : Walk(t)
+      , Start(t.Position)
+      , Share(t.Reporting ? std::ldexp(1.0, -3 * (t.Tree.LevelCount() - 1 - level)) : 0.0)
+      , Stop(t.Reporting && t.StopHere())
+    {
+    }
+    ~Checkpoint() { Walk.Position = Start + Share; }
+    Traversal& Walk;
+    const double Start, Share;
+    const bool Stop;
+  };
+  bool StopHere()
+  {
+    if (this->Caller)
+      this->R.Report(this->Position, this->Settings);
+    return this->R.Stopping.load(std::memory_order_relaxed);
+  }
 };
 
 bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   const RenderSettings& settings, RGBAImage& image)
 {
   this->Count = FrameCounters{};
+  this->Stopped = false;
   image.Reset(std::max(camera.Width, 0), std::max(camera.Height, 0));
   if (!scene.IsReady() || !this->Setup.Compute(scene.GetVolume(), camera))
   {
@@ -502,7 +553,8 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   const int w = camera.Width, h = camera.Height;
   const double unit = scene.Transfer().UnitDistance;
   this->Planes = this->Setup.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
-  const double share = settings.MidSlices ? 0.5 : 1.0; // of the spacing that each sample stands for
+  // The slice spacings that each sample stands for.
+  const double share = settings.MidSlices ? 0.5 : SlicesPerSample(settings);
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
   if (settings.MidSlices)
   {
@@ -524,8 +576,14 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   this->Bands.resize(threads);
   const int bandRows = threads == 1 ? h : std::max(32, (h + 4 * threads - 1) / (4 * threads));
   const int bandCount = (h + bandRows - 1) / bandRows;
+  this->BandCount = bandCount;
+  this->BandsDone.store(0);
+  this->Stopping.store(false);
+  this->Reported = 0.0;
 
   auto renderBand = [&](int index, int thread) {
+    if (this->Stopping.load(std::memory_order_relaxed))
+      return;
     Band& band = this->Bands[thread];
     band.Y0 = index * bandRows;
     band.Y1 = std::min(h, band.Y0 + bandRows);
@@ -558,17 +616,47 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
           Traversal<T, Interpolation::Nearest, true>(*this, band, scene, settings, image).Run();
       }
     });
+    this->BandsDone.fetch_add(1, std::memory_order_relaxed);
   };
   for (Band& band : this->Bands)
   {
     band.Count = FrameCounters{};
   }
-  this->Pool.Run(bandCount, renderBand);
+  // The calling thread reports from its own bands (Traversal::StopHere) and, once none is
+  // left for it, while it waits for the workers.
+  if (settings.Progress)
+    this->Pool.Run(bandCount, renderBand, [&] { this->Report(0.0, settings); });
+  else
+    this->Pool.Run(bandCount, renderBand);
+  if (settings.Progress && !this->Stopping.load() && !settings.Progress(1.0))
+  {
+    this->Stopping.store(true);
+  }
+  if (this->Stopping.load())
+  {
+    // Stopped: nothing of the frame is kept (the next frame starts afresh in any case).
+    this->Stopped = true;
+    image.Reset(w, h);
+    return false;
+  }
   for (const Band& band : this->Bands)
   {
     this->Count += band.Count;
   }
   return true;
+}
+
+void ObjectOrderRenderer::Report(double position, const RenderSettings& settings)
+{
+  if (this->Stopping.load(std::memory_order_relaxed))
+    return;
+  const double done = (this->BandsDone.load(std::memory_order_relaxed) + position) / this->BandCount;
+  if (done >= this->Reported + ProgressStep && done < 1.0)
+  {
+    this->Reported = done;
+    if (!settings.Progress(done))
+      this->Stopping.store(true, std::memory_order_relaxed);
+  }
 }
 
 } // namespace slicecast

@@ -13,7 +13,9 @@
 #include "Volume.h"
 #include "WorkerPool.h"
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -37,6 +39,12 @@ struct RenderSettings
   /// structures seen edge-on (the spacing along a ray is the slice spacing over the cosine of
   /// its angle to the principal axis, up to 1.7 times the voxel spacing).
   bool MidSlices = false;
+  /// Sample only every SliceStride-th slice (those whose index along the principal axis is a
+  /// multiple of it), each sample standing for SliceStride slice spacings in the opacity
+  /// correction: about 1 / SliceStride of the samples and slice segments, for interactive
+  /// frames (the mapper's InteractiveSampleDistance). 1: every slice. Ignored (taken as 1)
+  /// with MidSlices, whose samples need both neighbouring slices; RenderPerRay ignores it.
+  int SliceStride = 1;
   /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly
   /// outside one are skipped.
   std::vector<glm::dvec4> ClipPlanes;
@@ -49,6 +57,16 @@ struct RenderSettings
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
+  /// Render progress and abort. Called only on the thread that called Render (so it needs no
+  /// lock), never inside a node's sampling: between the octree nodes of its own bands and,
+  /// once it has none left, about every 2 ms while the workers finish theirs. Each call gives
+  /// the fraction done (bands finished plus the walk's share of the current band), increasing
+  /// by at least a hundredth from call to call, and the last call gives 1, when every band is
+  /// done. With one thread the calls follow the walk; with several, how many there are depends
+  /// on how the threads are scheduled. Returning false stops the frame: each thread leaves its
+  /// band at its next node, and Render returns false with the image cleared, the counters
+  /// zero and Aborted() true. Empty (the default): no calls, and no cost.
+  std::function<bool(double)> Progress;
 };
 
 /// What the accelerators did in the last frame.
@@ -136,9 +154,12 @@ class ObjectOrderRenderer
 {
 public:
   /// Renders the scene into `image` (resized to the camera's size). Returns false, leaving
-  /// the image transparent, when the scene is not ready or the camera is degenerate.
+  /// the image transparent, when the scene is not ready, the camera is degenerate or
+  /// RenderSettings::Progress stopped the frame (Aborted()).
   bool Render(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
     RGBAImage& image);
+  /// Whether RenderSettings::Progress stopped the last frame.
+  bool Aborted() const { return this->Stopped; }
   const FrameCounters& Counters() const { return this->Count; }
   const ViewSetup& View() const { return this->Setup; }
 
@@ -165,6 +186,17 @@ private:
   FrameCounters Count;
   WorkerPool Pool;
   std::vector<Band> Bands; // one per thread
+  // Progress and abort (RenderSettings::Progress): the bands finished so far and whether a
+  // report returned false, read by every thread; the last fraction reported, and the band
+  // count, for the calling thread.
+  // Reports progress when the frame has moved on enough since the last report: `position` is
+  // the calling thread's share of its current band (0 between bands). Calling thread only.
+  void Report(double position, const RenderSettings& settings);
+  std::atomic<int> BandsDone{ 0 };
+  std::atomic<bool> Stopping{ false };
+  double Reported = 0.0;
+  int BandCount = 1;
+  bool Stopped = false;
 };
 
 /// The straightforward per-ray walk over the same sample points: for every pixel, every

@@ -1,6 +1,7 @@
 #include "WorkerPool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace slicecast
 {
@@ -35,7 +36,7 @@ void WorkerPool::SetThreadCount(int threads)
   }
 }
 
-void WorkerPool::Run(int tasks, const std::function<void(int, int)>& task)
+void WorkerPool::Run(int tasks, const std::function<void(int, int)>& task, const std::function<void()>& waiting)
 {
   {
     std::lock_guard<std::mutex> guard(this->Lock);
@@ -48,7 +49,20 @@ void WorkerPool::Run(int tasks, const std::function<void(int, int)>& task)
   this->Wake.notify_all();
   this->Drain(0);
   std::unique_lock<std::mutex> lock(this->Lock);
-  this->Done.wait(lock, [this] { return this->Busy == 0; });
+  auto allDone = [this] { return this->Busy == 0; };
+  if (waiting)
+  {
+    while (!this->Done.wait_for(lock, std::chrono::milliseconds(2), allDone))
+    {
+      lock.unlock();
+      waiting();
+      lock.lock();
+    }
+  }
+  else
+  {
+    this->Done.wait(lock, allDone);
+  }
   this->Task = nullptr;
 }
 

@@ -3,6 +3,7 @@ add_executable(SliceCastEngineTests
   EngineTestData.cpp
   ImageOrderRendererTest.cpp
   ImageTest.cpp
+  LevelOfDetailTest.cpp
   MinMaxOctreeTest.cpp
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp
