@@ -3,6 +3,7 @@
 #include "vtkAutoInit.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -21,6 +22,7 @@
 #include "Renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -157,6 +159,7 @@ struct vtkSliceCastVolumeMapper::Internals
   vtkMTimeType WarnedPropertyTime = 0;
   int OctreeBuilds = 0;
   int TransferFunctionBuilds = 0;
+  bool Aborted = false; // the last RenderFrame was stopped by the render window's abort flag
 };
 
 vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
@@ -369,11 +372,18 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   return true;
 }
 
-bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height, double aspect)
+bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int width, int height,
+  double aspect, int sliceStride, vtkRenderWindow* abortWindow)
 {
   Internals& in = *this->Internal;
+  in.Aborted = false;
   if (!this->UpdateScene(vol))
   {
+    return false;
+  }
+  if (abortWindow && abortWindow->CheckAbortStatus())
+  {
+    in.Aborted = true;
     return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -392,7 +402,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
   settings.EarlyTermination = this->EarlyRayTermination != 0;
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
-  settings.MidSlices = this->MidSlices != 0;
+  settings.MidSlices = this->MidSlices != 0 && sliceStride == 1;
+  settings.SliceStride = sliceStride;
   if (in.DepthLimits.size() == std::size_t(width) * height)
     settings.DepthLimits = in.DepthLimits.data();
   // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin
@@ -430,11 +441,36 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkVolume* vol, vtkCamera* cam, int w
       settings.ClipPlanes.push_back(glm::dvec4(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2])));
     }
   }
-  if (!in.Renderer.Render(in.Scene, camera, settings, in.Image))
+  // 5. Render, between the start and end events, with progress events from the engine's
+  // reports (on this thread only), each of which asks the window whether to abort.
+  struct
   {
-    vtkErrorMacro("The camera cannot see the volume (degenerate view).");
+    vtkSliceCastVolumeMapper* Mapper;
+    vtkRenderWindow* Window;
+    double Last;
+  } progress{ this, abortWindow, 0.0 };
+  settings.Progress = [&progress](double fraction) {
+    if (fraction > progress.Last)
+    {
+      progress.Last = fraction;
+      progress.Mapper->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
+    }
+    return !(progress.Window && progress.Window->CheckAbortStatus());
+  };
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
+  const bool rendered = in.Renderer.Render(in.Scene, camera, settings, in.Image);
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+  if (!rendered)
+  {
+    in.Aborted = in.Renderer.Aborted();
+    if (!in.Aborted)
+    {
+      vtkErrorMacro("The camera cannot see the volume (degenerate view).");
+    }
     return false;
   }
+  slicecast::ApplyColorWindowLevel(
+    in.Image, static_cast<float>(this->FinalColorWindow), static_cast<float>(this->FinalColorLevel));
   in.Image.ToBytes(in.Bytes);
   return true;
 }
@@ -443,10 +479,14 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->Timer->StartTimer();
   const double lastTime = this->TimeToDraw;
+  const double lastDistance = this->LastImageSampleDistance;
   this->TimeToDraw = 0.0;
   int width = 0, height = 0;
   ren->GetTiledSize(&width, &height);
   const double distance = this->NextImageSampleDistance(vol, lastTime);
+  this->LastSliceStride = this->IsInteractive(vol)
+    ? std::max(1, static_cast<int>(std::lround(this->InteractiveSampleDistance)))
+    : 1;
   const int w = std::max(1, static_cast<int>(width / distance));
   const int h = std::max(1, static_cast<int>(height / distance));
   if (width < 1 || height < 1)
@@ -474,10 +514,17 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
-  const bool rendered = this->RenderFrame(vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio());
+  const bool rendered = this->RenderFrame(
+    vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio(), this->LastSliceStride, ren->GetRenderWindow());
   limits.clear();
   if (!rendered)
   {
+    if (this->Internal->Aborted)
+    {
+      // As if the frame had not been asked for: the next one starts from the same state.
+      this->LastImageSampleDistance = lastDistance;
+      this->TimeToDraw = lastTime;
+    }
     return;
   }
   if (!this->ImageDisplayHelper)
@@ -493,11 +540,17 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }
 
+bool vtkSliceCastVolumeMapper::IsInteractive(vtkVolume* vol)
+{
+  const double allocated = vol->GetAllocatedRenderTime();
+  return this->AutoAdjustSampleDistances && allocated > 0.0 && allocated < 1.0;
+}
+
 double vtkSliceCastVolumeMapper::NextImageSampleDistance(vtkVolume* vol, double lastTime)
 {
   double distance = this->ImageSampleDistance;
   const double allocated = vol->GetAllocatedRenderTime();
-  if (this->AutoAdjustSampleDistances && allocated > 0.0 && allocated < 1.0)
+  if (this->IsInteractive(vol))
   {
     const double lo = std::min(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
     const double hi = std::max(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
@@ -519,7 +572,8 @@ bool vtkSliceCastVolumeMapper::RenderImage(
     return false;
   }
   this->Timer->StartTimer();
-  if (!this->RenderFrame(vol, camera, width, height, static_cast<double>(width) / height))
+  this->LastSliceStride = 1;
+  if (!this->RenderFrame(vol, camera, width, height, static_cast<double>(width) / height, 1, nullptr))
   {
     return false;
   }
@@ -547,6 +601,10 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "InteractiveSampleDistance: " << this->InteractiveSampleDistance << "\n";
+  os << indent << "LastSliceStride: " << this->LastSliceStride << "\n";
+  os << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n";
+  os << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

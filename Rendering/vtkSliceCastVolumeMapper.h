@@ -14,7 +14,21 @@
  * channel), scalar opacity, ScalarOpacityUnitDistance and interpolation type (nearest or
  * linear: linear is bilinear on the slice); parallel and perspective cameras; the
  * vtkVolume's matrix; the image's origin, spacing and direction matrix (the fixed-point
- * mapper ignores the direction); any viewport size; ImageSampleDistance.
+ * mapper ignores the direction); any viewport size; ImageSampleDistance; level of detail
+ * (AutoAdjustSampleDistances with Minimum and MaximumImageSampleDistance,
+ * InteractiveSampleDistance) and FinalColorWindow / FinalColorLevel, as the fixed-point mapper
+ * has them.
+ *
+ * Events and abort: each render (Render and RenderImage) invokes
+ * vtkCommand::VolumeMapperRenderStartEvent, VolumeMapperRenderProgressEvent (call data: a
+ * double* to the fraction done, increasing, about every hundredth of the frame and 1 at the
+ * end of a frame that ran to completion) and VolumeMapperRenderEndEvent, the end always
+ * paired with the start, all on the thread that called Render, as the fixed-point mapper
+ * invokes them. Render asks the render window's CheckAbortStatus() before the frame and with
+ * each progress report, so an AbortCheckEvent observer, or a progress observer that calls
+ * SetAbortRender(1), stops the frame at the next octree node. An aborted frame draws nothing
+ * and leaves nothing behind: the next frame is the frame it would have been, with
+ * LastImageSampleDistance and the render time as they were before the aborted one.
  *
  * Sampling: samples lie on the slices, so the spacing along a ray is the distance between
  * slices along it (one slice spacing divided by the cosine of the ray's angle to the
@@ -32,7 +46,10 @@
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread
- * count, bit for bit, nor on anything but the input, property, camera and settings.
+ * count, bit for bit, nor on anything but the input, property, camera and settings (and,
+ * for window frames, whether the frame is interactive). The progress granularity is an
+ * octree node, and with several threads the calling thread reports only while it renders
+ * a band of its own, so the last bands of a frame may run to their end after an abort.
  *
  * @sa vtkFixedPointVolumeRayCastMapper
  */
@@ -48,6 +65,7 @@
 class vtkCamera;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
+class vtkRenderWindow;
 namespace slicecast
 {
 struct Camera;
@@ -165,6 +183,41 @@ public:
 
   ///@{
   /**
+   * Sample distance along the rays in interactive frames, as vtkFixedPointVolumeRayCastMapper's
+   * InteractiveSampleDistance (default 2): used when AutoAdjustSampleDistances is on and the
+   * volume's allocated render time is below one second (the frames whose image sample
+   * distance follows the allocated time); other frames, and every frame with
+   * AutoAdjustSampleDistances off, sample every slice. SliceCast samples on slices, once per
+   * slice where the fixed-point mapper steps by its SampleDistance (default 1), so the
+   * distance counts slices here: an interactive frame samples every k-th slice, k being
+   * InteractiveSampleDistance rounded to a whole number (at least 1; the default 2 halves the
+   * samples, as the fixed-point mapper's default doubles its step), with the opacity
+   * corrected for k slice spacings and without MidSlices. GetLastSliceStride() gives the k of
+   * the last frame (1 for frames that were not interactive and for RenderImage).
+   */
+  vtkSetClampMacro(InteractiveSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(InteractiveSampleDistance, double);
+  vtkGetMacro(LastSliceStride, int);
+  ///@}
+
+  ///@{
+  /**
+   * Window and level applied to the final image, as in vtkFixedPointVolumeRayCastMapper
+   * (brightness and contrast; defaults 1 and 0.5, which change nothing and cost nothing).
+   * Each colour channel c of a pixel of opacity a (premultiplied) becomes
+   * clamp(c / window + (0.5 - level / window) a, 0, 1): the unpremultiplied colour mapped to
+   * (colour - level) / window + 0.5 and premultiplied again, clamped as the fixed-point mapper
+   * clamps it; alpha is unchanged. A negative window inverts the colours; a window of 0 is
+   * ignored. Applied to the images of Render and RenderImage alike.
+   */
+  vtkSetMacro(FinalColorWindow, double);
+  vtkGetMacro(FinalColorWindow, double);
+  vtkSetMacro(FinalColorLevel, double);
+  vtkGetMacro(FinalColorLevel, double);
+  ///@}
+
+  ///@{
+  /**
    * What the accelerators did in the last frame: octree nodes entered, nodes skipped as
    * transparent, nodes skipped because their footprint was already opaque, resampling
    * points taken, rays terminated early.
@@ -238,6 +291,10 @@ protected:
   double MinimumImageSampleDistance = 1.0;
   double MaximumImageSampleDistance = 10.0;
   double LastImageSampleDistance = 1.0;
+  double InteractiveSampleDistance = 2.0;
+  int LastSliceStride = 1;
+  double FinalColorWindow = 1.0;
+  double FinalColorLevel = 0.5;
   int NumberOfThreads = 0;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
@@ -247,8 +304,14 @@ private:
 
   // Checks the input and property and updates the caches (octree, tables, prop matrix).
   bool UpdateScene(vtkVolume* vol);
-  // UpdateScene, then renders into Internal's byte image.
-  bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect);
+  // UpdateScene, then renders into Internal's byte image, sampling every sliceStride-th
+  // slice; with a window, its abort flag is checked before and during the frame (an aborted
+  // frame returns false with Internal's Aborted set, and no error).
+  bool RenderFrame(vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect, int sliceStride,
+    vtkRenderWindow* abortWindow);
+  // Whether the next window frame is interactive: AutoAdjustSampleDistances on and the
+  // volume's allocated render time below one second.
+  bool IsInteractive(vtkVolume* vol);
   // The image sample distance of the next window frame (AutoAdjustSampleDistances), from the
   // last frame's time; records it as LastImageSampleDistance.
   double NextImageSampleDistance(vtkVolume* vol, double lastTime);
