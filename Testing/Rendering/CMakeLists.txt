@@ -96,6 +96,15 @@ endforeach ()
 
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
 
+# The interactive example's smoke mode: interactive frames at an update rate no frame can
+# meet lower the resolution smoothly; the still frame is back at full quality.
+if (TARGET slicecast-view)
+  add_test(NAME SliceCast.View.Smoke
+    COMMAND slicecast-view ${SLICECAST_COLIN27} --frames 8 --rate 10000 --size 301x300)
+  set_tests_properties(SliceCast.View.Smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "interactive frames from 1[.]00 to 4[.]00, smoothly; still frame at full quality: yes")
+endif ()
+
 # The command-line tool (built with SLICECAST_BUILD_EXAMPLES).
 if (TARGET slicecast)
   # The command-line tool: --no-gl with no display at all, the window path, the same image.
