@@ -222,8 +222,8 @@ private:
   {
     const int a = this->View.Axis();
     const int k = this->Stride;
-    auto up = [k](int c) { return (c + k - 1) / k * k; };        // c >= 0
-    auto down = [k](int c) { return c < 0 ? -k : c / k * k; };   // c >= -1
+    auto up = [k](int c) { return (c + k - 1) / k * k; }; // c >= 0
+    auto down = [k](int c) { return c < 0 ? -k : c / k * k; }; // c >= -1
     if (!Perspective)
     {
       if (this->View.Direction()[a] > 0.0)
