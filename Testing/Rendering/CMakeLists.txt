@@ -25,6 +25,9 @@ slicecast_image_test(TestSliceCastCropping)
 slicecast_image_test(TestSliceCastIntermix)
 slicecast_image_test(TestSliceCastSettings)
 slicecast_image_test(TestSliceCastLevelOfDetail)
+slicecast_image_test(TestSliceCastInteractiveSampleDistance)
+slicecast_image_test(TestSliceCastFinalColorWindowLevel)
+slicecast_image_test(TestSliceCastRenderEvents)
 slicecast_image_test(TestSliceCastDirection)
 slicecast_image_test(TestSliceCastShading)
 slicecast_image_test(TestSliceCastGradientOpacity)
@@ -76,6 +79,9 @@ add_test(NAME SliceCast.Cropping COMMAND TestSliceCastCropping ${SLICECAST_COLIN
 add_test(NAME SliceCast.Intermix COMMAND TestSliceCastIntermix ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Settings COMMAND TestSliceCastSettings)
 add_test(NAME SliceCast.LevelOfDetail COMMAND TestSliceCastLevelOfDetail ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.InteractiveSampleDistance COMMAND TestSliceCastInteractiveSampleDistance ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.FinalColorWindowLevel COMMAND TestSliceCastFinalColorWindowLevel ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.RenderEvents COMMAND TestSliceCastRenderEvents ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Direction COMMAND TestSliceCastDirection ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Shading COMMAND TestSliceCastShading ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.GradientOpacity COMMAND TestSliceCastGradientOpacity ${SLICECAST_COLIN27})
@@ -93,6 +99,15 @@ foreach (view IN ITEMS colin27-front colin27-oblique-parallel cranium-bone-side)
 endforeach ()
 
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
+
+# The interactive example's smoke mode: interactive frames at an update rate no frame can
+# meet lower the resolution smoothly; the still frame is back at full quality.
+if (TARGET slicecast-view)
+  add_test(NAME SliceCast.View.Smoke
+    COMMAND slicecast-view ${SLICECAST_COLIN27} --frames 8 --rate 10000 --size 301x300)
+  set_tests_properties(SliceCast.View.Smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "interactive frames from 1[.]00 to 4[.]00, smoothly; still frame at full quality: yes")
+endif ()
 
 # The command-line tool (built with SLICECAST_BUILD_EXAMPLES).
 if (TARGET slicecast)

@@ -3,6 +3,8 @@ add_executable(SliceCastEngineTests
   BlendModeTest.cpp
   EngineTestData.cpp
   ImageOrderRendererTest.cpp
+  ImageTest.cpp
+  LevelOfDetailTest.cpp
   MinMaxOctreeTest.cpp
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp
