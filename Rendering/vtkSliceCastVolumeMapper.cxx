@@ -131,6 +131,19 @@ slicecast::TransferFunction SampleTransferFunction(
   return tf;
 }
 
+bool ToBlendMode(int vtkMode, slicecast::BlendMode& mode)
+{
+  switch (vtkMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND: mode = slicecast::BlendMode::Composite; return true;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND: mode = slicecast::BlendMode::Maximum; return true;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND: mode = slicecast::BlendMode::Minimum; return true;
+    case vtkVolumeMapper::ADDITIVE_BLEND: mode = slicecast::BlendMode::Additive; return true;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND: mode = slicecast::BlendMode::Average; return true;
+    default: return false;
+  }
+}
+
 // The renderer's lights that are on, as directional lights (the fixed-point mapper treats
 // every light so), and the property's material; without a renderer (RenderImage) one white
 // headlight, as a renderer with no lights of its own creates.
@@ -340,9 +353,11 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
       << scalars->GetNumberOfComponents() << " components.");
     return false;
   }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  slicecast::BlendMode blend;
+  if (!ToBlendMode(this->BlendMode, blend))
   {
-    vtkErrorMacro("Only the composite blend mode is supported yet.");
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not supported: composite, maximum, minimum, additive and average intensity are.");
     return false;
   }
   slicecast::ScalarType type;
@@ -458,6 +473,9 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.MidSlices = this->MidSlices != 0 && sliceStride == 1;
   settings.SliceStride = sliceStride;
   settings.Light = ToLighting(ren, cam, property);
+  ToBlendMode(this->BlendMode, settings.Blend); // UpdateScene has checked it
+  settings.AverageLo = std::min(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
+  settings.AverageHi = std::max(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   if (in.DepthLimits.size() == std::size_t(width) * height)
     settings.DepthLimits = in.DepthLimits.data();
   // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin

@@ -47,10 +47,20 @@
  * for integer data spanning at most 32768 values, 32768 entries over the data range
  * otherwise), but a sample takes the nearest entry rather than truncating.
  *
+ * Blend modes: composite; maximum and minimum intensity as the fixed-point mapper does them
+ * (the extreme interpolated scalar, classified with the transfer function's opacity, not
+ * corrected for the spacing), with octree nodes skipped whose scalars cannot go beyond
+ * any pixel of their footprint; additive and average intensity as vtkVolumeMapper documents
+ * them and vtkGPUVolumeRayCastMapper draws them (the fixed-point mapper has no average, and
+ * its additive composites without the opacity correction): per ray the sum, or the mean
+ * over the samples within AverageIPScalarRange, of opacity times the scalar scaled to
+ * [0, 1] over the data range; the pixel is opaque gray, clamped to 1. Shading, gradient
+ * opacity and MidSlices apply to composite only.
+ *
  * Not supported yet (each gives one warning or error, never a crash): more than one
- * component (error, nothing drawn); cell scalars (error); blend modes other than composite
- * (error); clipping planes beyond the sixth (warning, ignored); a volume with fewer than
- * two voxels along an axis (error).
+ * component (error, nothing drawn); cell scalars (error); the isosurface and slice blend
+ * modes (error); clipping planes beyond the sixth (warning, ignored); a volume with fewer
+ * than two voxels along an axis (error).
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread

@@ -97,6 +97,8 @@ const char* RenderUsage()
          "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
          "  --mid-slices             also sample halfway between slices (slicecast only)\n"
          "  --shade                  shade under the renderer's headlight (either mapper)\n"
+         "  --blend MODE             composite | maximum | minimum | additive | average\n"
+         "                           (default composite)\n"
          "Prints the milliseconds of each frame and their median.";
 }
 
@@ -150,6 +152,21 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
       o.MidSlices = true;
     else if (arg == "--shade")
       o.Shade = true;
+    else if (arg == "--blend")
+    {
+      if (!value(v))
+        return false;
+      const char* modes[] = { "composite", "maximum", "minimum", "average", "additive" };
+      o.Blend = -1;
+      for (int m = 0; m < 5; ++m)
+        if (v == modes[m])
+          o.Blend = m; // vtkVolumeMapper's numbers, in this order
+      if (o.Blend < 0)
+      {
+        error = "unknown blend mode '" + v + "'";
+        return false;
+      }
+    }
     else if (arg == "--preset")
     {
       if (!value(v))
@@ -250,6 +267,7 @@ int RunRender(const RenderOptions& o)
   if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper); fixed && o.Threads > 0)
     fixed->SetNumberOfThreads(o.Threads);
   mapper->SetInputData(image);
+  mapper->SetBlendMode(o.Blend);
   volume->SetMapper(mapper);
   int dims[3];
   image->GetDimensions(dims);

@@ -1,6 +1,6 @@
 // Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
-// extent, a volume one voxel thick, NaN scalars, three components, cell scalars, another
-// blend mode, a 1x1 viewport, a zero-sized viewport and a camera inside the volume.
+// extent, a volume one voxel thick, NaN scalars, three components, cell scalars, the
+// isosurface blend mode, a 1x1 viewport, a zero-sized viewport and a camera inside the volume.
 //
 // Usage: TestSliceCastBadInput COLIN27
 #include "ImageComparison.h"
@@ -161,8 +161,8 @@ int main(int argc, char* argv[])
   mapper->SetInputData(cells);
   Check(!renderImage(32, 32) && messages.ErrorHas("Cell scalars"), "cell scalars: error");
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 1));
-  mapper->SetBlendModeToMaximumIntensity();
-  Check(!renderImage(32, 32) && messages.ErrorHas("composite"), "maximum intensity: error");
+  mapper->SetBlendModeToIsoSurface();
+  Check(!renderImage(32, 32) && messages.ErrorHas("not supported"), "isosurface blend: error");
   mapper->SetBlendModeToComposite();
 
   // What is ignored gives one warning, and the volume is still drawn.
