@@ -214,6 +214,7 @@ struct vtkSliceCastVolumeMapper::Internals
   vtkMTimeType VolumeTime = 0;
   vtkDataArray* VolumeArray = nullptr;
   int VolumeLeafSize = 0;
+  bool VolumeCells = false; // cell scalars: the voxels are the cells, at their centres
   bool VolumeValid = false;
   vtkMTimeType PropertyTime = 0;
   vtkVolumeProperty* PropertyUsed = nullptr;
@@ -329,11 +330,6 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     vtkErrorMacro("The input has no scalars to render.");
     return false;
   }
-  if (cellFlag)
-  {
-    vtkErrorMacro("Cell scalars are not supported yet; convert them to point data first.");
-    return false;
-  }
   if (scalars->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro("Only one-component scalars are supported; the input has "
@@ -351,34 +347,49 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
     return false;
   }
+  // The engine's voxels: the points, or for cell scalars the cells, one voxel at each cell's
+  // centre (an axis of one point has one cell of no thickness, as vtkImageData counts them).
   int dims[3];
   input->GetDimensions(dims);
+  int voxels[3];
+  for (int a = 0; a < 3; ++a)
+    voxels[a] = cellFlag ? std::max(dims[a] - 1, 1) : dims[a];
   if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 ||
-    scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1] * dims[2])
+    scalars->GetNumberOfTuples() < vtkIdType(voxels[0]) * voxels[1] * voxels[2])
   {
     vtkErrorMacro("The input's extent is empty.");
+    return false;
+  }
+  if (cellFlag && (dims[0] < 3 || dims[1] < 3 || dims[2] < 3))
+  {
+    vtkErrorMacro("Cell scalars need at least 2 cells (3 points) along each axis; the input has "
+      << voxels[0] << " x " << voxels[1] << " x " << voxels[2] << " cells.");
     return false;
   }
 
   // 2. Caches: the octree on the data, the transfer function on the property.
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
   if (!in.VolumeValid || dataTime != in.VolumeTime || scalars != in.VolumeArray ||
-    this->LeafSize != in.VolumeLeafSize)
+    this->LeafSize != in.VolumeLeafSize || (cellFlag != 0) != in.VolumeCells)
   {
+    // The array's memory, borrowed (point and cell scalars alike: nothing is copied). Voxel
+    // (0, 0, 0) sits at the extent's first point, or at the centre of its first cell.
     slicecast::Volume volume;
     volume.Scalars = scalars->GetVoidPointer(0);
     volume.Type = type;
-    volume.Dimensions = { dims[0], dims[1], dims[2] };
+    volume.Dimensions = { voxels[0], voxels[1], voxels[2] };
     const int* extent = input->GetExtent();
-    glm::dmat4 firstPoint(1.0);
-    firstPoint[3] = glm::dvec4(extent[0], extent[2], extent[4], 1.0);
-    volume.IndexToData = ToGlm(input->GetIndexToPhysicalMatrix()) * firstPoint;
+    const double half = cellFlag ? 0.5 : 0.0;
+    glm::dmat4 firstVoxel(1.0);
+    firstVoxel[3] = glm::dvec4(extent[0] + half, extent[2] + half, extent[4] + half, 1.0);
+    volume.IndexToData = ToGlm(input->GetIndexToPhysicalMatrix()) * firstVoxel;
     std::string why;
     in.VolumeValid = in.Scene.SetVolume(volume, this->LeafSize, &why);
     ++in.OctreeBuilds;
     in.VolumeTime = dataTime;
     in.VolumeArray = scalars;
     in.VolumeLeafSize = this->LeafSize;
+    in.VolumeCells = cellFlag != 0;
     in.PropertyUsed = nullptr; // the table size follows the data range
     if (!in.VolumeValid)
     {
@@ -462,7 +473,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     settings.DepthLimits = in.DepthLimits.data();
   // Cropping regions: VTK gives the planes in data coordinates along the index axes (origin
   // plus index times spacing, without the direction matrix, as the fixed-point mapper takes
-  // them); the engine's index space starts at the extent's first point.
+  // them); the engine's index space starts at the extent's first point, or for cell scalars
+  // at the centre of its first cell, half a spacing further.
   settings.Crop.On = this->Cropping != 0;
   if (settings.Crop.On)
   {
@@ -471,10 +483,11 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     input->GetOrigin(origin);
     input->GetSpacing(spacing);
     const int* extent = input->GetExtent();
+    const double half = in.VolumeCells ? 0.5 : 0.0;
     for (int a = 0; a < 3; ++a)
     {
-      double p0 = (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
-      double p1 = (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
+      double p0 = (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a] - extent[2 * a] - half;
+      double p1 = (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a] - half;
       if (p0 > p1)
         std::swap(p0, p1);
       settings.Crop.Planes[2 * a] = p0;

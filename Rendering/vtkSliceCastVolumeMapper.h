@@ -9,7 +9,7 @@
  * planes perpendicular to the principal axis) with 2D interpolation, and early ray
  * termination kept in object order by a 2D range tree over the image's opaque pixels.
  *
- * What it honours: one-component point scalars of every VTK type from char to double;
+ * What it honours: one-component point or cell scalars of every VTK type from char to double;
  * the property's colour transfer function (RGB, or gray when the property has one colour
  * channel), scalar opacity, ScalarOpacityUnitDistance and interpolation type (nearest or
  * linear: linear is bilinear on the slice); parallel and perspective cameras; the
@@ -30,6 +30,21 @@
  * and leaves nothing behind: the next frame is the frame it would have been, with
  * LastImageSampleDistance and the render time as they were before the aborted one.
  *
+ * Cell scalars (where the ScalarMode picks cell data) are rendered as they are, not
+ * converted to points and not copied: the engine's voxels are the cells, (dimensions - 1)
+ * along each axis, each at its cell's centre (origin + (index + 1/2) spacing, through the
+ * direction matrix). The image is that of point scalars at those centres (identical on
+ * Colin27 in SliceCast.CellScalars), and all else applies as to point scalars: shading,
+ * clipping, and cropping with its planes in the same data coordinates (the mapper shifts
+ * them into the cells' index space). With nearest interpolation and FixedPointNearest off
+ * each cell shows its constant value over its box; with FixedPointNearest on, the cell
+ * whose centre is the lower corner (shifted by half a cell, as for points); linear
+ * interpolation is between neighbouring cell centres (not vtkCellDataToPointData's averages
+ * at the points). Limit: samples lie between the first and the last cell centres, so the
+ * outer half of every boundary cell is not drawn: the drawn region is half a spacing inside
+ * the input's bounds (the points') on every side, where vtkGPUVolumeRayCastMapper draws the
+ * whole cells. Fewer than two cells (three points) along an axis is an error.
+ *
  * Shading and gradient opacity, as the fixed-point mapper does them: gradients by central
  * differences in the data's coordinates (anisotropic spacing and direction honoured),
  * computed once per data change on first use and kept in three bytes a voxel (a 16-bit
@@ -48,9 +63,9 @@
  * otherwise), but a sample takes the nearest entry rather than truncating.
  *
  * Not supported yet (each gives one warning or error, never a crash): more than one
- * component (error, nothing drawn); cell scalars (error); blend modes other than composite
- * (error); clipping planes beyond the sixth (warning, ignored); a volume with fewer than
- * two voxels along an axis (error).
+ * component (error, nothing drawn); blend modes other than composite (error); clipping
+ * planes beyond the sixth (warning, ignored); a volume with fewer than two voxels (points, or
+ * cells for cell scalars) along an axis (error).
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread

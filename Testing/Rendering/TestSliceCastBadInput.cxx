@@ -1,6 +1,7 @@
 // Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
-// extent, a volume one voxel thick, NaN scalars, three components, cell scalars, another
-// blend mode, a 1x1 viewport, a zero-sized viewport and a camera inside the volume.
+// extent, a volume one voxel thick, cell scalars (drawn) and cell scalars too thin, NaN
+// scalars, three components, another blend mode, a 1x1 viewport, a zero-sized viewport and a
+// camera inside the volume.
 //
 // Usage: TestSliceCastBadInput COLIN27
 #include "ImageComparison.h"
@@ -149,17 +150,38 @@ int main(int argc, char* argv[])
   Check(!renderImage(32, 32) && messages.ErrorHas("at least 2 voxels"), "one voxel thick: error");
   window->Render();
 
-  // Three components, cell scalars, a blend mode we do not do.
+  // Cell scalars are drawn (TestSliceCastCellScalars checks the image); one cell thick, or a
+  // single layer of points (cells of no thickness), they are too thin: an error.
+  auto cells = vtkSmartPointer<vtkImageData>::New();
+  cells->SetDimensions(17, 17, 17);
+  cells->GetCellData()->SetScalars(Sphere(16, VTK_UNSIGNED_CHAR, 1)->GetPointData()->GetScalars());
+  mapper->SetInputData(cells);
+  slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
+  {
+    const bool rendered = renderImage(32, 32);
+    long lit = 0;
+    for (unsigned char c : Pixels(output))
+      lit += c > 0;
+    Check(rendered && messages.Errors.empty() && lit > 0,
+      "cell scalars: drawn, no error (" + std::to_string(lit) + " lit)");
+  }
+  for (int thickness : { 2, 1 })
+  {
+    auto flat = vtkSmartPointer<vtkImageData>::New();
+    flat->SetDimensions(9, 9, thickness);
+    auto flatScalars = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    flatScalars->SetNumberOfTuples(8 * 8);
+    flatScalars->Fill(100);
+    flat->GetCellData()->SetScalars(flatScalars);
+    mapper->SetInputData(flat);
+    Check(!renderImage(32, 32) && messages.ErrorHas("at least 2 cells"),
+      "cell scalars " + std::to_string(thickness) + " point(s) thick: error");
+    window->Render();
+  }
+
+  // Three components, a blend mode we do not do.
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 3));
   Check(!renderImage(32, 32) && messages.ErrorHas("one-component"), "3 components: error");
-  auto cells = vtkSmartPointer<vtkImageData>::New();
-  cells->SetDimensions(9, 9, 9);
-  auto cellScalars = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  cellScalars->SetNumberOfTuples(8 * 8 * 8);
-  cellScalars->Fill(100);
-  cells->GetCellData()->SetScalars(cellScalars);
-  mapper->SetInputData(cells);
-  Check(!renderImage(32, 32) && messages.ErrorHas("Cell scalars"), "cell scalars: error");
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 1));
   mapper->SetBlendModeToMaximumIntensity();
   Check(!renderImage(32, 32) && messages.ErrorHas("composite"), "maximum intensity: error");
