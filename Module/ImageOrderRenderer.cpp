@@ -83,7 +83,8 @@ public:
     , Tree(scene.Octree())
     , Empty(scene.Emptiness())
     , Lookup(scene.Mapping())
-    , Data(static_cast<const T*>(scene.GetVolume().Scalars))
+    , Data(scene.GetVolume().First<T>())
+    , StrideX(scene.GetVolume().Stride(0))
     , StrideY(scene.GetVolume().Stride(1))
     , StrideZ(scene.GetVolume().Stride(2))
     , Dims(scene.GetVolume().Dimensions[0], scene.GetVolume().Dimensions[1],
@@ -271,9 +272,9 @@ private:
     if (I == Interpolation::Nearest)
     {
       const glm::ivec3 v = glm::min(glm::ivec3(p + 0.5), this->Dims - 1);
-      return static_cast<float>(this->Data[v.x + v.y * this->StrideY + v.z * this->StrideZ]);
+      return static_cast<float>(this->Data[v.x * this->StrideX + v.y * this->StrideY + v.z * this->StrideZ]);
     }
-    const T* c = this->Data + cell.x + cell.y * this->StrideY + cell.z * this->StrideZ;
+    const T* c = this->Data + cell.x * this->StrideX + cell.y * this->StrideY + cell.z * this->StrideZ;
     const std::ptrdiff_t y = this->StrideY, z = this->StrideZ;
     const float fx = static_cast<float>(p.x - cell.x);
     const float fy = static_cast<float>(p.y - cell.y);
@@ -291,7 +292,7 @@ private:
   const OpacityRangeTable& Empty;
   const EntryLookup Lookup;
   const T* Data;
-  const std::ptrdiff_t StrideY, StrideZ;
+  const std::ptrdiff_t StrideX, StrideY, StrideZ;
   const glm::ivec3 Dims;
   const glm::dvec3 Last; // n - 1 per axis: the far faces of the box
   const int LeafShift;   // log2 of the leaf size

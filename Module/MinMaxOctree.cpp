@@ -13,9 +13,9 @@ template <class T>
 void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
   const std::array<int, 3>& dims, std::vector<EntryRange>& ranges)
 {
-  const T* data = static_cast<const T*>(volume.Scalars);
+  const T* data = volume.First<T>();
   const auto& n = volume.Dimensions;
-  const std::ptrdiff_t sy = volume.Stride(1), sz = volume.Stride(2);
+  const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
   for (int c = 0; c < dims[2]; ++c)
   {
     const int z0 = std::max(c * leaf - margin, 0), z1 = std::min(c * leaf + leaf + margin, n[2] - 1);
@@ -33,7 +33,7 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
             const T* row = data + z * sz + y * sy;
             for (int x = x0; x <= x1; ++x)
             {
-              const double v = static_cast<double>(row[x]);
+              const double v = static_cast<double>(row[x * sx]);
               lo = v < lo ? v : lo;
               hi = v > hi ? v : hi;
             }

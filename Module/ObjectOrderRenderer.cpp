@@ -35,19 +35,20 @@ public:
     , View(r.Setup)
     , Scene(scene)
     , Settings(settings)
-    , Mid(settings.MidSlices && settings.Blend == BlendMode::Composite)
+    , Multi(scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite)
+    , Mid(settings.MidSlices && settings.Blend == BlendMode::Composite && !Multi)
     , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
     , Image(image)
     , Lookup(scene.Mapping())
     , Resampler(scene.GetVolume().Stride(r.Setup.AxisU()), scene.GetVolume().Stride(r.Setup.AxisV()),
         scene.GetVolume().Dimensions[r.Setup.AxisU()], scene.GetVolume().Dimensions[r.Setup.AxisV()],
         settings.Nearest)
-    , Data(static_cast<const T*>(scene.GetVolume().Scalars))
+    , Data(scene.GetVolume().First<T>())
     , Dims(scene.GetVolume().Dimensions)
     , SliceStride(scene.GetVolume().Stride(r.Setup.Axis()))
     , LastInSlice((Dims[r.Setup.AxisU()] - 1) * scene.GetVolume().Stride(r.Setup.AxisU()) +
         (Dims[r.Setup.AxisV()] - 1) * scene.GetVolume().Stride(r.Setup.AxisV()))
-    , VoxelCount(std::ptrdiff_t(Dims[0]) * Dims[1] * Dims[2])
+    , VoxelCount(static_cast<std::ptrdiff_t>(scene.GetVolume().ElementsFromFirst()))
     // The AVX2 kernel addresses a slice with 32-bit offsets: slices of more than 2^31 voxels
     // (volumes far beyond memory today) take the scalar code.
     , FastRun(LastInSlice + VectorOverread<T>() < std::numeric_limits<std::int32_t>::max()
@@ -56,6 +57,14 @@ public:
     , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
     , Projection(settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi)
   {
+    // Channels 1 ..: each read through its own lookup, at its component's offset from
+    // channel 0's in the interleaved tuples.
+    for (int k = 1; k < scene.ChannelCount() && Multi; ++k)
+    {
+      this->Lookups.emplace_back(scene.ChannelMapping(k));
+      this->Offsets[k] = scene.ChannelVolume(k).Component - scene.GetVolume().Component;
+      this->MaxOffset = std::max(this->MaxOffset, this->Offsets[k]);
+    }
   }
 
   void Run()
@@ -79,7 +88,7 @@ private:
     // average take every sample.
     const BlendMode blend = this->Settings.Blend;
     if ((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
-      this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi))
+      (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi)))
     {
       ++count.NodesSkippedEmpty;
       return;
@@ -305,16 +314,18 @@ private:
     if (L > 16)
       return; // a large block's lines would not all stay in the cache until it is read
     const glm::ivec3 hi = glm::min(lo + L, glm::ivec3(this->Dims[0], this->Dims[1], this->Dims[2]) - 1);
-    const std::ptrdiff_t sy = this->Dims[0], sz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1];
+    const Volume& volume = this->Scene.GetVolume();
+    const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
+    const std::ptrdiff_t vy = this->Dims[0], vz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1]; // voxels
     for (int z = lo.z; z <= hi.z; ++z)
       for (int y = lo.y; y <= hi.y; ++y)
       {
         const T* row = this->Data + z * sz + y * sy;
-        __builtin_prefetch(row + lo.x);
-        __builtin_prefetch(row + hi.x);
+        __builtin_prefetch(row + lo.x * sx);
+        __builtin_prefetch(row + hi.x * sx);
         if (this->R.Light.IsOn()) // and its gradients
         {
-          const std::ptrdiff_t at = z * sz + y * sy;
+          const std::ptrdiff_t at = z * vz + y * vy;
           __builtin_prefetch(this->R.Light.Normals + at + lo.x);
           __builtin_prefetch(this->R.Light.Normals + at + hi.x);
           __builtin_prefetch(this->R.Light.Magnitudes + at + lo.x);
@@ -339,7 +350,9 @@ private:
     const SliceMap& slice = this->View.Slice(c);
     const T* plane = this->Data + c * this->SliceStride;
     const SampleRunFunction<T, I, Perspective> sampleRun =
-      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() < this->VoxelCount ? this->FastRun : &SampleRun<T, I, Perspective>;
+      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() + this->MaxOffset < this->VoxelCount
+      ? this->FastRun
+      : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
     // Pixels close when their rays meet opaque geometry, or saturate (composite and additive).
     const bool saturate = this->Settings.Blend == BlendMode::Composite || this->Settings.Blend == BlendMode::Additive;
@@ -372,6 +385,14 @@ private:
           {
             sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
             this->Project(first, n, t, units, bandRow);
+          }
+          else if (this->Multi)
+          {
+            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+            for (int k = 1; k < this->Scene.ChannelCount(); ++k)
+              sampleRun(this->Resampler, this->Lookups[k - 1], plane + this->Offsets[k], points, first, n,
+                this->ChannelEntries[k - 1], this->ChannelValues[k - 1]);
+            this->CompositeChannels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
           }
           else if (this->Mid)
           {
@@ -451,6 +472,48 @@ private:
           ++count.SamplesTransparent;
           continue;
         }
+      }
+      glm::vec4& p = pixels[s];
+      CompositeFrontToBack(p, sample);
+      if (terminate && p.a >= threshold)
+      {
+        ++count.PixelsTerminated;
+        this->Close(s, bandRow);
+      }
+    }
+  }
+
+  // Several components: mixes the channels' entries and values of pixels [first, first + n)
+  // (MixChannels), lights (dependent components), composites.
+  void CompositeChannels(int first, int n, glm::vec4* pixels, const float* units, int bandRow,
+    const RowPoints& points, std::ptrdiff_t sliceOffset)
+  {
+    FrameCounters& count = this->B.Count;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    const int channels = this->Scene.ChannelCount();
+    count.Samples += std::uint64_t(n) * channels;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      int entries[4] = { this->Entries[i], 0, 0, 0 };
+      float values[4] = { this->Values[i], 0.0f, 0.0f, 0.0f };
+      for (int k = 1; k < channels; ++k)
+      {
+        entries[k] = this->ChannelEntries[k - 1][i];
+        values[k] = this->ChannelValues[k - 1][i];
+      }
+      glm::vec4 sample = MixChannels<Perspective>(this->R.Mix, entries, values, Perspective ? units[s] : 0.0f);
+      if (this->R.Light.IsOn() && sample.a > 0.0f)
+      {
+        float u, v;
+        points.At<Perspective>(s, u, v);
+        sample = this->R.Light.At(this->Resampler, sliceOffset, u, v).Apply(sample);
+      }
+      if (!(sample.a > 0.0f))
+      {
+        ++count.SamplesTransparent;
+        continue;
       }
       glm::vec4& p = pixels[s];
       CompositeFrontToBack(p, sample);
@@ -603,14 +666,21 @@ private:
   static constexpr int RunChunk = 64;
   int Entries[RunChunk + 8];
   float Alphas[RunChunk + 8]; // perspective: the corrected opacities of the entries
-  float Values[RunChunk + 8]; // MidSlices: the interpolated scalars
+  float Values[RunChunk + 8]; // MidSlices, blend modes, components: the interpolated scalars
+  // Several components: channels 1 ..'s lookups, offsets and samples.
+  std::vector<EntryLookup> Lookups;
+  std::ptrdiff_t Offsets[4] = { 0, 0, 0, 0 };
+  std::ptrdiff_t MaxOffset = 0;
+  int ChannelEntries[3][RunChunk + 8];
+  float ChannelValues[3][RunChunk + 8];
 
   ObjectOrderRenderer& R;
   ObjectOrderRenderer::Band& B;
   const ViewSetup& View;
   const VolumeScene& Scene;
   const RenderSettings& Settings;
-  const bool Mid; // MidSlices, which only compositing samples
+  const bool Multi; // several components, composited
+  const bool Mid;   // MidSlices, which only compositing of one component samples
   const MinMaxOctree& Tree;
   RGBAImage& Image;
   const EntryLookup Lookup;
@@ -669,11 +739,16 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   const int w = camera.Width, h = camera.Height;
   const double unit = scene.Transfer().UnitDistance;
   this->Planes = this->Setup.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
-  const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite;
+  const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite && scene.ChannelCount() == 1;
   // The slice spacings that each sample stands for.
   const double share = mid ? 0.5 : SlicesPerSample(settings);
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
   this->Light = PrepareLight(scene, settings, this->Shades);
+  if (scene.ChannelCount() > 1)
+  {
+    this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel,
+      camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
+  }
   if (settings.Blend != BlendMode::Composite)
   {
     this->Tallies.assign(std::size_t(w) * h, RayTally{});

@@ -12,14 +12,18 @@ namespace
 
 template <class T, Interpolation I, bool Perspective>
 void WalkRays(const VolumeScene& scene, const ViewSetup& view, const ClassificationTable& table,
-  const SampleLight& light, const RenderSettings& settings, RGBAImage& image)
+  const SampleLight& light, const ChannelTables& mix, const RenderSettings& settings, RGBAImage& image)
 {
+  const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
+  std::vector<EntryLookup> lookups;
+  for (int k = 1; k < scene.ChannelCount(); ++k)
+    lookups.emplace_back(scene.ChannelMapping(k));
   const Volume& volume = scene.GetVolume();
   const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
   const SliceResampler<T, I> resampler(
     volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
-  const T* data = static_cast<const T*>(volume.Scalars);
+  const T* data = volume.First<T>();
   const IntensityProjection projection(
     settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
   const std::vector<glm::dvec4> planes = view.SlicePlanes(volume, settings.ClipPlanes);
@@ -40,7 +44,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         split = view.Direction()[a] > 0.0 ? 0 : n;
       }
-      const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite;
+      const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite && !multi;
       const double share = mid ? 0.5 : 1.0;
       const float units = Perspective
         ? static_cast<float>(view.SampleSpacing(s, t) / scene.Transfer().UnitDistance * share)
@@ -83,6 +87,25 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
           return light.At(resampler, slice * volume.Stride(a), u, v);
         };
         const LightFactors here = light.IsOn() ? lightOn(c) : LightFactors{};
+        if (multi)
+        {
+          // Every channel's sample at the same point, mixed.
+          int entries[4] = { lookup.template operator()<T>(value), 0, 0, 0 };
+          float values[4] = { value, 0.0f, 0.0f, 0.0f };
+          const RowPoints points(view.Slice(c), t, Perspective);
+          for (int k = 1; k < scene.ChannelCount(); ++k)
+            SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
+              data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
+              &entries[k], &values[k]);
+          glm::vec4 sample = MixChannels<Perspective>(mix, entries, values, units);
+          if (light.IsOn() && sample.a > 0.0f)
+            sample = here.Apply(sample);
+          if (!(sample.a > 0.0f))
+            return;
+          CompositeFrontToBack(pixel, sample);
+          done = terminate && pixel.a >= threshold;
+          return;
+        }
         float previous;
         if (mid && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
@@ -123,27 +146,29 @@ bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSe
     return false;
   }
   ClassificationTable table;
-  table.Build(scene.Transfer(),
-    camera.Parallel ? view.ParallelSpacing() * (settings.MidSlices && settings.Blend == BlendMode::Composite ? 0.5 : 1.0)
-                    : scene.Transfer().UnitDistance);
+  const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite && scene.ChannelCount() == 1;
+  table.Build(scene.Transfer(), camera.Parallel ? view.ParallelSpacing() * (mid ? 0.5 : 1.0) : scene.Transfer().UnitDistance);
   ShadingTable shades;
   const SampleLight light = PrepareLight(scene, settings, shades);
+  std::vector<ClassificationTable> others;
+  const ChannelTables mix = PrepareChannels(scene, table, others, camera.Parallel,
+    camera.Parallel ? view.ParallelSpacing() : scene.Transfer().UnitDistance);
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
     using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;
     if (camera.Parallel)
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, false>(scene, view, table, light, settings, image);
+        WalkRays<T, Interpolation::Linear, false>(scene, view, table, light, mix, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, false>(scene, view, table, light, settings, image);
+        WalkRays<T, Interpolation::Nearest, false>(scene, view, table, light, mix, settings, image);
     }
     else
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, true>(scene, view, table, light, settings, image);
+        WalkRays<T, Interpolation::Linear, true>(scene, view, table, light, mix, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, true>(scene, view, table, light, settings, image);
+        WalkRays<T, Interpolation::Nearest, true>(scene, view, table, light, mix, settings, image);
     }
   });
   return true;

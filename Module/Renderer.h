@@ -108,6 +108,16 @@ struct FrameCounters
 /// scalars to table entries, the min-max octree (rebuilt when the data change) and the
 /// transfer function with its emptiness table (rebuilt when the transfer function changes,
 /// leaving the octree as it is).
+///
+/// Several components: the scene reads them as channels, each a view of one component
+/// (Volume::OfComponent) with its own scalar mapping. Channel 0 is the one whose opacity
+/// decides what is visible, and GetVolume, Mapping, Octree, Transfer and Emptiness are its:
+/// the first component (Independent), the second (ColorAndOpacity) or the fourth (RGBA). With
+/// independent components every channel has its octree, transfer function and weight, and
+/// a node is empty when it is empty in every channel; the other modes' colour channels have
+/// a mapping (ColorAndOpacity: its transfer function gives the colour) and nothing else.
+/// Shading, gradient opacity, MidSlices and the blend modes other than composite read
+/// channel 0 only (the mapper refuses or warns where that is not what the user asked).
 class VolumeScene
 {
 public:
@@ -115,13 +125,40 @@ public:
   /// and per-scanline work is spread over more samples, which outweighs the coarser skipping.
   static constexpr int DefaultLeafSize = 8;
 
-  /// Returns false with a reason when the volume cannot be rendered.
-  bool SetVolume(const Volume& volume, int leafSize, std::string* why = nullptr);
+  /// Returns false with a reason when the volume cannot be rendered. `volume.Component` is
+  /// ignored: the mode says which components the scene reads.
+  bool SetVolume(const Volume& volume, int leafSize, std::string* why = nullptr,
+    ComponentMode mode = ComponentMode::Independent);
   /// The transfer function must be sampled at Mapping()'s entries (Mapping().TableSize).
   bool SetTransferFunction(const TransferFunction& tf, std::string* why = nullptr);
+  /// One transfer function per channel, each sampled at its channel's mapping (RGBA: one),
+  /// with its component weight (Independent).
+  bool SetTransferFunctions(
+    const std::vector<TransferFunction>& tfs, const std::vector<float>& weights, std::string* why = nullptr);
+
+  ComponentMode Components() const { return this->Mode; }
+  /// Channel 0, and the others: 1 .. ChannelCount() - 1.
+  int ChannelCount() const { return 1 + static_cast<int>(this->Extra.size()); }
+  const Volume& ChannelVolume(int k) const { return k == 0 ? this->Data : this->Extra[k - 1].View; }
+  const ScalarMapping& ChannelMapping(int k) const { return k == 0 ? this->Map : this->Extra[k - 1].Map; }
+  /// Independent components: channel k's octree, transfer function, emptiness and weight.
+  const MinMaxOctree& ChannelOctree(int k) const { return k == 0 ? this->Tree : this->Extra[k - 1].Tree; }
+  const TransferFunction& ChannelTransfer(int k) const
+  {
+    return k == 0 ? this->Function : this->Extra[k - 1].Function;
+  }
+  const OpacityRangeTable& ChannelEmptiness(int k) const { return k == 0 ? this->Empty : this->Extra[k - 1].Empty; }
+  float ChannelWeight(int k) const { return this->Weights.empty() ? 1.0f : this->Weights[k]; }
+  /// Whether every channel that gives opacity is transparent over node (level, i, j, k).
+  bool IsTransparent(int level, int i, int j, int k) const;
 
   /// The prop's matrix, which may change every frame without touching the octree.
-  void SetDataToWorld(const glm::dmat4& m) { this->Data.DataToWorld = m; }
+  void SetDataToWorld(const glm::dmat4& m)
+  {
+    this->Data.DataToWorld = m;
+    for (Channel& c : this->Extra)
+      c.View.DataToWorld = m;
+  }
 
   bool IsReady() const;
   const Volume& GetVolume() const { return this->Data; }
@@ -155,12 +192,29 @@ private:
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;
+  struct Channel
+  {
+    Volume View;
+    ScalarMapping Map;
+    MinMaxOctree Tree;
+    TransferFunction Function;
+    OpacityRangeTable Empty;
+  };
+  ComponentMode Mode = ComponentMode::Independent;
+  std::vector<Channel> Extra; // channels 1 ..
+  std::vector<float> Weights; // per channel (Independent); empty: all 1
 };
 
 /// The frame's SampleLight: off unless the settings shade or the transfer function has
 /// gradient opacity; then the scene's gradients (built on first use) and, for shading,
 /// `shades` built for the settings' lights and the scene's matrix.
 SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades);
+
+/// The frame's ChannelTables of a multi-component scene: channel 0's table `first` and the
+/// other channels' in `others`, built for `spacing` (parallel) or per unit distance
+/// (perspective), with the scene's weights and unit distances.
+ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
+  std::vector<ClassificationTable>& others, bool parallel, double spacing);
 
 /// Object-order ray casting with 2D resampling (Lee and Ihm 2000): walks the octree once,
 /// front to back; at each leaf visits its slice segments front to back, finds per scanline
@@ -210,6 +264,8 @@ private:
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;
   std::vector<RayTally> Tallies; // blend modes other than composite: per pixel
+  std::vector<ClassificationTable> OtherTables; // channels 1 .. of a multi-component scene
+  ChannelTables Mix;
   FrameCounters Count;
   WorkerPool Pool;
   std::vector<Band> Bands; // one per thread

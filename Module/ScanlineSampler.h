@@ -219,6 +219,7 @@ struct SampleLight
   const float* GradientOpacity = nullptr; // 256 entries per magnitude code; null: none
   const std::uint16_t* Normals = nullptr; // the field's arrays, voxel (0, 0, 0) first
   const std::uint8_t* Magnitudes = nullptr;
+  int Components = 1; // the volume's: element offsets into the scalars over voxel offsets
 
   bool IsOn() const { return this->Shades || this->GradientOpacity; }
 
@@ -227,7 +228,8 @@ struct SampleLight
   LightFactors At(const SliceResampler<T, I>& resampler, std::ptrdiff_t sliceOffset, float u, float v) const
   {
     float fu, fv;
-    const std::ptrdiff_t p = sliceOffset + resampler.Stencil(u, v, fu, fv);
+    const std::ptrdiff_t element = sliceOffset + resampler.Stencil(u, v, fu, fv);
+    const std::ptrdiff_t p = this->Components == 1 ? element : element / this->Components;
     LightFactors f;
     if (I == Interpolation::Nearest)
     {
@@ -241,7 +243,7 @@ struct SampleLight
       }
       return f;
     }
-    const std::ptrdiff_t su = resampler.StrideOfU(), sv = resampler.StrideOfV();
+    const std::ptrdiff_t su = resampler.StrideOfU() / this->Components, sv = resampler.StrideOfV() / this->Components;
     const std::ptrdiff_t q[4] = { p, p + su, p + sv, p + su + sv };
     const float w[4] = { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv };
     if (this->GradientOpacity)
@@ -284,6 +286,50 @@ inline bool AccumulateSample(const ClassificationTable& table, int e, float unit
   }
   CompositeFrontToBack(pixel, sample);
   return terminate && pixel.a >= threshold;
+}
+
+/// The classification of a multi-component sample's channels (VolumeScene): their tables,
+/// weights, and unit distances as fractions of channel 0's (perspective samples carry
+/// channel 0's spacing in its unit distances).
+struct ChannelTables
+{
+  ComponentMode Mode = ComponentMode::Independent;
+  int Count = 1;
+  const ClassificationTable* Tables[4] = {};
+  float Weights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+  float UnitRatio[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+};
+
+/// The premultiplied sample of channels' entries (-1: NaN) and values at `units` unit
+/// distances of channel 0 (ComponentMode), or a transparent one.
+template <bool Perspective>
+inline glm::vec4 MixChannels(const ChannelTables& t, const int* entries, const float* values, float units)
+{
+  if (t.Mode == ComponentMode::Independent)
+  {
+    glm::vec3 rgb(0.0f);
+    float sum = 0.0f, squares = 0.0f;
+    for (int k = 0; k < t.Count; ++k)
+    {
+      const int e = entries[k];
+      if (e < 0)
+        continue;
+      const float a = Classify<Perspective>(*t.Tables[k], e, units * t.UnitRatio[k]).a * t.Weights[k];
+      rgb += t.Tables[k]->Color[e] * a;
+      sum += a;
+      squares += a * a;
+    }
+    if (!(sum > 0.0f))
+      return glm::vec4(0.0f);
+    return glm::vec4(glm::min(rgb, glm::vec3(1.0f)), std::min(squares / sum, 1.0f));
+  }
+  if (entries[0] < 0)
+    return glm::vec4(0.0f);
+  const float a = Classify<Perspective>(*t.Tables[0], entries[0], units).a;
+  if (t.Mode == ComponentMode::ColorAndOpacity)
+    return entries[1] < 0 ? glm::vec4(0.0f) : glm::vec4(t.Tables[1]->Color[entries[1]] * a, a);
+  const glm::vec3 rgb = glm::clamp(glm::vec3(values[1], values[2], values[3]) * (1.0f / 255.0f), 0.0f, 1.0f);
+  return glm::vec4(rgb * a, a);
 }
 
 /// Perspective opacity correction for a run: alphas[i] = CorrectedOpacity(logT[entries[i]],

@@ -58,9 +58,11 @@ template <class T>
 void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient, double magnitudeScale, int z0,
   int z1, GradientField& field)
 {
-  const T* data = static_cast<const T*>(volume.Scalars);
+  // Elements of the scalars (one component of interleaved tuples) and voxels of the field.
+  const T* data = volume.First<T>();
   const std::array<int, 3>& d = volume.Dimensions;
-  const std::ptrdiff_t sy = volume.Stride(1), sz = volume.Stride(2);
+  const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
+  const std::ptrdiff_t vy = d[0], vz = std::ptrdiff_t(d[0]) * d[1];
   for (int z = z0; z < z1; ++z)
   {
     const int zlo = std::max(z - 1, 0), zhi = std::min(z + 1, d[2] - 1);
@@ -69,8 +71,8 @@ void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient
     {
       const int ylo = std::max(y - 1, 0), yhi = std::min(y + 1, d[1] - 1);
       const double wy = yhi > ylo ? 1.0 / (yhi - ylo) : 0.0;
-      const std::ptrdiff_t row = y * sy + z * sz;
-      const T* at = data + row;
+      const std::ptrdiff_t row = y * vy + z * vz;
+      const T* at = data + y * sy + z * sz;
       const T* below = data + ylo * sy + z * sz;
       const T* above = data + yhi * sy + z * sz;
       const T* before = data + y * sy + zlo * sz;
@@ -79,9 +81,9 @@ void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient
       {
         const int xlo = std::max(x - 1, 0), xhi = std::min(x + 1, d[0] - 1);
         const double wx = xhi > xlo ? 1.0 / (xhi - xlo) : 0.0;
-        const glm::dvec3 g((static_cast<double>(at[xhi]) - static_cast<double>(at[xlo])) * wx,
-          (static_cast<double>(above[x]) - static_cast<double>(below[x])) * wy,
-          (static_cast<double>(after[x]) - static_cast<double>(before[x])) * wz);
+        const glm::dvec3 g((static_cast<double>(at[xhi * sx]) - static_cast<double>(at[xlo * sx])) * wx,
+          (static_cast<double>(above[x * sx]) - static_cast<double>(below[x * sx])) * wy,
+          (static_cast<double>(after[x * sx]) - static_cast<double>(before[x * sx])) * wz);
         const glm::dvec3 inData = indexToDataGradient * g;
         const double magnitude = std::sqrt(glm::dot(inData, inData));
         const std::ptrdiff_t i = row + x;

@@ -11,8 +11,11 @@
 namespace slicecast
 {
 
-/// One-component point scalars on a regular grid, x fastest, borrowed from the caller (the
-/// VTK glue hands over the vtkDataArray's memory; nothing is copied).
+/// Point scalars on a regular grid, x fastest, borrowed from the caller (the VTK glue hands
+/// over the vtkDataArray's memory; nothing is copied). Tuples of `Components` values are
+/// interleaved, as VTK stores them; the volume reads its `Component`-th: every renderer and
+/// structure of the engine sees one component, and a multi-component scene holds one such
+/// view per component it reads (VolumeScene). Strides are in elements of the array.
 ///
 /// `IndexToData` maps a continuous voxel index (i, j, k, 1) to the data's physical
 /// coordinates (origin, spacing and the image's direction matrix). `DataToWorld` is the
@@ -23,14 +26,33 @@ struct Volume
   const void* Scalars = nullptr;
   ScalarType Type = ScalarType::UInt8;
   std::array<int, 3> Dimensions = { 0, 0, 0 };
+  int Components = 1;
+  int Component = 0; // 0 .. Components - 1
   glm::dmat4 IndexToData{ 1.0 };
   glm::dmat4 DataToWorld{ 1.0 };
 
   std::ptrdiff_t Stride(int axis) const
   {
-    return axis == 0 ? 1
-                     : (axis == 1 ? std::ptrdiff_t(this->Dimensions[0])
-                                  : std::ptrdiff_t(this->Dimensions[0]) * this->Dimensions[1]);
+    return this->Components *
+      (axis == 0 ? 1
+                 : (axis == 1 ? std::ptrdiff_t(this->Dimensions[0])
+                              : std::ptrdiff_t(this->Dimensions[0]) * this->Dimensions[1]));
+  }
+  /// The component's value of voxel 0; voxel (i, j, k) is Stride(0) i + Stride(1) j + Stride(2) k
+  /// elements further.
+  template <class T>
+  const T* First() const
+  {
+    return static_cast<const T*>(this->Scalars) + this->Component;
+  }
+  /// Elements of the array from First() to its end: what a reader past the last voxel may touch.
+  std::size_t ElementsFromFirst() const { return this->VoxelCount() * this->Components - this->Component; }
+  /// The same grid reading component k.
+  Volume OfComponent(int k) const
+  {
+    Volume v = *this;
+    v.Component = k;
+    return v;
   }
   std::size_t VoxelCount() const
   {
@@ -41,11 +63,26 @@ struct Volume
   bool IsRenderable() const
   {
     return this->Scalars && this->Dimensions[0] >= 2 && this->Dimensions[1] >= 2 &&
-      this->Dimensions[2] >= 2;
+      this->Dimensions[2] >= 2 && this->Components >= 1 && this->Component >= 0 &&
+      this->Component < this->Components;
   }
 };
 
-/// The smallest and largest non-NaN scalar of the volume; {0, 0} when it has none.
+/// How the components of a volume make a sample (vtkVolumeProperty's IndependentComponents).
+enum class ComponentMode
+{
+  /// Each component classified by its own transfer function, its opacity times its weight
+  /// a_k; the sample is (sum of colour_k a_k, sum of a_k^2 / sum of a_k), as in
+  /// vtkFixedPointVolumeRayCastMapper. One component is the plain case.
+  Independent,
+  /// Two components: the colour of the first, the opacity of the second.
+  ColorAndOpacity,
+  /// Four components of 0 .. 255: the colour the first three (over 255), the opacity of the
+  /// fourth through the transfer function.
+  RGBA
+};
+
+/// The smallest and largest non-NaN scalar of the volume's component; {0, 0} when it has none.
 std::array<double, 2> ScalarRange(const Volume& volume);
 
 /// Number of NaN voxels (always 0 for integer types). Samples that touch them are transparent.

@@ -6,8 +6,11 @@
 namespace slicecast
 {
 
-bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why)
+bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why, ComponentMode mode)
 {
+  this->Extra.clear();
+  this->Weights.clear();
+  this->Mode = mode;
   {
     const std::lock_guard<std::mutex> lock(this->WideLock);
     this->WideBuilt = false;
@@ -37,11 +40,37 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
   {
     return fail("the octree leaf size must be 2, 4 or 8");
   }
-  this->Data = volume;
-  const std::array<double, 2> range = ScalarRange(volume);
+  if (volume.Components < 1 || volume.Components > 4)
+  {
+    return fail("the volume must have 1 to 4 components");
+  }
+  if (mode == ComponentMode::ColorAndOpacity && volume.Components != 2)
+  {
+    return fail("colour and opacity from two components needs a volume of two components");
+  }
+  if (mode == ComponentMode::RGBA && (volume.Components != 4 || volume.Type != ScalarType::UInt8))
+  {
+    return fail("RGBA needs a volume of four unsigned 8-bit components");
+  }
+  // Channel 0 (the component whose opacity decides), then the others.
+  const int first = mode == ComponentMode::ColorAndOpacity ? 1 : (mode == ComponentMode::RGBA ? 3 : 0);
+  this->Data = volume.OfComponent(first);
+  const std::array<double, 2> range = ScalarRange(this->Data);
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
-  this->NaNs = CountNaN(volume);
-  this->Tree.Build(volume, this->Map, leafSize);
+  this->NaNs = CountNaN(this->Data);
+  this->Tree.Build(this->Data, this->Map, leafSize);
+  for (int k = 1; k < volume.Components; ++k)
+  {
+    Channel c;
+    // Independent: components 1, 2, 3; ColorAndOpacity: component 0; RGBA: components 0, 1, 2.
+    c.View = volume.OfComponent(mode == ComponentMode::Independent ? k : k - 1);
+    const std::array<double, 2> r = ScalarRange(c.View);
+    c.Map = ScalarMapping::ForRange(volume.Type, r[0], r[1]);
+    this->NaNs += CountNaN(c.View);
+    if (mode == ComponentMode::Independent)
+      c.Tree.Build(c.View, c.Map, leafSize);
+    this->Extra.push_back(std::move(c));
+  }
   this->LeafSize = leafSize;
   this->Function = TransferFunction{};
   return true;
@@ -68,17 +97,41 @@ const GradientField& VolumeScene::Gradients(int threads) const
   return this->Field;
 }
 
+ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
+  std::vector<ClassificationTable>& others, bool parallel, double spacing)
+{
+  ChannelTables t;
+  t.Mode = scene.Components();
+  t.Count = scene.ChannelCount();
+  t.Tables[0] = &first;
+  t.Weights[0] = scene.ChannelWeight(0);
+  const bool tables = t.Mode != ComponentMode::RGBA; // RGBA's colour channels are read as they are
+  others.resize(tables ? t.Count - 1 : 0);
+  for (int k = 1; k < t.Count && tables; ++k)
+  {
+    const TransferFunction& tf = scene.ChannelTransfer(k);
+    others[k - 1].Build(tf, parallel ? spacing : tf.UnitDistance);
+    t.Tables[k] = &others[k - 1];
+    t.Weights[k] = scene.ChannelWeight(k);
+    t.UnitRatio[k] = static_cast<float>(scene.Transfer().UnitDistance / tf.UnitDistance);
+  }
+  return t;
+}
+
 SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades)
 {
   SampleLight light;
   const bool gradientOpacity = !scene.Transfer().GradientOpacity.empty();
-  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
+  // (Independent components would each need their own gradients: not lit.)
+  const bool independent = scene.Components() == ComponentMode::Independent && scene.ChannelCount() > 1;
+  if (settings.Blend != BlendMode::Composite || independent || (!settings.Light.Shade && !gradientOpacity))
   {
     return light;
   }
   const GradientField& field = scene.Gradients(settings.Threads);
   light.Normals = field.Normals.data();
   light.Magnitudes = field.Magnitudes.data();
+  light.Components = scene.GetVolume().Components;
   if (gradientOpacity)
   {
     light.GradientOpacity = scene.Transfer().GradientOpacity.data();
@@ -89,6 +142,57 @@ SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& setting
     light.Shades = &shades;
   }
   return light;
+}
+
+bool VolumeScene::SetTransferFunctions(
+  const std::vector<TransferFunction>& tfs, const std::vector<float>& weights, std::string* why)
+{
+  auto fail = [&](const char* reason) {
+    if (why)
+      *why = reason;
+    return false;
+  };
+  const int needed = this->Mode == ComponentMode::RGBA ? 1 : this->ChannelCount();
+  if (static_cast<int>(tfs.size()) != needed)
+    return fail("one transfer function per component is needed (RGBA: one)");
+  if (!weights.empty() && static_cast<int>(weights.size()) != this->ChannelCount())
+    return fail("one weight per component is needed");
+  for (int k = 1; k < needed; ++k)
+  {
+    Channel& c = this->Extra[k - 1];
+    if (tfs[k].Size() != c.Map.TableSize || tfs[k].Color.size() != tfs[k].Opacity.size())
+      return fail("a transfer function is not sampled at its component's scalar mapping");
+    if (!(tfs[k].UnitDistance > 0.0))
+      return fail("the scalar opacity unit distance must be positive");
+  }
+  if (!this->SetTransferFunction(tfs[0], why))
+    return false;
+  for (int k = 1; k < needed; ++k)
+  {
+    Channel& c = this->Extra[k - 1];
+    c.Function = tfs[k];
+    c.Empty.Build(c.Function);
+  }
+  this->Weights.clear();
+  for (float w : weights)
+    this->Weights.push_back(std::clamp(w, 0.0f, 1.0f));
+  return true;
+}
+
+bool VolumeScene::IsTransparent(int level, int i, int j, int k) const
+{
+  const EntryRange& r = this->Tree.Node(level, i, j, k);
+  if (!(this->Empty.IsTransparent(r.Lo, r.Hi) || this->ChannelWeight(0) == 0.0f))
+    return false;
+  if (this->Mode != ComponentMode::Independent)
+    return true;
+  for (int c = 1; c < this->ChannelCount(); ++c)
+  {
+    const EntryRange& q = this->Extra[c - 1].Tree.Node(level, i, j, k);
+    if (!(this->Extra[c - 1].Empty.IsTransparent(q.Lo, q.Hi) || this->ChannelWeight(c) == 0.0f))
+      return false;
+  }
+  return true;
 }
 
 bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* why)
@@ -129,8 +233,14 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
 
 bool VolumeScene::IsReady() const
 {
-  return this->Data.IsRenderable() && this->Function.Size() == this->Map.TableSize &&
-    this->Function.Size() > 0;
+  if (!(this->Data.IsRenderable() && this->Function.Size() == this->Map.TableSize && this->Function.Size() > 0))
+    return false;
+  if (this->Mode == ComponentMode::RGBA)
+    return true;
+  for (const Channel& c : this->Extra)
+    if (c.Function.Size() != c.Map.TableSize || c.Function.Size() == 0)
+      return false;
+  return true;
 }
 
 std::string FrameCounters::ToString() const

@@ -1,6 +1,7 @@
 # Engine unit tests: GoogleTest, no VTK, one binary.
 add_executable(SliceCastEngineTests
   BlendModeTest.cpp
+  ComponentsTest.cpp
   EngineTestData.cpp
   ImageOrderRendererTest.cpp
   ImageTest.cpp
