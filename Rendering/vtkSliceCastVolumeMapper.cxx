@@ -95,32 +95,37 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
 
 // The property's transfer functions sampled at the mapping's table entries, the way
 // vtkFixedPointVolumeRayCastMapper samples them (GetTable over the data range).
-slicecast::TransferFunction SampleTransferFunction(
-  vtkVolumeProperty* property, const slicecast::ScalarMapping& mapping)
+// Function `index` of the property (component `index` with independent components, else 0)
+// sampled at `mapping`: its colour unless `colour` is false (white), its opacity unless
+// `opacity` is false (1).
+slicecast::TransferFunction SampleTransferFunction(vtkVolumeProperty* property, int index,
+  const slicecast::ScalarMapping& mapping, bool colour = true, bool opacity = true)
 {
   const int n = mapping.TableSize;
   const double lo = mapping.Minimum, hi = mapping.Maximum;
   slicecast::TransferFunction tf;
-  tf.Opacity.resize(n);
-  tf.Color.resize(n);
-  property->GetScalarOpacity(0)->GetTable(lo, hi, n, tf.Opacity.data());
-  if (property->GetColorChannels(0) == 1)
+  tf.Opacity.assign(n, 1.0f);
+  tf.Color.assign(n, glm::vec3(1.0f));
+  if (opacity)
+    property->GetScalarOpacity(index)->GetTable(lo, hi, n, tf.Opacity.data());
+  if (colour && property->GetColorChannels(index) == 1)
   {
     std::vector<float> gray(n);
-    property->GetGrayTransferFunction(0)->GetTable(lo, hi, n, gray.data());
+    property->GetGrayTransferFunction(index)->GetTable(lo, hi, n, gray.data());
     for (int i = 0; i < n; ++i)
       tf.Color[i] = glm::vec3(gray[i]);
   }
-  else
+  else if (colour)
   {
-    property->GetRGBTransferFunction(0)->GetTable(lo, hi, n, &tf.Color[0].x);
+    property->GetRGBTransferFunction(index)->GetTable(lo, hi, n, &tf.Color[0].x);
   }
-  tf.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  tf.UnitDistance = property->GetScalarOpacityUnitDistance(index);
   // Gradient opacity, when on, over magnitudes [0, range / 4] in 256 entries, as the
   // fixed-point mapper samples it (GradientField's magnitude codes).
-  if (!property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetStoredGradientOpacity(0)))
+  if (opacity && !property->GetDisableGradientOpacity(index) &&
+    !IsConstantOne(property->GetStoredGradientOpacity(index)))
   {
-    vtkPiecewiseFunction* go = property->GetStoredGradientOpacity(0);
+    vtkPiecewiseFunction* go = property->GetStoredGradientOpacity(index);
     tf.GradientOpacity.resize(256);
     const double top = 0.25 * (hi - lo);
     if (top > 0.0)
@@ -228,6 +233,7 @@ struct vtkSliceCastVolumeMapper::Internals
   vtkDataArray* VolumeArray = nullptr;
   int VolumeLeafSize = 0;
   bool VolumeCells = false; // cell scalars: the voxels are the cells, at their centres
+  slicecast::ComponentMode VolumeMode = slicecast::ComponentMode::Independent;
   bool VolumeValid = false;
   vtkMTimeType PropertyTime = 0;
   vtkVolumeProperty* PropertyUsed = nullptr;
@@ -343,17 +349,39 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     vtkErrorMacro("The input has no scalars to render.");
     return false;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  // Components: independent (1 to 4), or dependent: colour and opacity (2) or RGBA (4
+  // unsigned char), as the property's IndependentComponents says.
+  vtkVolumeProperty* property = vol->GetProperty();
+  const int components = scalars->GetNumberOfComponents();
+  slicecast::ComponentMode mode = slicecast::ComponentMode::Independent;
+  if (components < 1 || components > 4)
   {
-    vtkErrorMacro("Only one-component scalars are supported; the input has "
-      << scalars->GetNumberOfComponents() << " components.");
+    vtkErrorMacro("Scalars of 1 to 4 components are supported; the input has " << components << " components.");
     return false;
+  }
+  if (components > 1 && !property->GetIndependentComponents())
+  {
+    if (components == 2)
+      mode = slicecast::ComponentMode::ColorAndOpacity;
+    else if (components == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR)
+      mode = slicecast::ComponentMode::RGBA;
+    else
+    {
+      vtkErrorMacro("Dependent components must be two (colour and opacity) or four unsigned char (RGBA); the input has "
+        << components << " of type " << scalars->GetDataTypeAsString() << ".");
+      return false;
+    }
   }
   slicecast::BlendMode blend;
   if (!ToBlendMode(this->BlendMode, blend))
   {
     vtkErrorMacro("Blend mode " << this->BlendMode
                                 << " is not supported: composite, maximum, minimum, additive and average intensity are.");
+    return false;
+  }
+  if (components > 1 && blend != slicecast::BlendMode::Composite)
+  {
+    vtkErrorMacro("Only the composite blend mode is supported for scalars of several components.");
     return false;
   }
   slicecast::ScalarType type;
@@ -385,7 +413,7 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   // 2. Caches: the octree on the data, the transfer function on the property.
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
   if (!in.VolumeValid || dataTime != in.VolumeTime || scalars != in.VolumeArray ||
-    this->LeafSize != in.VolumeLeafSize || (cellFlag != 0) != in.VolumeCells)
+    this->LeafSize != in.VolumeLeafSize || (cellFlag != 0) != in.VolumeCells || mode != in.VolumeMode)
   {
     // The array's memory, borrowed (point and cell scalars alike: nothing is copied). Voxel
     // (0, 0, 0) sits at the extent's first point, or at the centre of its first cell.
@@ -393,13 +421,15 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     volume.Scalars = scalars->GetVoidPointer(0);
     volume.Type = type;
     volume.Dimensions = { voxels[0], voxels[1], voxels[2] };
+    volume.Components = components;
     const int* extent = input->GetExtent();
     const double half = cellFlag ? 0.5 : 0.0;
     glm::dmat4 firstVoxel(1.0);
     firstVoxel[3] = glm::dvec4(extent[0] + half, extent[2] + half, extent[4] + half, 1.0);
     volume.IndexToData = ToGlm(input->GetIndexToPhysicalMatrix()) * firstVoxel;
     std::string why;
-    in.VolumeValid = in.Scene.SetVolume(volume, this->LeafSize, &why);
+    in.VolumeValid = in.Scene.SetVolume(volume, this->LeafSize, &why, mode);
+    in.VolumeMode = mode;
     ++in.OctreeBuilds;
     in.VolumeTime = dataTime;
     in.VolumeArray = scalars;
@@ -422,7 +452,6 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   }
   // Warnings first: the property's getters may create its default functions, which
   // changes its MTime, and the table cache below must see the final one.
-  vtkVolumeProperty* property = vol->GetProperty();
   const vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
   if (settingsTime != in.WarnedPropertyTime)
   {
@@ -433,12 +462,41 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
                                         << this->ClippingPlanes->GetNumberOfItems()
                                         << " clipping planes are used.");
     }
+    if (components > 1 && mode == slicecast::ComponentMode::Independent)
+    {
+      bool gradientOpacity = false;
+      for (int k = 0; k < components; ++k)
+        gradientOpacity = gradientOpacity ||
+          (!property->GetDisableGradientOpacity(k) && !IsConstantOne(property->GetStoredGradientOpacity(k)));
+      if (property->GetShade(0) || gradientOpacity)
+        vtkWarningMacro("Shading and gradient opacity of independent components are not supported yet; they are "
+                        "drawn unshaded, without gradient opacity.");
+    }
   }
 
   if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
   {
     std::string why;
-    if (!in.Scene.SetTransferFunction(SampleTransferFunction(property, in.Scene.Mapping()), &why))
+    // One function per component (independent); opacity over the second component and colour
+    // over the first (colour and opacity); opacity over the fourth (RGBA).
+    std::vector<slicecast::TransferFunction> functions;
+    std::vector<float> weights;
+    const slicecast::VolumeScene& scene = in.Scene;
+    if (mode == slicecast::ComponentMode::Independent)
+      for (int k = 0; k < components; ++k)
+      {
+        functions.push_back(SampleTransferFunction(property, k, scene.ChannelMapping(k)));
+        weights.push_back(static_cast<float>(property->GetComponentWeight(k)));
+      }
+    else
+    {
+      functions.push_back(SampleTransferFunction(property, 0, scene.ChannelMapping(0), false, true));
+      if (mode == slicecast::ComponentMode::ColorAndOpacity)
+        functions.push_back(SampleTransferFunction(property, 0, scene.ChannelMapping(1), true, false));
+    }
+    if (components == 1)
+      weights.clear(); // as the fixed-point mapper, which weighs one component by 1
+    if (!in.Scene.SetTransferFunctions(functions, weights, &why))
     {
       vtkErrorMacro("Cannot use this volume property: " << why << ".");
       return false;

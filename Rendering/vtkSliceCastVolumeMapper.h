@@ -9,7 +9,7 @@
  * planes perpendicular to the principal axis) with 2D interpolation, and early ray
  * termination kept in object order by a 2D range tree over the image's opaque pixels.
  *
- * What it honours: one-component point or cell scalars of every VTK type from char to double;
+ * What it honours: point or cell scalars of 1 to 4 components of every VTK type from char to double;
  * the property's colour transfer function (RGB, or gray when the property has one colour
  * channel), scalar opacity, ScalarOpacityUnitDistance and interpolation type (nearest or
  * linear: linear is bilinear on the slice); parallel and perspective cameras; the
@@ -72,10 +72,22 @@
  * [0, 1] over the data range; the pixel is opaque gray, clamped to 1. Shading, gradient
  * opacity and MidSlices apply to composite only.
  *
- * Not supported yet (each gives one warning or error, never a crash): more than one
- * component (error, nothing drawn); the isosurface and slice blend modes (error); clipping
- * planes beyond the sixth (warning, ignored); a volume with fewer than two voxels (points, or
- * cells for cell scalars) along an axis (error).
+ * Components, as the property's IndependentComponents says. Independent (1 to 4): each
+ * component classified by its own colour and opacity functions, unit distance and
+ * ComponentWeight, combined as the fixed-point mapper combines them (colour the sum of
+ * colour times weighted opacity, opacity the sum of squared opacities over their sum);
+ * octree nodes are skipped where every component is transparent. Dependent: two components
+ * (colour of the first through colour function 0, opacity of the second through opacity
+ * function 0, which the second's gradients shade), or four unsigned char components (the
+ * colour the first three over 255, the opacity the fourth's); these match
+ * vtkGPUVolumeRayCastMapper (the fixed-point mapper's dependent images show blocks).
+ *
+ * Not supported yet (each gives one warning or error, never a crash): shading and gradient
+ * opacity of several independent components (warning, drawn without); blend modes other than
+ * composite with several components (error); MidSlices with several components (ignored);
+ * the isosurface and slice blend modes (error); clipping planes beyond the sixth (warning,
+ * ignored); a volume with fewer than two voxels (points, or cells for cell scalars) along an
+ * axis (error).
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread

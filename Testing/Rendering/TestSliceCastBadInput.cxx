@@ -1,6 +1,6 @@
 // Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
 // extent, a volume one voxel thick, cell scalars (drawn) and cell scalars too thin, NaN
-// scalars, three components, the isosurface blend mode, a 1x1 viewport, a zero-sized
+// scalars, three dependent and five components, the isosurface blend mode, a 1x1 viewport, a zero-sized
 // viewport and a camera inside the volume.
 //
 // Usage: TestSliceCastBadInput COLIN27
@@ -179,9 +179,20 @@ int main(int argc, char* argv[])
     window->Render();
   }
 
-  // Three components, a blend mode we do not do.
+  // Components: three independent ones are drawn; three dependent ones, and five, are not.
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 3));
-  Check(!renderImage(32, 32) && messages.ErrorHas("one-component"), "3 components: error");
+  {
+    const bool drawn = renderImage(32, 32);
+    long lit = 0;
+    for (unsigned char c : Pixels(output))
+      lit += c > 0;
+    Check(drawn && messages.Errors.empty() && lit > 0, "3 independent components: drawn, no error");
+  }
+  volume->GetProperty()->IndependentComponentsOff();
+  Check(!renderImage(32, 32) && messages.ErrorHas("Dependent components"), "3 dependent components: error");
+  volume->GetProperty()->IndependentComponentsOn();
+  mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 5));
+  Check(!renderImage(32, 32) && messages.ErrorHas("1 to 4 components"), "5 components: error");
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 1));
   mapper->SetBlendModeToIsoSurface();
   Check(!renderImage(32, 32) && messages.ErrorHas("not supported"), "isosurface blend: error");
