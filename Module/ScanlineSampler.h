@@ -237,7 +237,7 @@ struct SampleLight
         f.Opacity = this->GradientOpacity[this->Magnitudes[p]];
       if (this->Shades)
       {
-        const ShadingTable::Entry& e = (*this->Shades)[this->Normals[p]];
+        const ShadingTable::Entry e = this->Shades->At(this->Normals[p]);
         f.Diffuse = e.Diffuse;
         f.Specular = e.Specular;
       }
@@ -253,7 +253,20 @@ struct SampleLight
         m += w[k] * static_cast<float>(this->Magnitudes[q[k]]);
       f.Opacity = this->GradientOpacity[std::min(255, static_cast<int>(m + 0.5f))];
     }
-    if (this->Shades)
+    if (this->Shades && this->Shades->Monochrome)
+    {
+      const ShadingTable::GrayEntry* gray = this->Shades->Gray.data();
+      float d = 0.0f, s = 0.0f;
+      for (int k = 0; k < 4; ++k)
+      {
+        const ShadingTable::GrayEntry& e = gray[this->Normals[q[k]]];
+        d += w[k] * static_cast<float>(e.Diffuse);
+        s += w[k] * static_cast<float>(e.Specular);
+      }
+      f.Diffuse = glm::vec3(d * (1.0f / ShadingTable::GrayScale));
+      f.Specular = glm::vec3(s * (1.0f / ShadingTable::GrayScale));
+    }
+    else if (this->Shades)
     {
       f.Diffuse = glm::vec3(0.0f);
       for (int k = 0; k < 4; ++k)

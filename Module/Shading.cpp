@@ -138,7 +138,13 @@ void GradientField::Build(const Volume& volume, int threads)
 
 void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld)
 {
-  this->Entries.resize(NormalCode::Count);
+  // Gray lights: every colour of every light has equal channels.
+  auto gray = [](const glm::dvec3& c) { return c.r == c.g && c.g == c.b; };
+  this->Monochrome = true;
+  for (const DirectionalLight& light : lighting.Lights)
+    this->Monochrome = this->Monochrome && gray(light.Ambient) && gray(light.Diffuse) && gray(light.Specular);
+  this->Entries.resize(this->Monochrome ? 0 : NormalCode::Count);
+  this->Gray.resize(this->Monochrome ? NormalCode::Count : 0);
   const glm::dmat3 normalToWorld = glm::transpose(glm::inverse(glm::dmat3(dataToWorld)));
   struct Lit
   {
@@ -177,7 +183,15 @@ void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld
         }
       }
     }
-    this->Entries[code] = { glm::vec3(diffuse), glm::vec3(specular) };
+    if (this->Monochrome)
+    {
+      auto fixed = [](double v) {
+        return static_cast<std::uint16_t>(std::clamp(v * GrayScale + 0.5, 0.0, 65535.0));
+      };
+      this->Gray[code] = { fixed(diffuse.r), fixed(specular.r) };
+    }
+    else
+      this->Entries[code] = { glm::vec3(diffuse), glm::vec3(specular) };
   }
 }
 

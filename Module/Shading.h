@@ -86,8 +86,10 @@ struct Lighting
 /// pixel is, at the end, as there). The zero normal gets the ambient light only.
 ///
 /// Memory layout: one 24-byte entry a code, diffuse and specular together, so that a voxel's
-/// lookup touches one cache line (the table, 1.5 MB, outgrows the L2 cache, and a sample
-/// reads four entries).
+/// lookup touches one cache line. A sample reads four entries, and waiting for them was most
+/// of a shaded frame's time with the 1.5 MB table, which outgrows the L2 cache; so when every
+/// light is gray (VTK's default white lights are), the table is `Gray` instead: per code the
+/// two factors in 16-bit fixed point (units of 1 / GrayScale, up to 16), 256 KB in all.
 struct ShadingTable
 {
   struct Entry
@@ -95,8 +97,23 @@ struct ShadingTable
     glm::vec3 Diffuse;
     glm::vec3 Specular;
   };
-  std::vector<Entry> Entries;
+  struct GrayEntry
+  {
+    std::uint16_t Diffuse, Specular;
+  };
+  static constexpr float GrayScale = 4096.0f;
+  bool Monochrome = false;
+  std::vector<Entry> Entries;    // when not Monochrome
+  std::vector<GrayEntry> Gray;   // when Monochrome
   const Entry& operator[](std::uint16_t code) const { return this->Entries[code]; }
+  /// Entry `code` as colours, whichever table holds it (for tests and the slow paths).
+  Entry At(std::uint16_t code) const
+  {
+    if (!this->Monochrome)
+      return this->Entries[code];
+    const GrayEntry& g = this->Gray[code];
+    return { glm::vec3(g.Diffuse / GrayScale), glm::vec3(g.Specular / GrayScale) };
+  }
 
   /// `dataToWorld`: the volume's DataToWorld; normals go to world space by its inverse
   /// transpose.

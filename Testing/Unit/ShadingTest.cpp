@@ -138,35 +138,44 @@ TEST(GradientField, ConstantAndNaNVoxelsHaveNoDirection)
 }
 
 // The table's entries for a normal facing the headlight, one at 60 degrees, one facing away
-// (lit only two-sided) and the zero normal, against the formulas of ShadingTable.
+// (lit only two-sided) and the zero normal, against the formulas of ShadingTable: with a
+// white light (the 16-bit gray table, to within its step) and a light whose blue is half (the
+// float colour table, whose red channel is checked).
 TEST(ShadingTable, FollowsThePhongTermsOfTheFixedPointMapper)
 {
-  const glm::dvec3 toEye(0.0, 0.0, 1.0);
-  Lighting l = Headlight(toEye);
-  ShadingTable table;
-  table.Build(l, glm::dmat4(1.0));
-  const float ambient = 0.3f * 0.5f;
-  const std::uint16_t facing = NormalCode::Encode(toEye);
-  EXPECT_NEAR(table[facing].Diffuse.x, ambient + 0.6f, 1e-3f);
-  EXPECT_NEAR(table[facing].Specular.y, 0.25f, 1e-3f);
-  const glm::dvec3 tilted(std::sin(3.14159265358979 / 3), 0.0, 0.5);
-  const std::uint16_t at60 = NormalCode::Encode(tilted);
-  const glm::dvec3 n(NormalCode::Decode(at60));
-  EXPECT_NEAR(table[at60].Diffuse.z, ambient + 0.6 * n.z, 1e-4);
-  EXPECT_NEAR(table[at60].Specular.z, 0.25 * std::pow(n.z, 12.0), 1e-4);
-  const std::uint16_t away = NormalCode::Encode(-toEye);
-  EXPECT_NEAR(table[away].Diffuse.x, ambient, 1e-6f);
-  EXPECT_EQ(table[away].Specular.x, 0.0f);
-  EXPECT_NEAR(table[NormalCode::Zero].Diffuse.x, ambient, 1e-6f);
-  l.TwoSided = true;
-  table.Build(l, glm::dmat4(1.0));
-  EXPECT_NEAR(table[away].Diffuse.x, ambient + 0.6f, 1e-3f);
-  // The prop's matrix turns the normals: a quarter turn about y takes the normal -x in data
-  // space to +z in the world, facing the eye, and +z away from it.
-  l.TwoSided = false;
-  table.Build(l, glm::rotate(glm::dmat4(1.0), 3.14159265358979 / 2, glm::dvec3(0.0, 1.0, 0.0)));
-  EXPECT_NEAR(table[NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))].Diffuse.x, ambient + 0.6f, 1e-3f);
-  EXPECT_NEAR(table[facing].Diffuse.x, ambient, 1e-3f);
+  for (bool white : { true, false })
+  {
+    const glm::dvec3 toEye(0.0, 0.0, 1.0);
+    Lighting l = Headlight(toEye);
+    if (!white)
+      l.Lights[0].Diffuse.b = l.Lights[0].Specular.b = 0.5;
+    ShadingTable table;
+    table.Build(l, glm::dmat4(1.0));
+    EXPECT_EQ(table.Monochrome, white);
+    const float step = white ? 0.5f / ShadingTable::GrayScale : 0.0f; // rounding to the gray table
+    const float ambient = 0.3f * 0.5f;
+    const std::uint16_t facing = NormalCode::Encode(toEye);
+    EXPECT_NEAR(table.At(facing).Diffuse.x, ambient + 0.6f, 1e-3f);
+    EXPECT_NEAR(table.At(facing).Specular.y, 0.25f, 1e-3f);
+    const glm::dvec3 tilted(std::sin(3.14159265358979 / 3), 0.0, 0.5);
+    const std::uint16_t at60 = NormalCode::Encode(tilted);
+    const glm::dvec3 n(NormalCode::Decode(at60));
+    EXPECT_NEAR(table.At(at60).Diffuse.x, ambient + 0.6 * n.z, 1e-5 + step);
+    EXPECT_NEAR(table.At(at60).Specular.x, 0.25 * std::pow(n.z, 12.0), 1e-5 + step);
+    const std::uint16_t away = NormalCode::Encode(-toEye);
+    EXPECT_NEAR(table.At(away).Diffuse.x, ambient, 1e-6f + step);
+    EXPECT_EQ(table.At(away).Specular.x, 0.0f);
+    EXPECT_NEAR(table.At(NormalCode::Zero).Diffuse.x, ambient, 1e-6f + step);
+    l.TwoSided = true;
+    table.Build(l, glm::dmat4(1.0));
+    EXPECT_NEAR(table.At(away).Diffuse.x, ambient + 0.6f, 1e-3f);
+    // The prop's matrix turns the normals: a quarter turn about y takes the normal -x in data
+    // space to +z in the world, facing the eye, and +z away from it.
+    l.TwoSided = false;
+    table.Build(l, glm::rotate(glm::dmat4(1.0), 3.14159265358979 / 2, glm::dvec3(0.0, 1.0, 0.0)));
+    EXPECT_NEAR(table.At(NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))).Diffuse.x, ambient + 0.6f, 1e-3f);
+    EXPECT_NEAR(table.At(facing).Diffuse.x, ambient, 1e-3f);
+  }
 }
 
 // Independent of the shared sampling code: an opaque slab whose values rise along +z, seen
@@ -211,9 +220,9 @@ TEST(ObjectOrderRenderer, ShadedSlabShowsTheLitColour)
   EXPECT_EQ(CoveredPixels(image), 0);
 }
 
-// Shaded, with gradient opacity, and both: the object-order image is the per-ray walk's for
-// all six principal axes, both projections and interpolations, with and without MidSlices,
-// and differs from the unlit image.
+// Shaded (white and coloured lights), with gradient opacity, and both: the object-order image
+// is the per-ray walk's for all six principal axes, both projections and interpolations, with
+// and without MidSlices, and differs from the unlit image.
 TEST(ObjectOrderRenderer, MatchesPerRayWalkShadedAndWithGradientOpacity)
 {
   const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 23, 19, 17 }, 9u);
@@ -241,6 +250,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkShadedAndWithGradientOpacity)
         {
           settings.Light = Headlight(from);
           settings.Light.TwoSided = trial % 2 == 1;
+          if (trial % 3 == 0) // a coloured light: the colour table rather than the gray one
+            settings.Light.Lights[0].Diffuse = glm::dvec3(1.0, 0.7, 0.4);
         }
         const std::string what = "mode " + std::to_string(mode) + " trial " + std::to_string(trial);
         RGBAImage objectOrder, perRay, unlit;
