@@ -86,9 +86,15 @@ private:
     const EntryRange& range = this->Tree.Node(level, i, j, k);
     // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
     // average take every sample.
+    // For maximum intensity a node is skipped when every entry up to its largest is
+    // transparent: a ray whose maximum lies in it is transparent, and so is any smaller
+    // maximum that skipping it leaves; for minimum intensity, every entry from its smallest up.
     const BlendMode blend = this->Settings.Blend;
-    if ((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
-      (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : this->Scene.Emptiness().IsTransparent(range.Lo, range.Hi)))
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
+          (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : empty.IsTransparent(range.Lo, range.Hi))) ||
+      (blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
+      (blend == BlendMode::Minimum && empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
     {
       ++count.NodesSkippedEmpty;
       return;

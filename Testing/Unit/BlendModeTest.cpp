@@ -181,3 +181,52 @@ TEST(ObjectOrderRenderer, MaximumIntensitySkipsWhatCannotShow)
     EXPECT_LT(c.LeavesRendered, 500u) << Name(mode) << ": " << c.ToString();
   }
 }
+
+// Maximum (minimum) intensity also skips nodes all of whose entries lie in a transparent
+// start (end) of the table, whose rays would be transparent anyway: the same image as the
+// per-ray walk, which skips nothing, with nodes skipped.
+TEST(ObjectOrderRenderer, ExtremeIntensitySkipsTransparentEnds)
+{
+  for (BlendMode mode : { BlendMode::Maximum, BlendMode::Minimum })
+  {
+    // A blob in empty corners (value 0) for the maximum; for the minimum the same inverted, so
+    // that the corners hold the largest value.
+    OwnedVolume vol = MakeVolume(ScalarType::UInt16, { 30, 27, 24 }, 3u);
+    // A block of the largest value, transparent, which must not be skipped: it is the maximum
+    // of the rays through it, and makes them transparent.
+    {
+      auto* data = reinterpret_cast<std::uint16_t*>(vol.Bytes.data());
+      for (int z = 8; z < 17; ++z)
+        for (int y = 8; y < 17; ++y)
+          for (int x = 8; x < 17; ++x)
+            data[(z * 27 + y) * 30 + x] = 3000;
+    }
+    if (mode == BlendMode::Minimum)
+    {
+      auto* data = reinterpret_cast<std::uint16_t*>(vol.Bytes.data());
+      for (std::size_t i = 0; i < vol.View.VoxelCount(); ++i)
+        data[i] = static_cast<std::uint16_t>(3000 - data[i]);
+    }
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    const int n = scene.Mapping().TableSize;
+    // Transparent in the lowest and highest fifths of the table, the corners among them.
+    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 4u, false);
+    for (int e = 0; e < n; ++e)
+      tf.Opacity[e] = e < n / 5 || e > 4 * n / 5 ? 0.0f : 0.1f + 0.8f * e / n;
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    for (bool parallel : { true, false })
+    {
+      RenderSettings settings;
+      settings.Blend = mode;
+      const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.3, -0.6, 0.7 }, 60.0, parallel, 47, 43);
+      RGBAImage objectOrder, perRay;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
+      ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay));
+      EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
+      EXPECT_GT(CoveredPixels(perRay), 47 * 43 / 20) << Name(mode);
+      EXPECT_GT(renderer.Counters().NodesSkippedEmpty, 0u) << Name(mode) << ": " << renderer.Counters().ToString();
+    }
+  }
+}
