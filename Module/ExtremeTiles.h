@@ -50,8 +50,9 @@ public:
   }
 
   /// Whether no sample with entries in [lo, hi] can change a pixel of [x0, x1) x [y0, y1):
-  /// every pixel there has already reached beyond them (strictly, since a sample equal to
-  /// the extreme changes nothing either, but the entries are rounded).
+  /// every pixel there has already reached them. (A sample of the pixel's own entry may move
+  /// its extreme value within that entry, but the pixel is the classification of the entry
+  /// alone, so it stays as it is.)
   bool CannotChange(int x0, int y0, int x1, int y1, int lo, int hi)
   {
     const int key = this->Maximum ? hi : -lo;
@@ -61,7 +62,7 @@ public:
       return true;
     for (int ty = y0 / Tile; ty <= (y1 - 1) / Tile; ++ty)
       for (int tx = x0 / Tile; tx <= (x1 - 1) / Tile; ++tx)
-        if (this->Bound(tx, ty) <= key)
+        if (this->Bound(tx, ty) < key)
           return false;
     return true;
   }

@@ -360,8 +360,9 @@ private:
       ? this->FastRun
       : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
-    // Pixels close when their rays meet opaque geometry, or saturate (composite and additive).
-    const bool saturate = this->Settings.Blend == BlendMode::Composite || this->Settings.Blend == BlendMode::Additive;
+    // Pixels close when their rays meet opaque geometry, or can change no more (all but the
+    // average: see Composite and Project).
+    const bool saturate = this->Settings.Blend != BlendMode::Average;
     const bool closing = (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->R.Planes, c));
@@ -542,13 +543,28 @@ private:
     {
       case BlendMode::Maximum:
       case BlendMode::Minimum:
+      {
+        // A ray whose extreme has reached a transparent end of the table (every entry from it
+        // up, for the maximum; down, for the minimum) stays transparent whatever it meets
+        // next: it is done.
+        const OpacityRangeTable& empty = this->Scene.Emptiness();
+        const bool maximum = projection.Blend() == BlendMode::Maximum;
+        const int last = this->Scene.Mapping().TableSize - 1;
         for (int i = 0; i < n; ++i)
         {
           const int e = this->Entries[i];
           if (e >= 0 && projection.Extreme(tallies[first + i], this->Values[i]))
+          {
             this->B.Extremes.Reach(first + i, bandRow, e);
+            if (this->Settings.EarlyTermination && (maximum ? empty.IsTransparent(e, last) : empty.IsTransparent(0, e)))
+            {
+              ++count.PixelsTerminated;
+              this->Close(first + i, bandRow);
+            }
+          }
         }
         break;
+      }
       case BlendMode::Additive:
       {
         const ClassificationTable& table = this->R.Table;

@@ -170,6 +170,9 @@ TEST(ObjectOrderRenderer, MaximumIntensitySkipsWhatCannotShow)
     const Camera cam = MakeCamera(glm::dvec3(19.5), { 0.1, 0.05, -1.0 }, 60.0, false, 96, 88);
     RenderSettings settings;
     settings.Blend = mode;
+    // Without termination, which would close the rays whose extreme is transparent (the dark
+    // wall's may be) and skip by the range tree instead.
+    settings.EarlyTermination = false;
     RGBAImage objectOrder, perRay;
     ObjectOrderRenderer renderer;
     ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
@@ -227,6 +230,40 @@ TEST(ObjectOrderRenderer, ExtremeIntensitySkipsTransparentEnds)
       EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
       EXPECT_GT(CoveredPixels(perRay), 47 * 43 / 20) << Name(mode);
       EXPECT_GT(renderer.Counters().NodesSkippedEmpty, 0u) << Name(mode) << ": " << renderer.Counters().ToString();
+    }
+  }
+}
+
+// A ray whose maximum (minimum) has reached a transparent end of the table is closed, and the
+// walk skips what lies behind the closed pixels: the same image as the per-ray walk, which
+// takes every sample, with pixels terminated.
+TEST(ObjectOrderRenderer, ExtremeIntensityClosesRaysAtATransparentEnd)
+{
+  for (BlendMode mode : { BlendMode::Maximum, BlendMode::Minimum })
+  {
+    const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 28, 25, 22 }, 8u);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    const int n = scene.Mapping().TableSize;
+    // Maximum: the top third transparent; minimum: the bottom tenth (the empty corners).
+    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 6u, false);
+    for (int e = 0; e < n; ++e)
+    {
+      const bool hidden = mode == BlendMode::Maximum ? e > 2 * n / 3 : e < n / 10;
+      tf.Opacity[e] = hidden ? 0.0f : 0.2f + 0.5f * e / n;
+    }
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    for (bool parallel : { true, false })
+    {
+      RenderSettings settings;
+      settings.Blend = mode;
+      const Camera cam = MakeCamera(WorldCentre(vol.View), { -0.4, 0.5, 0.6 }, 60.0, parallel, 45, 41);
+      RGBAImage objectOrder, perRay;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
+      ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay));
+      EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
+      EXPECT_GT(renderer.Counters().PixelsTerminated, 0u) << Name(mode) << ": " << renderer.Counters().ToString();
     }
   }
 }
