@@ -471,22 +471,36 @@ private:
       glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
       if constexpr (Lit)
       {
-        float u, v;
-        points.At<Perspective>(s, u, v);
-        sample = this->R.Light.At(this->Resampler, sliceOffset, u, v).Apply(sample);
+        sample = this->LightOf(points, s, sliceOffset).Apply(sample);
         if (!(sample.a > 0.0f))
         {
           ++count.SamplesTransparent;
           continue;
         }
       }
-      glm::vec4& p = pixels[s];
-      CompositeFrontToBack(p, sample);
-      if (terminate && p.a >= threshold)
-      {
-        ++count.PixelsTerminated;
-        this->Close(s, bandRow);
-      }
+      this->Accumulate(pixels, s, sample, bandRow, terminate, threshold);
+    }
+  }
+
+  // The light of pixel s's sample on the slice whose voxel (0, 0) is at sliceOffset.
+  LightFactors LightOf(const RowPoints& points, int s, std::ptrdiff_t sliceOffset) const
+  {
+    float u, v;
+    points.At<Perspective>(s, u, v);
+    return this->R.Light.At(this->Resampler, sliceOffset, u, v);
+  }
+
+  // Composites a visible sample into pixel s and closes the pixel once it is opaque (the
+  // settings' termination and threshold, which the callers read once: stores to the image
+  // could otherwise alias them).
+  void Accumulate(glm::vec4* pixels, int s, const glm::vec4& sample, int bandRow, bool terminate, float threshold)
+  {
+    glm::vec4& p = pixels[s];
+    CompositeFrontToBack(p, sample);
+    if (terminate && p.a >= threshold)
+    {
+      ++this->B.Count.PixelsTerminated;
+      this->Close(s, bandRow);
     }
   }
 
@@ -512,23 +526,13 @@ private:
       }
       glm::vec4 sample = MixChannels<Perspective>(this->R.Mix, entries, values, Perspective ? units[s] : 0.0f);
       if (this->R.Light.IsOn() && sample.a > 0.0f)
-      {
-        float u, v;
-        points.At<Perspective>(s, u, v);
-        sample = this->R.Light.At(this->Resampler, sliceOffset, u, v).Apply(sample);
-      }
+        sample = this->LightOf(points, s, sliceOffset).Apply(sample);
       if (!(sample.a > 0.0f))
       {
         ++count.SamplesTransparent;
         continue;
       }
-      glm::vec4& p = pixels[s];
-      CompositeFrontToBack(p, sample);
-      if (terminate && p.a >= threshold)
-      {
-        ++count.PixelsTerminated;
-        this->Close(s, bandRow);
-      }
+      this->Accumulate(pixels, s, sample, bandRow, terminate, threshold);
     }
   }
 

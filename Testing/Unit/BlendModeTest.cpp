@@ -65,13 +65,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkInEveryBlendMode)
           settings.Crop.Planes = { 6.0, 15.0, 5.0, 12.0, 4.0, 11.0 };
           settings.Crop.Flags = 0x0002000; // the subvolume: region 13
         }
-        const std::string what = std::string(Name(mode)) + " trial " + std::to_string(trial);
-        RGBAImage objectOrder, perRay;
-        ObjectOrderRenderer renderer;
-        ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder)) << what;
-        ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay)) << what;
-        EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
-        EXPECT_GT(CoveredPixels(perRay), cam.Width * cam.Height / 40) << what;
+        ExpectMatchesPerRayWalk(scene, cam, settings, std::string(Name(mode)) + " trial " + std::to_string(trial), 1e-5f, 40);
       }
 }
 
@@ -165,7 +159,11 @@ TEST(ObjectOrderRenderer, MaximumIntensitySkipsWhatCannotShow)
     v.Dimensions = { n, n, n };
     VolumeScene scene;
     ASSERT_TRUE(scene.SetVolume(v, 4));
-    ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, false)));
+    // Some opacity everywhere, so that the walls' extremes show.
+    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 2u, false);
+    for (float& a : tf.Opacity)
+      a = std::min(1.0f, a + 0.05f);
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
     // Close enough that the volume fills the image, so that most tiles lie wholly inside it.
     const Camera cam = MakeCamera(glm::dvec3(19.5), { 0.1, 0.05, -1.0 }, 60.0, false, 96, 88);
     RenderSettings settings;
@@ -173,12 +171,8 @@ TEST(ObjectOrderRenderer, MaximumIntensitySkipsWhatCannotShow)
     // Without termination, which would close the rays whose extreme is transparent (the dark
     // wall's may be) and skip by the range tree instead.
     settings.EarlyTermination = false;
-    RGBAImage objectOrder, perRay;
-    ObjectOrderRenderer renderer;
-    ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
-    ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay));
-    EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
-    const FrameCounters& c = renderer.Counters();
+    FrameCounters c;
+    ExpectMatchesPerRayWalk(scene, cam, settings, Name(mode), 1e-6f, 20, &c);
     // Of the 1000 leaves, those of the wall and the volume's rim, not most of the rest.
     EXPECT_GT(c.NodesSkippedIntensity, 0u) << Name(mode) << ": " << c.ToString();
     EXPECT_LT(c.LeavesRendered, 500u) << Name(mode) << ": " << c.ToString();
@@ -223,13 +217,9 @@ TEST(ObjectOrderRenderer, ExtremeIntensitySkipsTransparentEnds)
       RenderSettings settings;
       settings.Blend = mode;
       const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.3, -0.6, 0.7 }, 60.0, parallel, 47, 43);
-      RGBAImage objectOrder, perRay;
-      ObjectOrderRenderer renderer;
-      ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
-      ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay));
-      EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
-      EXPECT_GT(CoveredPixels(perRay), 47 * 43 / 20) << Name(mode);
-      EXPECT_GT(renderer.Counters().NodesSkippedEmpty, 0u) << Name(mode) << ": " << renderer.Counters().ToString();
+      FrameCounters c;
+      ExpectMatchesPerRayWalk(scene, cam, settings, Name(mode), 1e-6f, 20, &c);
+      EXPECT_GT(c.NodesSkippedEmpty, 0u) << Name(mode) << ": " << c.ToString();
     }
   }
 }
@@ -241,15 +231,23 @@ TEST(ObjectOrderRenderer, ExtremeIntensityClosesRaysAtATransparentEnd)
 {
   for (BlendMode mode : { BlendMode::Maximum, BlendMode::Minimum })
   {
-    const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 28, 25, 22 }, 8u);
+    // A blob in empty corners for the maximum; inverted for the minimum, so that the corners,
+    // which every ray crosses, hold the largest value and the blob's middle the smallest.
+    OwnedVolume vol = MakeVolume(ScalarType::Int16, { 28, 25, 22 }, 8u);
+    if (mode == BlendMode::Minimum)
+    {
+      auto* data = reinterpret_cast<std::int16_t*>(vol.Bytes.data());
+      for (std::size_t i = 0; i < vol.View.VoxelCount(); ++i)
+        data[i] = static_cast<std::int16_t>(2900 - data[i]);
+    }
     VolumeScene scene;
     ASSERT_TRUE(scene.SetVolume(vol.View, 4));
     const int n = scene.Mapping().TableSize;
-    // Maximum: the top third transparent; minimum: the bottom tenth (the empty corners).
+    // Maximum: the top third transparent; minimum: the bottom third.
     TransferFunction tf = MakeTransferFunction(scene.Mapping(), 6u, false);
     for (int e = 0; e < n; ++e)
     {
-      const bool hidden = mode == BlendMode::Maximum ? e > 2 * n / 3 : e < n / 10;
+      const bool hidden = mode == BlendMode::Maximum ? e > 2 * n / 3 : e < n / 3;
       tf.Opacity[e] = hidden ? 0.0f : 0.2f + 0.5f * e / n;
     }
     ASSERT_TRUE(scene.SetTransferFunction(tf));
@@ -258,12 +256,9 @@ TEST(ObjectOrderRenderer, ExtremeIntensityClosesRaysAtATransparentEnd)
       RenderSettings settings;
       settings.Blend = mode;
       const Camera cam = MakeCamera(WorldCentre(vol.View), { -0.4, 0.5, 0.6 }, 60.0, parallel, 45, 41);
-      RGBAImage objectOrder, perRay;
-      ObjectOrderRenderer renderer;
-      ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder));
-      ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay));
-      EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-6f) << Name(mode);
-      EXPECT_GT(renderer.Counters().PixelsTerminated, 0u) << Name(mode) << ": " << renderer.Counters().ToString();
+      FrameCounters c;
+      ExpectMatchesPerRayWalk(scene, cam, settings, Name(mode), 1e-6f, 20, &c);
+      EXPECT_GT(c.PixelsTerminated, 0u) << Name(mode) << ": " << c.ToString();
     }
   }
 }

@@ -55,16 +55,6 @@ OwnedVolume Constant(const OwnedVolume& like, double value)
   return out;
 }
 
-void ExpectSame(const VolumeScene& scene, const Camera& cam, const RenderSettings& settings, const std::string& what)
-{
-  RGBAImage objectOrder, perRay;
-  ObjectOrderRenderer renderer;
-  ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder)) << what;
-  ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay)) << what;
-  EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
-  EXPECT_GT(CoveredPixels(perRay), cam.Width * cam.Height / 20) << what;
-}
-
 } // namespace
 
 // Independent 2, 3 and 4 components of several types, dependent colour and opacity, and RGBA:
@@ -122,7 +112,7 @@ TEST(Components, MatchPerRayWalkInEveryMode)
           settings.Light.ToEye = from;
           settings.Light.Lights.push_back(DirectionalLight{ from, glm::dvec3(0.2), glm::dvec3(0.8), glm::dvec3(0.5) });
         }
-        ExpectSame(scene, MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37), settings,
+        ExpectMatchesPerRayWalk(scene, MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37), settings,
           std::string(ScalarTypeName(k.Type)) + " x" + std::to_string(k.Count) + " trial " + std::to_string(trial));
       }
   }

@@ -1,6 +1,7 @@
 #include "EngineTestData.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -140,6 +141,24 @@ Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double dista
   camera.Height = height;
   camera.Parallel = parallel;
   return camera;
+}
+
+RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
+  const std::string& what, float tolerance, int coverDivisor, FrameCounters* counters)
+{
+  RGBAImage objectOrder, perRay;
+  ObjectOrderRenderer renderer;
+  const bool rendered = renderer.Render(scene, camera, settings, objectOrder);
+  EXPECT_TRUE(rendered) << what;
+  EXPECT_TRUE(RenderPerRay(scene, camera, settings, perRay)) << what;
+  if (rendered)
+  {
+    EXPECT_LE(MaxDifference(objectOrder, perRay), tolerance) << what;
+    EXPECT_GT(CoveredPixels(perRay), camera.Width * camera.Height / coverDivisor) << what;
+  }
+  if (counters)
+    *counters = renderer.Counters();
+  return objectOrder;
 }
 
 float MaxDifference(const RGBAImage& a, const RGBAImage& b)

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace slicecast
@@ -55,6 +56,13 @@ TransferFunction MakeTransferFunction(const ScalarMapping& mapping, std::uint32_
 /// A camera looking at `centre` from direction `from` (world units), parallel or perspective.
 Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double distance, bool parallel,
   int width, int height, double viewAngleDegrees = 30.0);
+
+/// Renders one view with the object-order renderer and with the per-ray walk, and expects the
+/// two images to agree within `tolerance` and the walk's to cover more than 1 / coverDivisor of
+/// the image, so that an empty image cannot pass. Returns the object-order image; its counters
+/// in `counters` unless null.
+RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
+  const std::string& what, float tolerance = 1e-5f, int coverDivisor = 20, FrameCounters* counters = nullptr);
 
 /// Largest absolute difference of any channel of two images of one size.
 float MaxDifference(const RGBAImage& a, const RGBAImage& b);

@@ -20,21 +20,6 @@ struct Case
   Interpolation Interp;
 };
 
-// Renders one view both ways and checks they agree to round-off, and that the view shows
-// something (so that an empty image cannot pass).
-void ExpectSameImage(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
-  const std::string& what, FrameCounters* counters = nullptr)
-{
-  RGBAImage objectOrder, perRay;
-  ObjectOrderRenderer renderer;
-  ASSERT_TRUE(renderer.Render(scene, camera, settings, objectOrder)) << what;
-  ASSERT_TRUE(RenderPerRay(scene, camera, settings, perRay)) << what;
-  EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
-  EXPECT_GT(CoveredPixels(perRay), camera.Width * camera.Height / 20) << what;
-  if (counters)
-    *counters = renderer.Counters();
-}
-
 } // namespace
 
 // All six principal-axis cases, parallel and perspective, with and without early
@@ -62,7 +47,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForAllPrincipalAxes)
         glm::dvec3 from(0.3, -0.2, 0.25);
         from[axis] = sign;
         const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
-        ExpectSameImage(scene, cam, settings,
+        ExpectMatchesPerRayWalk(scene, cam, settings,
           std::string(ScalarTypeName(k.Type)) + (k.Parallel ? " parallel" : " perspective") + " axis " +
             std::to_string(axis) + (sign > 0 ? "+" : "-"));
       }
@@ -91,7 +76,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
       const bool parallel = trial % 2 == 0;
       const double distance = std::uniform_real_distribution<double>(28.0, 90.0)(rng);
       const Camera cam = MakeCamera(WorldCentre(vol.View), { d(rng), d(rng), d(rng) }, distance, parallel, 33, 40);
-      ExpectSameImage(scene, cam, settings, "leaf " + std::to_string(leaf) + " trial " + std::to_string(trial));
+      ExpectMatchesPerRayWalk(scene, cam, settings, "leaf " + std::to_string(leaf) + " trial " + std::to_string(trial));
     }
   }
 }
@@ -120,12 +105,12 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithMidSlices)
         glm::dvec3 from(0.3, -0.2, 0.25);
         from[axis] = sign;
         const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
-        ExpectSameImage(scene, cam, settings,
+        ExpectMatchesPerRayWalk(scene, cam, settings,
           std::string("mid slices ") + ScalarTypeName(k.Type) + (k.Parallel ? " parallel" : " perspective") +
             " axis " + std::to_string(axis) + (sign > 0 ? "+" : "-"));
       }
     const Camera inside = MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 3.0, false, 35, 31, 60.0);
-    ExpectSameImage(scene, inside, settings, std::string("mid slices, eye inside, ") + ScalarTypeName(k.Type));
+    ExpectMatchesPerRayWalk(scene, inside, settings, std::string("mid slices, eye inside, ") + ScalarTypeName(k.Type));
   }
 }
 
@@ -141,7 +126,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
     // The eye 3 units from the centre: well inside the volume.
     const Camera cam = MakeCamera(WorldCentre(vol.View), from, 3.0, false, 35, 31, 60.0);
     RenderSettings settings;
-    ExpectSameImage(scene, cam, settings, "eye inside");
+    ExpectMatchesPerRayWalk(scene, cam, settings, "eye inside");
   }
 }
 
@@ -157,8 +142,8 @@ TEST(ObjectOrderRenderer, CountersShowSkippingAndTermination)
   RenderSettings on, off;
   off.EarlyTermination = false;
   FrameCounters withTermination, without;
-  ExpectSameImage(scene, cam, on, "termination on", &withTermination);
-  ExpectSameImage(scene, cam, off, "termination off", &without);
+  ExpectMatchesPerRayWalk(scene, cam, on, "termination on", 1e-5f, 20, &withTermination);
+  ExpectMatchesPerRayWalk(scene, cam, off, "termination off", 1e-5f, 20, &without);
   EXPECT_GT(withTermination.NodesSkippedEmpty, 0u);
   EXPECT_GT(withTermination.NodesSkippedOpaque, 0u);
   EXPECT_GT(withTermination.PixelsTerminated, 0u);
@@ -302,7 +287,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithClippingPlanes)
     from[trial % 3] = trial % 2 ? 1.0 : -1.0;
     const Camera cam = MakeCamera(centre, from, 50.0, trial % 4 < 2, 43, 39);
     FrameCounters counters;
-    ExpectSameImage(scene, cam, settings, "clipping, trial " + std::to_string(trial), &counters);
+    ExpectMatchesPerRayWalk(scene, cam, settings, "clipping, trial " + std::to_string(trial), 1e-5f, 20, &counters);
     EXPECT_GT(counters.NodesClipped, 0u) << "trial " << trial;
   }
 }
@@ -445,7 +430,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithDepthLimits)
     settings.EarlyTermination = view % 3 != 0;
     settings.MidSlices = view % 5 == 1;
     FrameCounters counters;
-    ExpectSameImage(scene, cam, settings, "depth limits, view " + std::to_string(view), &counters);
+    ExpectMatchesPerRayWalk(scene, cam, settings, "depth limits, view " + std::to_string(view), 1e-5f, 20, &counters);
     EXPECT_GT(counters.PixelsAtGeometry, 50u) << "view " << view;
   }
 }

@@ -254,12 +254,9 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkShadedAndWithGradientOpacity)
             settings.Light.Lights[0].Diffuse = glm::dvec3(1.0, 0.7, 0.4);
         }
         const std::string what = "mode " + std::to_string(mode) + " trial " + std::to_string(trial);
-        RGBAImage objectOrder, perRay, unlit;
+        const RGBAImage objectOrder = ExpectMatchesPerRayWalk(scene, cam, settings, what);
+        RGBAImage unlit;
         ObjectOrderRenderer renderer;
-        ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder)) << what;
-        ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay)) << what;
-        EXPECT_LE(MaxDifference(objectOrder, perRay), 1e-5f) << what;
-        EXPECT_GT(CoveredPixels(perRay), cam.Width * cam.Height / 20) << what;
         TransferFunction plain = tf;
         plain.GradientOpacity.clear();
         VolumeScene flat;
