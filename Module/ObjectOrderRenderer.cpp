@@ -524,8 +524,19 @@ private:
         entries[k] = this->ChannelEntries[k - 1][i];
         values[k] = this->ChannelValues[k - 1][i];
       }
-      glm::vec4 sample = MixChannels<Perspective>(this->R.Mix, entries, values, Perspective ? units[s] : 0.0f);
-      if (this->R.Light.IsOn() && sample.a > 0.0f)
+      // Independent components lit: each channel's light at the sample; dependent ones: the
+      // opacity channel's, on the mixed sample.
+      LightFactors lights[4];
+      if (this->R.ChannelsLit)
+      {
+        float u, v;
+        points.At<Perspective>(s, u, v);
+        for (int k = 0; k < channels; ++k)
+          lights[k] = this->R.ChannelLight[k].At(this->Resampler, sliceOffset, u, v);
+      }
+      glm::vec4 sample = MixChannels<Perspective>(
+        this->R.Mix, entries, values, Perspective ? units[s] : 0.0f, this->R.ChannelsLit ? lights : nullptr);
+      if (this->R.Mix.Mode != ComponentMode::Independent && this->R.Light.IsOn() && sample.a > 0.0f)
         sample = this->LightOf(points, s, sliceOffset).Apply(sample);
       if (!(sample.a > 0.0f))
       {
@@ -770,10 +781,21 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   const double share = mid ? 0.5 : SlicesPerSample(settings);
   this->Table.Build(scene.Transfer(), camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
   this->Light = PrepareLight(scene, settings, this->Shades);
+  this->ChannelsLit = false;
   if (scene.ChannelCount() > 1)
   {
     this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel,
       camera.Parallel ? this->Setup.ParallelSpacing() * share : unit);
+    if (scene.Components() == ComponentMode::Independent)
+    {
+      this->ChannelLight[0] = this->Light;
+      this->ChannelsLit = this->Light.IsOn();
+      for (int k = 1; k < scene.ChannelCount(); ++k)
+      {
+        this->ChannelLight[k] = PrepareChannelLight(scene, settings, k, this->ChannelShades[k - 1]);
+        this->ChannelsLit = this->ChannelsLit || this->ChannelLight[k].IsOn();
+      }
+    }
   }
   if (settings.Blend != BlendMode::Composite)
   {

@@ -14,6 +14,20 @@ template <class T, Interpolation I, bool Perspective>
 void WalkRays(const VolumeScene& scene, const ViewSetup& view, const ClassificationTable& table,
   const SampleLight& light, const ChannelTables& mix, const RenderSettings& settings, RGBAImage& image)
 {
+  // Independent components: every channel's light (channel 0's is `light`).
+  std::array<ShadingTable, 3> channelShades;
+  std::array<SampleLight, 4> channelLight;
+  bool channelsLit = false;
+  if (scene.ChannelCount() > 1 && scene.Components() == ComponentMode::Independent)
+  {
+    channelLight[0] = light;
+    channelsLit = light.IsOn();
+    for (int k = 1; k < scene.ChannelCount(); ++k)
+    {
+      channelLight[k] = PrepareChannelLight(scene, settings, k, channelShades[k - 1]);
+      channelsLit = channelsLit || channelLight[k].IsOn();
+    }
+  }
   const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
   std::vector<EntryLookup> lookups;
   for (int k = 1; k < scene.ChannelCount(); ++k)
@@ -97,8 +111,16 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
             SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
               data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
               &entries[k], &values[k]);
-          glm::vec4 sample = MixChannels<Perspective>(mix, entries, values, units);
-          if (light.IsOn() && sample.a > 0.0f)
+          LightFactors lights[4];
+          if (channelsLit)
+          {
+            float u, v;
+            points.At<Perspective>(s, u, v);
+            for (int k = 0; k < scene.ChannelCount(); ++k)
+              lights[k] = channelLight[k].At(resampler, c * volume.Stride(a), u, v);
+          }
+          glm::vec4 sample = MixChannels<Perspective>(mix, entries, values, units, channelsLit ? lights : nullptr);
+          if (mix.Mode != ComponentMode::Independent && light.IsOn() && sample.a > 0.0f)
             sample = here.Apply(sample);
           if (!(sample.a > 0.0f))
             return;

@@ -17,6 +17,7 @@
 #include "WorkerPool.h"
 
 #include <atomic>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -66,6 +67,10 @@ struct RenderSettings
   const float* DepthLimits = nullptr;
   /// Shading (Lighting::Shade) with the frame's lights, from the scene's gradients.
   Lighting Light;
+  /// Independent components 1 .. 3: their materials (ambient, diffuse, specular, specular
+  /// power); channel 0's is Light's.
+  std::array<glm::dvec4, 3> ChannelMaterials = { glm::dvec4(0.1, 0.7, 0.2, 10.0), glm::dvec4(0.1, 0.7, 0.2, 10.0),
+    glm::dvec4(0.1, 0.7, 0.2, 10.0) };
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();
@@ -174,6 +179,8 @@ public:
   /// The gradients of the volume, for shading and gradient opacity: built on first use (with
   /// `threads` threads), under a lock, and kept until the volume changes.
   const GradientField& Gradients(int threads = 1) const;
+  /// Channel k's gradients (channel 0's are Gradients()), likewise built on first use.
+  const GradientField& ChannelGradients(int k, int threads = 1) const;
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
   const SolidNodes& Solid() const { return this->Solids; }
@@ -189,6 +196,7 @@ private:
   mutable MinMaxOctree WideTree;
   mutable std::mutex GradientLock;
   mutable GradientField Field;
+  mutable std::array<GradientField, 3> ChannelFields; // channels 1 .. 3
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;
@@ -209,6 +217,10 @@ private:
 /// gradient opacity; then the scene's gradients (built on first use) and, for shading,
 /// `shades` built for the settings' lights and the scene's matrix.
 SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades);
+/// Independent components: channel k's SampleLight (k >= 1), its gradients and its material,
+/// gradient opacity and `shades` as PrepareLight's.
+SampleLight PrepareChannelLight(
+  const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades);
 
 /// The frame's ChannelTables of a multi-component scene: channel 0's table `first` and the
 /// other channels' in `others`, built for `spacing` (parallel) or per unit distance
@@ -260,6 +272,10 @@ private:
   std::vector<glm::dvec4> Planes; // the clipping planes in slice terms (ViewSetup::SlicePlanes)
   ShadingTable Shades;
   SampleLight Light; // the frame's shading and gradient opacity (off when neither is on)
+  // Independent components: every channel's light (channel 0's is Light), lit when any is.
+  std::array<ShadingTable, 3> ChannelShades;
+  std::array<SampleLight, 4> ChannelLight;
+  bool ChannelsLit = false;
   // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;

@@ -314,9 +314,12 @@ struct ChannelTables
 };
 
 /// The premultiplied sample of channels' entries (-1: NaN) and values at `units` unit
-/// distances of channel 0 (ComponentMode), or a transparent one.
+/// distances of channel 0 (ComponentMode), or a transparent one. Independent components lit:
+/// `light[k]` is channel k's (its opacity factor, and its colour term lit as
+/// LightFactors::Apply does), as the fixed-point mapper shades each component.
 template <bool Perspective>
-inline glm::vec4 MixChannels(const ChannelTables& t, const int* entries, const float* values, float units)
+inline glm::vec4 MixChannels(
+  const ChannelTables& t, const int* entries, const float* values, float units, const LightFactors* light = nullptr)
 {
   if (t.Mode == ComponentMode::Independent)
   {
@@ -327,8 +330,14 @@ inline glm::vec4 MixChannels(const ChannelTables& t, const int* entries, const f
       const int e = entries[k];
       if (e < 0)
         continue;
-      const float a = Classify<Perspective>(*t.Tables[k], e, units * t.UnitRatio[k]).a * t.Weights[k];
-      rgb += t.Tables[k]->Color[e] * a;
+      float a = Classify<Perspective>(*t.Tables[k], e, units * t.UnitRatio[k]).a * t.Weights[k];
+      if (light)
+      {
+        a *= light[k].Opacity;
+        rgb += t.Tables[k]->Color[e] * a * light[k].Diffuse + a * light[k].Specular;
+      }
+      else
+        rgb += t.Tables[k]->Color[e] * a;
       sum += a;
       squares += a * a;
     }

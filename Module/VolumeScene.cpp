@@ -19,6 +19,7 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
   {
     const std::lock_guard<std::mutex> lock(this->GradientLock);
     this->Field = GradientField{};
+    this->ChannelFields = {};
   }
   auto fail = [&](const char* reason) {
     if (why)
@@ -87,6 +88,19 @@ const MinMaxOctree& VolumeScene::DilatedOctree() const
   return this->WideTree;
 }
 
+const GradientField& VolumeScene::ChannelGradients(int k, int threads) const
+{
+  if (k == 0)
+    return this->Gradients(threads);
+  const std::lock_guard<std::mutex> lock(this->GradientLock);
+  GradientField& field = this->ChannelFields[k - 1];
+  if (!field.IsBuilt() && this->Extra[k - 1].View.IsRenderable())
+  {
+    field.Build(this->Extra[k - 1].View, threads);
+  }
+  return field;
+}
+
 const GradientField& VolumeScene::Gradients(int threads) const
 {
   const std::lock_guard<std::mutex> lock(this->GradientLock);
@@ -95,6 +109,34 @@ const GradientField& VolumeScene::Gradients(int threads) const
     this->Field.Build(this->Data, threads);
   }
   return this->Field;
+}
+
+SampleLight PrepareChannelLight(
+  const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades)
+{
+  SampleLight light;
+  const bool gradientOpacity = !scene.ChannelTransfer(k).GradientOpacity.empty();
+  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
+  {
+    return light;
+  }
+  const GradientField& field = scene.ChannelGradients(k, settings.Threads);
+  light.Normals = field.Normals.data();
+  light.Magnitudes = field.Magnitudes.data();
+  light.Components = scene.ChannelVolume(k).Components;
+  if (gradientOpacity)
+  {
+    light.GradientOpacity = scene.ChannelTransfer(k).GradientOpacity.data();
+  }
+  if (settings.Light.Shade)
+  {
+    Lighting lighting = settings.Light;
+    const glm::dvec4& m = settings.ChannelMaterials[k - 1];
+    lighting.Ambient = m.x, lighting.Diffuse = m.y, lighting.Specular = m.z, lighting.SpecularPower = m.w;
+    shades.Build(lighting, scene.GetVolume().DataToWorld);
+    light.Shades = &shades;
+  }
+  return light;
 }
 
 ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
@@ -122,9 +164,7 @@ SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& setting
 {
   SampleLight light;
   const bool gradientOpacity = !scene.Transfer().GradientOpacity.empty();
-  // (Independent components would each need their own gradients: not lit.)
-  const bool independent = scene.Components() == ComponentMode::Independent && scene.ChannelCount() > 1;
-  if (settings.Blend != BlendMode::Composite || independent || (!settings.Light.Shade && !gradientOpacity))
+  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
   {
     return light;
   }

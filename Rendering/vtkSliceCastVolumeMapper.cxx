@@ -462,16 +462,6 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
                                         << this->ClippingPlanes->GetNumberOfItems()
                                         << " clipping planes are used.");
     }
-    if (components > 1 && mode == slicecast::ComponentMode::Independent)
-    {
-      bool gradientOpacity = false;
-      for (int k = 0; k < components; ++k)
-        gradientOpacity = gradientOpacity ||
-          (!property->GetDisableGradientOpacity(k) && !IsConstantOne(property->GetStoredGradientOpacity(k)));
-      if (property->GetShade(0) || gradientOpacity)
-        vtkWarningMacro("Shading and gradient opacity of independent components are not supported yet; they are "
-                        "drawn unshaded, without gradient opacity.");
-    }
   }
 
   if (property != in.PropertyUsed || property->GetMTime() != in.PropertyTime)
@@ -542,6 +532,9 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.MidSlices = this->MidSlices != 0 && sliceStride == 1;
   settings.SliceStride = sliceStride;
   settings.Light = ToLighting(ren, cam, property);
+  for (int k = 1; k < 4; ++k) // independent components' own materials
+    settings.ChannelMaterials[k - 1] = glm::dvec4(
+      property->GetAmbient(k), property->GetDiffuse(k), property->GetSpecular(k), property->GetSpecularPower(k));
   ToBlendMode(this->BlendMode, settings.Blend); // UpdateScene has checked it
   settings.AverageLo = std::min(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   settings.AverageHi = std::max(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);

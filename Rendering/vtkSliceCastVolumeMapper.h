@@ -82,8 +82,12 @@
  * colour the first three over 255, the opacity the fourth's); these match
  * vtkGPUVolumeRayCastMapper (the fixed-point mapper's dependent images show blocks).
  *
- * Not supported yet (each gives one warning or error, never a crash): shading and gradient
- * opacity of several independent components (warning, drawn without); blend modes other than
+ * Independent components are shaded each with its own gradients and material (the
+ * property's ambient, diffuse, specular and specular power of the component) and gradient
+ * opacity function, as the fixed-point mapper shades them; dependent ones by the opacity
+ * component's gradients.
+ *
+ * Not supported yet (each gives one warning or error, never a crash): blend modes other than
  * composite with several components (error); MidSlices with several components (ignored);
  * the isosurface and slice blend modes (error); clipping planes beyond the sixth (warning,
  * ignored); a volume with fewer than two voxels (points, or cells for cell scalars) along an

@@ -145,6 +145,19 @@ int main(int argc, char* argv[])
   SetFunctions(property, 3, 1.0, 0.2, 0.2, 0.25);
   property->SetComponentWeight(3, 0.8);
   check("four independent components", Components(head.Data, 4), false);
+  // Shaded, each component with its own material, one with gradient opacity.
+  property->ShadeOn();
+  property->SetSpecular(1, 0.6);
+  property->SetSpecularPower(1, 30.0);
+  property->SetDiffuse(2, 0.4);
+  auto ramp = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  ramp->AddPoint(0.0, 0.0);
+  ramp->AddPoint(8.0, 1.0);
+  ramp->AddPoint(255.0, 1.0);
+  property->SetGradientOpacity(3, ramp);
+  check("four independent components, shaded", Components(head.Data, 4), false);
+  property->ShadeOff();
+  property->DisableGradientOpacityOn(3);
   property->IndependentComponentsOff();
   // Dependent: function 0 gives the colour over the first component and the opacity over the
   // last.

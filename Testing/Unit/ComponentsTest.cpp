@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace slicecast;
@@ -59,7 +60,7 @@ OwnedVolume Constant(const OwnedVolume& like, double value)
 
 // Independent 2, 3 and 4 components of several types, dependent colour and opacity, and RGBA:
 // the object-order image is the per-ray walk's for the six principal axes, both projections
-// and interpolations, the dependent ones shaded too.
+// and interpolations, shaded or not, with gradient opacity on one component.
 TEST(Components, MatchPerRayWalkInEveryMode)
 {
   struct Case
@@ -90,6 +91,12 @@ TEST(Components, MatchPerRayWalkInEveryMode)
     {
       tfs.push_back(MakeTransferFunction(scene.ChannelMapping(c), 1u + c, c == 0));
       tfs.back().UnitDistance = 1.0 + 0.5 * c;
+      if (c == 1) // gradient opacity on one component: 0 up to code 40, 1 from 120
+      {
+        tfs.back().GradientOpacity.resize(256);
+        for (int g = 0; g < 256; ++g)
+          tfs.back().GradientOpacity[g] = std::clamp((g - 40) / 80.0f, 0.0f, 1.0f);
+      }
     }
     for (int c = 0; c < k.Count; ++c)
       weights.push_back(c == 2 ? 0.0f : 1.0f - 0.2f * c); // one weight of 0 among them
@@ -106,11 +113,12 @@ TEST(Components, MatchPerRayWalkInEveryMode)
         settings.Interpolate = trial % 5 == 3 ? Interpolation::Nearest : Interpolation::Linear;
         settings.EarlyTermination = trial % 3 != 1;
         settings.MidSlices = trial % 4 == 0; // ignored with several components, both ways
-        if (k.Mode != ComponentMode::Independent && trial % 2 == 1)
+        if (trial % 2 == 1)
         {
           settings.Light.Shade = true;
           settings.Light.ToEye = from;
           settings.Light.Lights.push_back(DirectionalLight{ from, glm::dvec3(0.2), glm::dvec3(0.8), glm::dvec3(0.5) });
+          settings.ChannelMaterials[0] = glm::dvec4(0.3, 0.5, 0.6, 20.0);
         }
         ExpectMatchesPerRayWalk(scene, MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37), settings,
           std::string(ScalarTypeName(k.Type)) + " x" + std::to_string(k.Count) + " trial " + std::to_string(trial));
@@ -119,7 +127,7 @@ TEST(Components, MatchPerRayWalkInEveryMode)
 }
 
 // Independent components whose second weighs nothing draw the first alone: the image of the
-// one-component scene of the first, exactly where the octree skips for either.
+// one-component scene of the first, unshaded and shaded.
 TEST(Components, ZeroWeightLeavesTheOtherComponentAlone)
 {
   const OwnedVolume first = MakeVolume(ScalarType::Int16, { 26, 21, 18 }, 4u);
@@ -132,15 +140,24 @@ TEST(Components, ZeroWeightLeavesTheOtherComponentAlone)
   ASSERT_TRUE(single.SetTransferFunction(tf));
   ASSERT_TRUE(pair.SetTransferFunctions({ tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, true) }, { 1.0f, 0.0f }));
   for (bool parallel : { true, false })
-  {
-    const Camera cam = MakeCamera(WorldCentre(first.View), { 0.4, 0.7, -0.3 }, 50.0, parallel, 45, 39);
-    RGBAImage a, b;
-    ObjectOrderRenderer renderer;
-    ASSERT_TRUE(renderer.Render(single, cam, RenderSettings{}, a));
-    ASSERT_TRUE(renderer.Render(pair, cam, RenderSettings{}, b));
-    EXPECT_LE(MaxDifference(a, b), 1e-6f);
-    EXPECT_GT(CoveredPixels(a), 45 * 39 / 20);
-  }
+    for (bool shade : { false, true })
+    {
+      const glm::dvec3 from(0.4, 0.7, -0.3);
+      const Camera cam = MakeCamera(WorldCentre(first.View), from, 50.0, parallel, 45, 39);
+      RenderSettings settings;
+      if (shade)
+      {
+        settings.Light.Shade = true;
+        settings.Light.ToEye = from;
+        settings.Light.Lights.push_back(DirectionalLight{ from, glm::dvec3(0.0), glm::dvec3(0.9), glm::dvec3(0.6) });
+      }
+      RGBAImage a, b;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(single, cam, settings, a));
+      ASSERT_TRUE(renderer.Render(pair, cam, settings, b));
+      EXPECT_LE(MaxDifference(a, b), 1e-6f) << (shade ? "shaded" : "unshaded");
+      EXPECT_GT(CoveredPixels(a), 45 * 39 / 20);
+    }
 }
 
 // Dependent components with a constant colour channel, and RGBA with constant red, green and
