@@ -51,9 +51,10 @@ public:
 
   /// Whether no sample with entries in [lo, hi] can change a pixel of [x0, x1) x [y0, y1):
   /// every pixel there has already reached them. (A sample of the pixel's own entry may move
-  /// its extreme value within that entry, but the pixel is the classification of the entry
-  /// alone, so it stays as it is.)
-  bool CannotChange(int x0, int y0, int x1, int y1, int lo, int hi)
+  /// its extreme value within that entry, but a pixel that is the classification of the entry
+  /// alone stays as it is.) `strict`: every pixel has gone beyond them, for pixels that
+  /// depend on more than the entry (dependent components keep the tuple at the extreme).
+  bool CannotChange(int x0, int y0, int x1, int y1, int lo, int hi, bool strict = false)
   {
     const int key = this->Maximum ? hi : -lo;
     x0 = std::max(x0, 0), y0 = std::max(y0, 0);
@@ -62,7 +63,7 @@ public:
       return true;
     for (int ty = y0 / Tile; ty <= (y1 - 1) / Tile; ++ty)
       for (int tx = x0 / Tile; tx <= (x1 - 1) / Tile; ++tx)
-        if (this->Bound(tx, ty) < key)
+        if (strict ? this->Bound(tx, ty) <= key : this->Bound(tx, ty) < key)
           return false;
     return true;
   }

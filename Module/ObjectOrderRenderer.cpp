@@ -36,6 +36,9 @@ public:
     , Scene(scene)
     , Settings(settings)
     , Multi(scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite)
+    , MultiExtreme(scene.ChannelCount() > 1 &&
+        (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum))
+    , Leaping(!(MultiExtreme && scene.Components() == ComponentMode::Independent))
     , Mid(settings.MidSlices && settings.Blend == BlendMode::Composite && !Multi)
     , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
     , Image(image)
@@ -59,7 +62,7 @@ public:
   {
     // Channels 1 ..: each read through its own lookup, at its component's offset from
     // channel 0's in the interleaved tuples.
-    for (int k = 1; k < scene.ChannelCount() && Multi; ++k)
+    for (int k = 1; k < scene.ChannelCount() && (Multi || MultiExtreme); ++k)
     {
       this->Lookups.emplace_back(scene.ChannelMapping(k));
       this->Offsets[k] = scene.ChannelVolume(k).Component - scene.GetVolume().Component;
@@ -93,8 +96,8 @@ private:
     const OpacityRangeTable& empty = this->Scene.Emptiness();
     if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
           (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : empty.IsTransparent(range.Lo, range.Hi))) ||
-      (blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
-      (blend == BlendMode::Minimum && empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
+      (this->Leaping && blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
+      (this->Leaping && blend == BlendMode::Minimum && empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
     {
       ++count.NodesSkippedEmpty;
       return;
@@ -133,8 +136,9 @@ private:
       }
     }
     // Maximum and minimum: nothing in the node goes beyond what its footprint's rays have.
-    if (this->Projection.IsExtreme() &&
-      this->B.Extremes.CannotChange(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1, range.Lo, range.Hi))
+    if (this->Projection.IsExtreme() && this->Leaping &&
+      this->B.Extremes.CannotChange(
+        footprint.X0, footprint.Y0, footprint.X1, footprint.Y1, range.Lo, range.Hi, this->MultiExtreme))
     {
       ++count.NodesSkippedIntensity;
       return;
@@ -388,17 +392,19 @@ private:
         for (int first = s; first < end; first += RunChunk)
         {
           const int n = std::min(RunChunk, end - first);
-          if (this->Projection.Blend() != BlendMode::Composite)
+          if (this->MultiExtreme)
+          {
+            this->SampleChannels(sampleRun, plane, points, first, n);
+            this->ProjectChannels(first, n, t, bandRow);
+          }
+          else if (this->Projection.Blend() != BlendMode::Composite)
           {
             sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
             this->Project(first, n, t, units, bandRow);
           }
           else if (this->Multi)
           {
-            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
-            for (int k = 1; k < this->Scene.ChannelCount(); ++k)
-              sampleRun(this->Resampler, this->Lookups[k - 1], plane + this->Offsets[k], points, first, n,
-                this->ChannelEntries[k - 1], this->ChannelValues[k - 1]);
+            this->SampleChannels(sampleRun, plane, points, first, n);
             this->CompositeChannels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
           }
           else if (this->Mid)
@@ -544,6 +550,54 @@ private:
         continue;
       }
       this->Accumulate(pixels, s, sample, bandRow, terminate, threshold);
+    }
+  }
+
+  // Every channel's entries and values of pixels [first, first + n) of a row.
+  void SampleChannels(SampleRunFunction<T, I, Perspective> sampleRun, const T* plane, const RowPoints& points,
+    int first, int n)
+  {
+    sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+    for (int k = 1; k < this->Scene.ChannelCount(); ++k)
+      sampleRun(this->Resampler, this->Lookups[k - 1], plane + this->Offsets[k], points, first, n,
+        this->ChannelEntries[k - 1], this->ChannelValues[k - 1]);
+  }
+
+  // Maximum and minimum of several components (ChannelExtremes); dependent ones leap and
+  // close by channel 0's extreme, as one component does.
+  void ProjectChannels(int first, int n, int t, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    const int channels = this->Scene.ChannelCount();
+    count.Samples += std::uint64_t(n) * channels;
+    RayTally* tallies = &this->R.Tallies[std::size_t(t) * this->View.Width() * channels];
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    const bool maximum = this->Projection.Blend() == BlendMode::Maximum;
+    const int last = this->Scene.Mapping().TableSize - 1;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      int entries[4] = { this->Entries[i], 0, 0, 0 };
+      float values[4] = { this->Values[i], 0.0f, 0.0f, 0.0f };
+      for (int k = 1; k < channels; ++k)
+      {
+        entries[k] = this->ChannelEntries[k - 1][i];
+        values[k] = this->ChannelValues[k - 1][i];
+      }
+      RayTally* mine = tallies + std::size_t(s) * channels;
+      const int before = mine[0].Taken;
+      const float extreme = mine[0].Value;
+      this->R.Extremes->Take(mine, entries, values);
+      const int e = entries[0];
+      const bool beyond = e >= 0 && (before == 0 || mine[0].Value != extreme);
+      if (!this->Leaping || !beyond)
+        continue;
+      this->B.Extremes.Reach(s, bandRow, e);
+      if (this->Settings.EarlyTermination && (maximum ? empty.IsTransparent(e, last) : empty.IsTransparent(0, e)))
+      {
+        ++count.PixelsTerminated;
+        this->Close(s, bandRow);
+      }
     }
   }
 
@@ -717,6 +771,10 @@ private:
   const VolumeScene& Scene;
   const RenderSettings& Settings;
   const bool Multi; // several components, composited
+  const bool MultiExtreme; // several components, maximum or minimum intensity (ChannelExtremes)
+  // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
+  // independent components, each of which has its own extreme).
+  const bool Leaping;
   const bool Mid;   // MidSlices, which only compositing of one component samples
   const MinMaxOctree& Tree;
   RGBAImage& Image;
@@ -799,7 +857,10 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   }
   if (settings.Blend != BlendMode::Composite)
   {
-    this->Tallies.assign(std::size_t(w) * h, RayTally{});
+    const bool channels = scene.ChannelCount() > 1 &&
+      (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum);
+    this->Tallies.assign(std::size_t(w) * h * (channels ? scene.ChannelCount() : 1), RayTally{});
+    this->Extremes = channels ? std::make_unique<ChannelExtremes>(scene, settings) : nullptr;
   }
   if (mid)
   {
@@ -896,9 +957,10 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
   {
     const IntensityProjection projection(
       settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
-    for (std::size_t p = 0; p < this->Tallies.size(); ++p)
+    for (std::size_t p = 0; p < image.Pixels.size(); ++p)
     {
-      image.Pixels[p] = projection.Pixel(this->Tallies[p]);
+      image.Pixels[p] = this->Extremes ? this->Extremes->Pixel(&this->Tallies[p * this->Extremes->Count()])
+                                       : projection.Pixel(this->Tallies[p]);
     }
   }
   return true;

@@ -29,6 +29,9 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
     }
   }
   const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
+  std::unique_ptr<ChannelExtremes> extremes;
+  if (scene.ChannelCount() > 1 && (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum))
+    extremes = std::make_unique<ChannelExtremes>(scene, settings);
   std::vector<EntryLookup> lookups;
   for (int k = 1; k < scene.ChannelCount(); ++k)
     lookups.emplace_back(scene.ChannelMapping(k));
@@ -65,6 +68,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         : 0.0f;
       glm::vec4& pixel = image.At(s, t);
       RayTally tally;
+      RayTally tallies[4]; // several components, maximum or minimum
       bool done = false;
       std::uint64_t transparent = 0;
       auto sampleSlice = [&](int c, int dir) {
@@ -81,6 +85,18 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         }
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
+        if (extremes)
+        {
+          int entries[4] = { lookup.template operator()<T>(value), 0, 0, 0 };
+          float values[4] = { value, 0.0f, 0.0f, 0.0f };
+          const RowPoints points(view.Slice(c), t, Perspective);
+          for (int k = 1; k < scene.ChannelCount(); ++k)
+            SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
+              data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
+              &entries[k], &values[k]);
+          extremes->Take(tallies, entries, values);
+          return;
+        }
         if (settings.Blend != BlendMode::Composite)
         {
           const int e = lookup.template operator()<T>(value);
@@ -150,7 +166,9 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         sampleSlice(c, -1);
       }
-      if (settings.Blend != BlendMode::Composite)
+      if (extremes)
+        pixel = extremes->Pixel(tallies);
+      else if (settings.Blend != BlendMode::Composite)
         pixel = projection.Pixel(tally);
     }
   }

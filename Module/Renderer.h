@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -228,6 +229,32 @@ SampleLight PrepareChannelLight(
 ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
   std::vector<ClassificationTable>& others, bool parallel, double spacing);
 
+/// Maximum and minimum intensity of several components, as both renderers take them. Per
+/// pixel `Count()` tallies: independent components each keep their own extreme; dependent
+/// ones keep channel 0's (the opacity component) and the other channels' values at it.
+class ChannelExtremes
+{
+public:
+  ChannelExtremes(const VolumeScene& scene, const RenderSettings& settings);
+  int Count() const { return this->Channels; }
+  bool Independent() const { return this->Mode == ComponentMode::Independent; }
+  /// Takes a sample (channels' entries, -1 for NaN, and values) into a pixel's tallies.
+  void Take(RayTally* tallies, const int* entries, const float* values) const;
+  /// The premultiplied pixel of a finished ray: independent, colour the sum of colour_k a_k
+  /// and opacity the sum of a_k, a_k the extreme's opacity times the weight, each at most 1,
+  /// as the fixed-point mapper adds them; dependent, the opacity component's extreme
+  /// classified, coloured as composite colours it.
+  glm::vec4 Pixel(const RayTally* tallies) const;
+
+private:
+  ComponentMode Mode;
+  int Channels;
+  bool Maximum;
+  std::vector<IntensityProjection> Projections; // one per channel (dependent: channel 0's)
+  std::vector<EntryLookup> Lookups;
+  const VolumeScene& Scene;
+};
+
 /// Object-order ray casting with 2D resampling (Lee and Ihm 2000): walks the octree once,
 /// front to back; at each leaf visits its slice segments front to back, finds per scanline
 /// the pixels whose rays cross the segment, resamples them in 2D and composites. Early ray
@@ -279,7 +306,8 @@ private:
   // MidSlices: per pixel, its ray's last slice sample (value) and that slice, or INT_MIN.
   std::vector<float> PrevValue;
   std::vector<int> PrevSlice;
-  std::vector<RayTally> Tallies; // blend modes other than composite: per pixel
+  std::vector<RayTally> Tallies; // blend modes other than composite: per pixel (and channel)
+  std::unique_ptr<ChannelExtremes> Extremes; // several components, maximum or minimum
   std::vector<ClassificationTable> OtherTables; // channels 1 .. of a multi-component scene
   ChannelTables Mix;
   FrameCounters Count;

@@ -379,9 +379,9 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
                                 << " is not supported: composite, maximum, minimum, additive and average intensity are.");
     return false;
   }
-  if (components > 1 && blend != slicecast::BlendMode::Composite)
+  if (components > 1 && (blend == slicecast::BlendMode::Additive || blend == slicecast::BlendMode::Average))
   {
-    vtkErrorMacro("Only the composite blend mode is supported for scalars of several components.");
+    vtkErrorMacro("The additive and average blend modes are not supported for scalars of several components.");
     return false;
   }
   slicecast::ScalarType type;

@@ -87,8 +87,12 @@
  * opacity function, as the fixed-point mapper shades them; dependent ones by the opacity
  * component's gradients.
  *
- * Not supported yet (each gives one warning or error, never a crash): blend modes other than
- * composite with several components (error); MidSlices with several components (ignored);
+ * Maximum and minimum intensity of several components: independent ones each take their
+ * own extreme, classified and weighted, and add up, as in the fixed-point mapper; dependent
+ * ones take the opacity component's extreme and the colour of the tuple there.
+ *
+ * Not supported yet (each gives one warning or error, never a crash): additive and average
+ * intensity with several components (error); MidSlices with several components (ignored);
  * the isosurface and slice blend modes (error); clipping planes beyond the sixth (warning,
  * ignored); a volume with fewer than two voxels (points, or cells for cell scalars) along an
  * axis (error).

@@ -101,6 +101,8 @@ int main(int argc, char* argv[])
     fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
     fixedMapper->SetInputData(data);
     gpu->SetInputData(data);
+    fixedMapper->SetBlendMode(head.Mapper->GetBlendMode());
+    gpu->SetBlendMode(head.Mapper->GetBlendMode());
     for (int parallel = 0; parallel < 2; ++parallel)
     {
       slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel != 0);
@@ -158,6 +160,9 @@ int main(int argc, char* argv[])
   check("four independent components, shaded", Components(head.Data, 4), false);
   property->ShadeOff();
   property->DisableGradientOpacityOn(3);
+  head.Mapper->SetBlendModeToMaximumIntensity();
+  check("two independent components, maximum intensity", Components(head.Data, 2), false);
+  head.Mapper->SetBlendModeToComposite();
   property->IndependentComponentsOff();
   // Dependent: function 0 gives the colour over the first component and the opacity over the
   // last.
@@ -168,5 +173,8 @@ int main(int argc, char* argv[])
   property->SetColor(0, colour);
   check("colour and opacity from two components", Components(head.Data, 2), true);
   check("RGBA", Components(head.Data, 4), true);
+  head.Mapper->SetBlendModeToMaximumIntensity();
+  check("RGBA, maximum intensity", Components(head.Data, 4), true);
+  head.Mapper->SetBlendModeToComposite();
   return failures == 0 ? 0 : 1;
 }

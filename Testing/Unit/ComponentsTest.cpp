@@ -215,3 +215,90 @@ TEST(Components, RefusesWhatDoesNotFit)
   EXPECT_FALSE(scene.SetTransferFunctions({ MakeTransferFunction(scene.Mapping(), 1u, false) }, {}, &why));
   EXPECT_FALSE(scene.IsReady());
 }
+
+// Maximum and minimum intensity of several components: independent (each its own extreme,
+// added), colour and opacity, and RGBA (the opacity component's extreme and the tuple there),
+// the object-order image against the per-ray walk, both projections and interpolations.
+TEST(Components, ExtremeIntensityMatchesPerRayWalk)
+{
+  const ComponentMode modes[] = { ComponentMode::Independent, ComponentMode::ColorAndOpacity, ComponentMode::RGBA };
+  int trial = 0;
+  for (ComponentMode mode : modes)
+  {
+    const int count = mode == ComponentMode::ColorAndOpacity ? 2 : (mode == ComponentMode::RGBA ? 4 : 3);
+    std::vector<OwnedVolume> parts;
+    for (int c = 0; c < count; ++c)
+      parts.push_back(MakeVolume(ScalarType::UInt8, { 25, 21, 18 }, 31u + 5u * c));
+    std::vector<const OwnedVolume*> pointers;
+    for (const OwnedVolume& p : parts)
+      pointers.push_back(&p);
+    const Interleaved vol = Interleave(pointers);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4, nullptr, mode));
+    std::vector<TransferFunction> tfs;
+    const int functions = mode == ComponentMode::RGBA ? 1 : count;
+    for (int c = 0; c < functions; ++c)
+    {
+      tfs.push_back(MakeTransferFunction(scene.ChannelMapping(c), 3u + c, false));
+      for (float& a : tfs.back().Opacity)
+        a = std::min(1.0f, a + 0.05f); // every extreme shows
+    }
+    std::vector<float> weights(count, 1.0f);
+    weights[1] = 0.5f;
+    ASSERT_TRUE(scene.SetTransferFunctions(tfs, mode == ComponentMode::Independent ? weights : std::vector<float>{}));
+    for (BlendMode blend : { BlendMode::Maximum, BlendMode::Minimum })
+      for (bool parallel : { true, false })
+      {
+        ++trial;
+        RenderSettings settings;
+        settings.Blend = blend;
+        settings.Interpolate = trial % 3 == 1 ? Interpolation::Nearest : Interpolation::Linear;
+        const glm::dvec3 from(0.5 - 0.1 * trial, 0.3, -0.7);
+        ExpectMatchesPerRayWalk(scene, MakeCamera(WorldCentre(vol.View), from, 50.0, parallel, 39, 35), settings,
+          "mode " + std::to_string(static_cast<int>(mode)) + " trial " + std::to_string(trial), 1e-6f);
+      }
+  }
+}
+
+// Independent components whose second weighs nothing, and RGBA of constant colour, give the
+// one-component maximum and minimum images.
+TEST(Components, ExtremeIntensityReducesToOneComponent)
+{
+  const OwnedVolume shape = MakeVolume(ScalarType::UInt8, { 24, 22, 19 }, 6u);
+  const OwnedVolume other = MakeVolume(ScalarType::UInt8, { 24, 22, 19 }, 60u);
+  VolumeScene single;
+  ASSERT_TRUE(single.SetVolume(shape.View, 4));
+  TransferFunction tf = MakeTransferFunction(single.Mapping(), 2u, false);
+  for (float& a : tf.Opacity)
+    a = std::min(1.0f, a + 0.05f);
+  const glm::vec3 colour(200.0f / 255.0f, 100.0f / 255.0f, 50.0f / 255.0f);
+  TransferFunction plain = tf;
+  for (glm::vec3& c : plain.Color)
+    c = colour;
+  const Interleaved two = Interleave({ &shape, &other });
+  VolumeScene pair;
+  ASSERT_TRUE(pair.SetVolume(two.View, 4));
+  ASSERT_TRUE(pair.SetTransferFunctions({ tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, false) }, { 1.0f, 0.0f }));
+  const OwnedVolume r = Constant(shape, 200), g = Constant(shape, 100), b = Constant(shape, 50);
+  const Interleaved rgba = Interleave({ &r, &g, &b, &shape });
+  VolumeScene four;
+  ASSERT_TRUE(four.SetVolume(rgba.View, 4, nullptr, ComponentMode::RGBA));
+  ASSERT_TRUE(four.SetTransferFunctions({ plain }, {}));
+  const Camera cam = MakeCamera(WorldCentre(shape.View), { -0.5, 0.3, 0.6 }, 50.0, false, 43, 41);
+  for (BlendMode blend : { BlendMode::Maximum, BlendMode::Minimum })
+  {
+    RenderSettings settings;
+    settings.Blend = blend;
+    ObjectOrderRenderer renderer;
+    RGBAImage expected, image;
+    ASSERT_TRUE(single.SetTransferFunction(tf));
+    ASSERT_TRUE(renderer.Render(single, cam, settings, expected));
+    ASSERT_GT(CoveredPixels(expected), 43 * 41 / 20);
+    ASSERT_TRUE(renderer.Render(pair, cam, settings, image));
+    EXPECT_LE(MaxDifference(expected, image), 1e-6f) << "independent";
+    ASSERT_TRUE(single.SetTransferFunction(plain));
+    ASSERT_TRUE(renderer.Render(single, cam, settings, expected));
+    ASSERT_TRUE(renderer.Render(four, cam, settings, image));
+    EXPECT_LE(MaxDifference(expected, image), 1e-6f) << "RGBA";
+  }
+}
