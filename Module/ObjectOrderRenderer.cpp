@@ -59,6 +59,12 @@ public:
           : &SampleRun<T, I, Perspective>)
     , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
     , Projection(settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi)
+    , Path(MultiExtreme                            ? SamplePath::ChannelExtremes
+          : settings.Blend != BlendMode::Composite ? SamplePath::Projection
+          : Multi                                  ? SamplePath::Channels
+          : Mid                                    ? SamplePath::Mid
+          : r.Light.IsOn()                         ? SamplePath::Lit
+                                                   : SamplePath::Plain)
   {
     // Channels 1 ..: each read through its own lookup, at its component's offset from
     // channel 0's in the interleaved tuples.
@@ -392,33 +398,32 @@ private:
         for (int first = s; first < end; first += RunChunk)
         {
           const int n = std::min(RunChunk, end - first);
-          if (this->MultiExtreme)
+          switch (this->Path)
           {
-            this->SampleChannels(sampleRun, plane, points, first, n);
-            this->ProjectChannels(first, n, t, bandRow);
-          }
-          else if (this->Projection.Blend() != BlendMode::Composite)
-          {
-            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
-            this->Project(first, n, t, units, bandRow);
-          }
-          else if (this->Multi)
-          {
-            this->SampleChannels(sampleRun, plane, points, first, n);
-            this->CompositeChannels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
-          }
-          else if (this->Mid)
-          {
-            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
-            this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow, points);
-          }
-          else
-          {
-            sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, nullptr);
-            if (this->R.Light.IsOn())
-              this->Composite<true>(first, n, pixels, units, bandRow, points, c * this->SliceStride);
-            else
+            case SamplePath::Plain:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, nullptr);
               this->Composite<false>(first, n, pixels, units, bandRow, points, 0);
+              break;
+            case SamplePath::Lit:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, nullptr);
+              this->Composite<true>(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              break;
+            case SamplePath::Mid:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+              this->CompositeMid(c, dir, t, first, n, pixels, units, bandRow, points);
+              break;
+            case SamplePath::Channels:
+              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->CompositeChannels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              break;
+            case SamplePath::Projection:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, this->Entries, this->Values);
+              this->Project(first, n, t, units, bandRow);
+              break;
+            case SamplePath::ChannelExtremes:
+              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->ProjectChannels(first, n, t, bandRow);
+              break;
           }
         }
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
@@ -770,6 +775,16 @@ private:
   const ViewSetup& View;
   const VolumeScene& Scene;
   const RenderSettings& Settings;
+  // What a run of a scanline's samples goes through, decided once a frame.
+  enum class SamplePath
+  {
+    Plain,          // one component, composite
+    Lit,            // one component, composite, shading or gradient opacity
+    Mid,            // one component, composite, MidSlices
+    Channels,       // several components, composite
+    Projection,     // one component, the other blend modes
+    ChannelExtremes // several components, maximum or minimum
+  };
   const bool Multi; // several components, composited
   const bool MultiExtreme; // several components, maximum or minimum intensity (ChannelExtremes)
   // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
@@ -790,6 +805,7 @@ private:
   const SampleRunFunction<T, I, Perspective> FastRun;
   const CorrectRunFunction CorrectOpacity;
   const IntensityProjection Projection;
+  const SamplePath Path;
   const int Stride = SlicesPerSample(Settings);
 
   // Progress and abort between nodes (RenderSettings::Progress). The walk's position in its
