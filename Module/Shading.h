@@ -120,8 +120,4 @@ struct ShadingTable
   void Build(const Lighting& lighting, const glm::dmat4& dataToWorld);
 };
 
-/// The 256-entry gradient-opacity table: factor of the scalar opacity per magnitude code.
-/// Empty when gradient opacity is off.
-using GradientOpacityTable = std::vector<float>;
-
 } // namespace slicecast
