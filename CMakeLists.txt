@@ -19,11 +19,21 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
   CommonMisc ImagingCore IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
+# Either Debian's libvtk9-dev (X, the default) or the OSMesa VTK of
+# scripts/build-osmesa-vtk.sh (-DVTK_DIR=PREFIX/lib/cmake/vtk-9.1), whose config sets
+# VTK_OPENGL_HAS_OSMESA and its own GLEW.
+if (VTK_OPENGL_HAS_OSMESA)
+  message(STATUS "VTK ${VTK_VERSION} for OSMesa (no X) from ${VTK_DIR}, GLEW ${GLEW_LIBRARY}")
+else ()
+  message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
+endif ()
 
 # Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS. Installed programs
 # find the library next to them.
 set(BUILD_SHARED_LIBS ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# ... and a VTK outside the system's folders (the OSMesa one) where it was linked.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # The engine (Module/) knows nothing of VTK.
 add_subdirectory(Module)
