@@ -528,13 +528,9 @@ private:
     for (int i = 0; i < n; ++i)
     {
       const int s = first + i;
-      int entries[4] = { this->Entries[i], 0, 0, 0 };
-      float values[4] = { this->Values[i], 0.0f, 0.0f, 0.0f };
-      for (int k = 1; k < channels; ++k)
-      {
-        entries[k] = this->ChannelEntries[k - 1][i];
-        values[k] = this->ChannelValues[k - 1][i];
-      }
+      int entries[4] = { 0, 0, 0, 0 };
+      float values[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+      this->GatherChannels(i, entries, values);
       // Independent components lit: each channel's light at the sample; dependent ones: the
       // opacity channel's, on the mixed sample.
       LightFactors lights[4];
@@ -558,6 +554,34 @@ private:
     }
   }
 
+  // Pixel s's ray has a new extreme, of table entry e: the tiles learn it, and a ray whose
+  // extreme has reached a transparent end of the table (every entry from it up, for the
+  // maximum; down, for the minimum) stays transparent whatever it meets next: it is done.
+  void ReachExtreme(int s, int bandRow, int e)
+  {
+    this->B.Extremes.Reach(s, bandRow, e);
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    const bool maximum = this->Projection.Blend() == BlendMode::Maximum;
+    if (this->Settings.EarlyTermination &&
+      (maximum ? empty.IsTransparent(e, this->Scene.Mapping().TableSize - 1) : empty.IsTransparent(0, e)))
+    {
+      ++this->B.Count.PixelsTerminated;
+      this->Close(s, bandRow);
+    }
+  }
+
+  // Pixel i of the run's channel entries and values, channel 0 first.
+  void GatherChannels(int i, int* entries, float* values) const
+  {
+    entries[0] = this->Entries[i];
+    values[0] = this->Values[i];
+    for (int k = 1; k < this->Scene.ChannelCount(); ++k)
+    {
+      entries[k] = this->ChannelEntries[k - 1][i];
+      values[k] = this->ChannelValues[k - 1][i];
+    }
+  }
+
   // Every channel's entries and values of pixels [first, first + n) of a row.
   void SampleChannels(SampleRunFunction<T, I, Perspective> sampleRun, const T* plane, const RowPoints& points,
     int first, int n)
@@ -576,33 +600,20 @@ private:
     const int channels = this->Scene.ChannelCount();
     count.Samples += std::uint64_t(n) * channels;
     RayTally* tallies = &this->R.Tallies[std::size_t(t) * this->View.Width() * channels];
-    const OpacityRangeTable& empty = this->Scene.Emptiness();
-    const bool maximum = this->Projection.Blend() == BlendMode::Maximum;
-    const int last = this->Scene.Mapping().TableSize - 1;
     for (int i = 0; i < n; ++i)
     {
       const int s = first + i;
-      int entries[4] = { this->Entries[i], 0, 0, 0 };
-      float values[4] = { this->Values[i], 0.0f, 0.0f, 0.0f };
-      for (int k = 1; k < channels; ++k)
-      {
-        entries[k] = this->ChannelEntries[k - 1][i];
-        values[k] = this->ChannelValues[k - 1][i];
-      }
+      int entries[4] = { 0, 0, 0, 0 };
+      float values[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+      this->GatherChannels(i, entries, values);
       RayTally* mine = tallies + std::size_t(s) * channels;
       const int before = mine[0].Taken;
       const float extreme = mine[0].Value;
       this->R.Extremes->Take(mine, entries, values);
       const int e = entries[0];
       const bool beyond = e >= 0 && (before == 0 || mine[0].Value != extreme);
-      if (!this->Leaping || !beyond)
-        continue;
-      this->B.Extremes.Reach(s, bandRow, e);
-      if (this->Settings.EarlyTermination && (maximum ? empty.IsTransparent(e, last) : empty.IsTransparent(0, e)))
-      {
-        ++count.PixelsTerminated;
-        this->Close(s, bandRow);
-      }
+      if (this->Leaping && beyond)
+        this->ReachExtreme(s, bandRow, e);
     }
   }
 
@@ -617,28 +628,13 @@ private:
     {
       case BlendMode::Maximum:
       case BlendMode::Minimum:
-      {
-        // A ray whose extreme has reached a transparent end of the table (every entry from it
-        // up, for the maximum; down, for the minimum) stays transparent whatever it meets
-        // next: it is done.
-        const OpacityRangeTable& empty = this->Scene.Emptiness();
-        const bool maximum = projection.Blend() == BlendMode::Maximum;
-        const int last = this->Scene.Mapping().TableSize - 1;
         for (int i = 0; i < n; ++i)
         {
           const int e = this->Entries[i];
           if (e >= 0 && projection.Extreme(tallies[first + i], this->Values[i]))
-          {
-            this->B.Extremes.Reach(first + i, bandRow, e);
-            if (this->Settings.EarlyTermination && (maximum ? empty.IsTransparent(e, last) : empty.IsTransparent(0, e)))
-            {
-              ++count.PixelsTerminated;
-              this->Close(first + i, bandRow);
-            }
-          }
+            this->ReachExtreme(first + i, bandRow, e);
         }
         break;
-      }
       case BlendMode::Additive:
       {
         const ClassificationTable& table = this->R.Table;

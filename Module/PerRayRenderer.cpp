@@ -85,15 +85,21 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         }
         const bool terminate = settings.EarlyTermination;
         const float threshold = settings.TerminationOpacity;
-        if (extremes)
-        {
-          int entries[4] = { lookup.template operator()<T>(value), 0, 0, 0 };
-          float values[4] = { value, 0.0f, 0.0f, 0.0f };
-          const RowPoints points(view.Slice(c), t, Perspective);
+        // Several components: every channel's sample at the same point, channel 0 first.
+        auto sampleChannels = [&](const RowPoints& points, int* entries, float* values) {
+          entries[0] = lookup.template operator()<T>(value);
+          values[0] = value;
           for (int k = 1; k < scene.ChannelCount(); ++k)
             SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
               data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
               &entries[k], &values[k]);
+        };
+        if (extremes)
+        {
+          int entries[4] = {};
+          float values[4] = {};
+          const RowPoints points(view.Slice(c), t, Perspective);
+          sampleChannels(points, entries, values);
           extremes->Take(tallies, entries, values);
           return;
         }
@@ -119,14 +125,10 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         const LightFactors here = light.IsOn() ? lightOn(c) : LightFactors{};
         if (multi)
         {
-          // Every channel's sample at the same point, mixed.
-          int entries[4] = { lookup.template operator()<T>(value), 0, 0, 0 };
-          float values[4] = { value, 0.0f, 0.0f, 0.0f };
+          int entries[4] = {};
+          float values[4] = {};
           const RowPoints points(view.Slice(c), t, Perspective);
-          for (int k = 1; k < scene.ChannelCount(); ++k)
-            SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
-              data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
-              &entries[k], &values[k]);
+          sampleChannels(points, entries, values);
           LightFactors lights[4];
           if (channelsLit)
           {
