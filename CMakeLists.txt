@@ -28,6 +28,17 @@ else ()
   message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
 endif ()
 
+# Image files of the tool and the image tests go through OpenImageIO, or through VTK's PNG
+# reader and writer. Debian's OpenImageIO links ffmpeg and OpenCV, which load the X
+# libraries, so a VTK for OSMesa defaults to VTK's PNG: the headless build loads no X.
+if (VTK_OPENGL_HAS_OSMESA)
+  set(slicecast_default_oiio OFF)
+else ()
+  set(slicecast_default_oiio ON)
+endif ()
+option(SLICECAST_USE_OPENIMAGEIO "Read and write the tool's and tests' images with OpenImageIO (else VTK's PNG reader and writer)"
+  ${slicecast_default_oiio})
+
 # Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS. Installed programs
 # find the library next to them.
 set(BUILD_SHARED_LIBS ON)
@@ -70,11 +81,14 @@ install(FILES
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast")
 
 if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING)
-  find_package(PkgConfig REQUIRED)
-  # OpenImageIO's own CMake config is unreliable on Debian 12; its pkg-config module is not.
-  pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  if (SLICECAST_USE_OPENIMAGEIO)
+    find_package(PkgConfig REQUIRED)
+    # OpenImageIO's own CMake config is unreliable on Debian 12; its pkg-config module is not.
+    pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  endif ()
   find_package(ZLIB REQUIRED)
   add_subdirectory(Examples/IO)
+  add_subdirectory(Examples/Image)
   add_subdirectory(Examples/Scene)
   add_subdirectory(Examples/VolPack) # the shear-warp peer of the benchmark
 endif ()

@@ -1,15 +1,23 @@
 #!/usr/bin/env bash
-# Runs SliceCast's whole test suite: engine unit tests, reader tests, VTK image tests and
-# the downstream find_package(SliceCast) test.
+# Runs SliceCast's whole test suite twice, once against each VTK it supports:
+#   1. Debian's libvtk9-dev (X): engine unit tests, reader tests, VTK image tests and the
+#      downstream find_package(SliceCast) test, under one Xvfb (the image tests open VTK
+#      windows);
+#   2. the VTK for OSMesa of scripts/build-osmesa-vtk.sh (built once, then cached): the same
+#      tests with no DISPLAY and no X server, plus the headless checks (no X library in any
+#      program or in a rendering process) and the comparison of the two builds' images.
 #
 #   scripts/test.sh [ctest options...]     e.g. scripts/test.sh -R Downstream
 #
 # First does what scripts/setup.sh does, but only what is needed: the Debian packages are
 # installed only when one is missing, cmake configures only a build folder that has none,
-# and ninja rebuilds only what changed. Then ctest runs every test under one Xvfb (the image
-# tests open VTK windows). Exits non-zero when any step or test fails, or no test ran.
-# SLICECAST_BUILD_DIR overrides the build folder (default: build). Where SLICECAST_TIMINGS
-# names a file, the seconds of each step are appended to it as "step seconds" lines.
+# and ninja rebuilds only what changed. Exits non-zero when any step or test fails, or no
+# test ran. The ctest options apply to both runs.
+# SLICECAST_BUILD_DIR overrides the first build folder (default: build),
+# SLICECAST_OSMESA_BUILD_DIR the second (default: build-osmesa). SLICECAST_HEADLESS=0 skips
+# the second run (for a quick local run; a cold cache adds the VTK build, 15 to 45 minutes).
+# Where SLICECAST_TIMINGS names a file, the seconds of each step are appended to it as
+# "step seconds" lines.
 set -euo pipefail
 # shellcheck source=scripts/setup.sh
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
@@ -37,14 +45,24 @@ timed() {
   record_step
 }
 
-run_tests() {
-  local build log rc=0
-  build="$(slicecast_build_dir)"
+# ctest in build folder $1, labelled $2 in the log; the rest are ctest's options. Under
+# Xvfb for the X build ($3 = xvfb), with no DISPLAY at all for the OSMesa build ($3 = none).
+# Adds the build's passed and failed counts to tests_passed / tests_failed, and sets
+# tests_status to 1 when ctest failed; returns 0 either way, so that both builds' tests run.
+tests_passed=0
+tests_failed=0
+tests_status=0
+run_ctest() {
+  local build="$1" label="$2" display="$3" log rc=0
+  shift 3
   log="$build/Testing/ctest-output.log"
   mkdir -p "$build/Testing"
-  echo "== Testing (ctest under Xvfb)"
-  xvfb-run -a -s "-screen 0 1280x1024x24" \
-    ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 "$@" 2>&1 |
+  local launcher=(xvfb-run -a -s "-screen 0 1280x1024x24")
+  if [[ "$display" == none ]]; then
+    launcher=(env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY)
+  fi
+  echo "== Testing $label"
+  "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 "$@" 2>&1 |
     tee "$log" || rc=$?
   local summary total=0 failed=0
   summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" |
@@ -57,13 +75,13 @@ run_tests() {
   # seen about once in ten full runs, never reproduced in isolation). Only when every
   # failure is that one, the failed tests run once more, one at a time; any other failure
   # stands as it is.
-  if [[ "$rc" -ne 0 && "$failed" -gt 0 ]] &&
+  if [[ "$display" == xvfb && "$rc" -ne 0 && "$failed" -gt 0 ]] &&
     [[ "$(grep -c "bad X server connection" "$log")" -ge "$failed" ]]; then
     echo "== $failed test(s) could not connect to the X server; running them again"
     local rerun="$build/Testing/ctest-rerun.log"
     rc=0
-    xvfb-run -a -s "-screen 0 1280x1024x24" \
-      ctest --test-dir "$build" --output-on-failure --rerun-failed 2>&1 | tee "$rerun" || rc=$?
+    "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --rerun-failed 2>&1 |
+      tee "$rerun" || rc=$?
     cat "$rerun" >> "$log"
     summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$rerun" |
       tail -n 1 || true)"
@@ -71,14 +89,62 @@ run_tests() {
       failed="${BASH_REMATCH[1]}"
     fi
   fi
-  # A closing line that any reader of the log understands, beside ctest's own summary.
   if [[ "$total" -gt 0 ]]; then
-    echo "ctest: $((total - failed)) passed, $failed failed"
+    echo "ctest ($label): $((total - failed)) passed, $failed failed"
   fi
-  return "$rc"
+  tests_passed=$((tests_passed + total - failed))
+  tests_failed=$((tests_failed + failed))
+  if [[ "$rc" -ne 0 ]]; then
+    tests_status=1
+  fi
+}
+
+osmesa_build_dir() {
+  echo "${SLICECAST_OSMESA_BUILD_DIR:-build-osmesa}"
+}
+
+# The OSMesa VTK's prefix, built on the first run (its output in the log) and cached.
+osmesa_prefix=""
+osmesa_vtk() {
+  local log
+  log="$(mktemp)"
+  bash scripts/build-osmesa-vtk.sh | tee "$log"
+  osmesa_prefix="$(tail -n 1 "$log")"
+  rm -f "$log"
+  [[ -f "$osmesa_prefix/lib/cmake/vtk-9.1/vtk-config.cmake" ]]
+}
+
+# The second build: the same sources against the OSMesa VTK, configured on each run (cmake
+# in place is quick). Its BuildScenes test compares its images with the first build's.
+configure_osmesa() {
+  local build peer
+  build="$(osmesa_build_dir)"
+  peer="$(cd "$(slicecast_build_dir)" && pwd)/Testing/Rendering/BuildScenes"
+  echo "== Configuring in $build against $osmesa_prefix"
+  cmake -G Ninja -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+    -DVTK_DIR="$osmesa_prefix/lib/cmake/vtk-9.1" -DSLICECAST_PEER_SCENES="$peer" > /dev/null
+}
+
+build_osmesa() {
+  echo "== Building $(osmesa_build_dir)"
+  ninja -C "$(osmesa_build_dir)"
 }
 
 timed install install_packages_if_needed
 timed configure configure_if_needed
 timed build build
-timed test run_tests "$@"
+timed test run_ctest "$(slicecast_build_dir)" "Debian VTK, Xvfb" xvfb "$@"
+if [[ "${SLICECAST_HEADLESS:-1}" != 0 ]]; then
+  timed osmesa-vtk osmesa_vtk
+  timed configure-osmesa configure_osmesa
+  timed build-osmesa build_osmesa
+  timed test-osmesa run_ctest "$(osmesa_build_dir)" "OSMesa VTK, no display" none "$@"
+else
+  echo "== SLICECAST_HEADLESS=0: the OSMesa build and its tests are skipped"
+fi
+# A closing line that any reader of the log understands, beside ctest's own summaries.
+echo "ctest: $tests_passed passed, $tests_failed failed"
+if [[ "$tests_passed" -eq 0 ]]; then
+  tests_status=1
+fi
+exit "$tests_status"

@@ -1,5 +1,6 @@
 #include "BenchCommand.h"
 
+#include "ImageFile.h"
 #include "ImageOrderRenderer.h"
 #include "ImageQuality.h"
 #include "Renderer.h"
@@ -7,8 +8,6 @@
 #include "VolPackRenderer.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -127,15 +126,12 @@ EightBitVolume ToEightBits(vtkImageData* image, vtkVolumeProperty* property)
   return v;
 }
 
-// RGB bytes, rows bottom to top, as a PNG.
+// RGB bytes, rows bottom to top, to an image file; a failure is reported, not fatal.
 void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h)
 {
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
-  if (!out || !out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)))
-    return;
-  const OIIO::stride_t row = OIIO::stride_t(w) * 3;
-  out->write_image(OIIO::TypeDesc::UINT8, rgb.data() + row * (h - 1), OIIO::AutoStride, -row);
-  out->close();
+  std::string error;
+  if (!WriteImageFile(path, rgb.data(), w, h, 3, error))
+    std::fprintf(stderr, "slicecast bench: cannot write %s: %s\n", path.c_str(), error.c_str());
 }
 
 std::string Json(const std::string& s)

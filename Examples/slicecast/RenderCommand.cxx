@@ -1,9 +1,8 @@
 #include "RenderCommand.h"
 
+#include "ImageFile.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
@@ -48,26 +47,6 @@ bool ParseNumber(const std::string& text, double& value)
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return end && *end == '\0' && !text.empty();
-}
-
-// RGB bytes, rows bottom to top, as a PNG.
-bool WritePNG(const std::string& path, const unsigned char* rgb, int width, int height, int channels)
-{
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
-  if (!out)
-    return false;
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec))
-    return false;
-  // Keep the first three channels; write the bottom row last.
-  std::vector<unsigned char> rows(std::size_t(width) * height * 3);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 3; ++c)
-        rows[(std::size_t(height - 1 - y) * width + x) * 3 + c] =
-          rgb[(std::size_t(y) * width + x) * channels + c];
-  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rows.data());
-  return out->close() && ok;
 }
 
 double Median(std::vector<double> v)
@@ -337,9 +316,9 @@ int RunRender(const RenderOptions& o)
       static_cast<unsigned long long>(ours->GetLastPixelsTerminated()));
     std::printf("counters: %s\n", ours->GetLastCounterSummary().c_str());
   }
-  if (!WritePNG(o.Output, first.data(), o.Width, o.Height, channels))
+  if (!WriteImageFile(o.Output, first.data(), o.Width, o.Height, channels, error))
   {
-    std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), OIIO::geterror().c_str());
+    std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), error.c_str());
     return 1;
   }
   std::printf("wrote %s\n", o.Output.c_str());

@@ -6,10 +6,11 @@ set(SLICECAST_CRANIUM "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"
 
 add_library(SliceCastImageComparison STATIC ImageComparison.cxx MapperComparison.cxx)
 target_include_directories(SliceCastImageComparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(SliceCastImageComparison PUBLIC PkgConfig::OpenImageIO VTK::CommonDataModel PRIVATE SliceCastScene SliceCastIO)
+target_link_libraries(SliceCastImageComparison PUBLIC VTK::CommonDataModel PRIVATE SliceCastImage SliceCastScene SliceCastIO)
 
 function(slicecast_image_test name)
   add_executable(${name} ${name}.cxx)
+  set_property(GLOBAL APPEND PROPERTY slicecast_image_tests ${name})
   target_link_libraries(${name} PRIVATE SliceCastScene SliceCastIO SliceCastImageComparison
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::IOImage)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
@@ -41,6 +42,9 @@ slicecast_image_test(TestSliceCastCaching)
 slicecast_image_test(TestSliceCastThreads)
 slicecast_image_test(TestSliceCastNewWindow)
 target_link_libraries(TestSliceCastNoGLMatchesWindow PRIVATE VTK::RenderingSliceCast)
+if (VTK_OPENGL_HAS_OSMESA)
+  slicecast_image_test(TestSliceCastHeadless)
+endif ()
 
 # Views: azimuth,elevation,p|o. 44/46 degrees of azimuth straddle the change of principal
 # axis between x and y, 44/46 of elevation the change between y and z; both projections.
@@ -106,6 +110,21 @@ endforeach ()
 
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
 
+# Against a VTK for OSMesa: rendering with no display and no X library loaded, and no
+# program or library of ours that needs one (the tool's too, with SLICECAST_BUILD_EXAMPLES).
+if (VTK_OPENGL_HAS_OSMESA)
+  add_test(NAME SliceCast.Headless.Render COMMAND TestSliceCastHeadless ${SLICECAST_COLIN27})
+  get_property(image_tests GLOBAL PROPERTY slicecast_image_tests)
+  set(checked "$<TARGET_FILE:VTK::RenderingSliceCast>")
+  foreach (target IN LISTS image_tests ITEMS slicecast slicecast-view)
+    if (TARGET ${target})
+      string(APPEND checked ",$<TARGET_FILE:${target}>")
+    endif ()
+  endforeach ()
+  add_test(NAME SliceCast.Headless.NoXLibraries
+    COMMAND ${CMAKE_COMMAND} "-DFILES=${checked}" -P ${CMAKE_CURRENT_SOURCE_DIR}/NoXLibraries.cmake)
+endif ()
+
 # The interactive example's smoke mode: interactive frames at an update rate no frame can
 # meet lower the resolution smoothly; the still frame is back at full quality.
 if (TARGET slicecast-view)
@@ -141,6 +160,20 @@ if (TARGET slicecast)
       COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> "-DARGS=${arguments}" -DRC=${rc}
         "-DTEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
   endforeach ()
+  # The scenes that Debian's VTK and the OSMesa VTK must render alike (BuildScenes.cmake).
+  # Each build renders them; with SLICECAST_PEER_SCENES, the folder where the other build's
+  # SliceCast.Tool.BuildScenes wrote its images (scripts/test.sh passes it to the OSMesa
+  # build), this build's images are compared with those: 45 dB or more.
+  set(SLICECAST_PEER_SCENES "" CACHE PATH
+    "Folder of the other build's BuildScenes images, to compare this build's with")
+  set(scene_arguments -DTOOL=$<TARGET_FILE:slicecast> -DCOLIN27=${SLICECAST_COLIN27}
+    -DCRANIUM=${SLICECAST_CRANIUM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/BuildScenes)
+  if (SLICECAST_PEER_SCENES)
+    list(APPEND scene_arguments -DREFERENCE=${SLICECAST_PEER_SCENES}
+      -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DFLOOR=45)
+  endif ()
+  add_test(NAME SliceCast.Tool.BuildScenes
+    COMMAND ${CMAKE_COMMAND} ${scene_arguments} -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildScenes.cmake)
   add_test(NAME SliceCast.Tool.BenchSmoke
     COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/bench
       -P ${CMAKE_CURRENT_SOURCE_DIR}/BenchSmoke.cmake)

@@ -1,7 +1,7 @@
 #include "ImageComparison.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "ImageFile.h"
+#include "ImageQuality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,31 +11,12 @@ namespace slicecast
 {
 namespace testing
 {
-namespace
-{
-
-OIIO::ImageBuf ToImageBuf(const std::vector<unsigned char>& rgb, int width, int height)
-{
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  OIIO::ImageBuf buf(spec);
-  // Flip: our rows run bottom to top, OpenImageIO's top to bottom.
-  const OIIO::stride_t row = OIIO::stride_t(width) * 3;
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, rgb.data() + row * (height - 1),
-    OIIO::AutoStride, -row);
-  return buf;
-}
-
-} // namespace
 
 double PSNR(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height)
 {
-  const OIIO::ImageBuf A = ToImageBuf(a, width, height), B = ToImageBuf(b, width, height);
-  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(A, B, 1.0f, 1.0f);
-  if (r.rms_error == 0.0)
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  return r.PSNR;
+  if (a.size() != std::size_t(width) * height * 3)
+    return 0.0;
+  return ImagePSNR(a, b);
 }
 
 double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char> b,
@@ -128,21 +109,14 @@ std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels,
 
 bool ReadPNG(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height)
 {
-  OIIO::ImageBuf in(path);
-  if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8) || in.nchannels() < 3)
-    return false;
-  width = in.spec().width;
-  height = in.spec().height;
-  rgb.resize(std::size_t(width) * height * 3);
-  const OIIO::stride_t row = OIIO::stride_t(width) * 3;
-  // Bottom row first: start at the last row of our buffer and walk upward.
-  return in.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-    rgb.data() + row * (height - 1), OIIO::AutoStride, -row);
+  std::string error;
+  return ReadImageFile(path, rgb, width, height, error);
 }
 
 bool WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height)
 {
-  return ToImageBuf(rgb, width, height).write(path);
+  std::string error;
+  return WriteImageFile(path, rgb.data(), width, height, 3, error);
 }
 
 } // namespace testing

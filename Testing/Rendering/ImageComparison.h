@@ -1,4 +1,4 @@
-// Image comparison for the image tests, through OpenImageIO.
+// Image comparison for the image tests.
 #ifndef SliceCast_ImageComparison_h
 #define SliceCast_ImageComparison_h
 
@@ -11,12 +11,12 @@ namespace slicecast
 namespace testing
 {
 
-/// PSNR in dB between two RGB byte images of one size (OpenImageIO's ImageBufAlgo::compare
-/// on values scaled to [0, 1]); infinity when they are identical.
+/// PSNR in dB between two RGB byte images of one size (ImagePSNR: values scaled to [0, 1]);
+/// infinity when they are identical, 0 when `a` is not width x height.
 double PSNR(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height);
 
 /// The same over the pixels where `mask` is zero only (`mask`: one byte a pixel): the
-/// masked pixels are copied from `a` into `b` before OpenImageIO compares them, and the
+/// masked pixels are copied from `a` into `b` before they are compared, and the
 /// mean squared error is rescaled to the pixels compared.
 double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char> b,
   const std::vector<unsigned char>& mask, int width, int height);
@@ -32,10 +32,10 @@ std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double,
 /// the image at (x + 1/2)(w - 1)/w texels. Returns RGB bytes.
 std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h);
 
-/// Reads a PNG into RGB bytes, rows bottom to top; false when it cannot.
+/// Reads a PNG (ReadImageFile) into RGB bytes, rows bottom to top; false when it cannot.
 bool ReadPNG(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height);
 
-/// Writes RGB bytes, rows bottom to top, as a PNG (top row first, as PNG wants).
+/// Writes RGB bytes, rows bottom to top, as a PNG (WriteImageFile).
 bool WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
 
 } // namespace testing

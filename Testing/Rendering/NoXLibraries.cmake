@@ -1,0 +1,28 @@
+# Fails when any of FILES (comma-separated programs and libraries) needs an X library,
+# directly or through another library: ldd lists the whole closure. Run in the OSMesa build.
+#
+#   cmake -DFILES=a,b,c -P NoXLibraries.cmake
+string(REPLACE "," ";" files "${FILES}")
+set(bad "")
+list(LENGTH files count)
+foreach (file IN LISTS files)
+  execute_process(COMMAND ldd ${file} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "ldd ${file} failed (${rc}): ${err}")
+  endif ()
+  string(REGEX MATCHALL "lib(X[A-Za-z0-9]*|xcb[A-Za-z0-9-]*|GLX[A-Za-z_]*|X11-xcb)\\.so[.0-9]*" x "${out}")
+  string(REGEX MATCHALL "=> [^ ]+" all "${out}")
+  list(LENGTH all needed)
+  if (x)
+    list(REMOVE_DUPLICATES x)
+    string(REPLACE ";" " " x "${x}")
+    message(STATUS "${file}: ${needed} libraries, X among them: ${x}")
+    list(APPEND bad ${file})
+  else ()
+    message(STATUS "${file}: ${needed} libraries, none of X")
+  endif ()
+endforeach ()
+if (bad)
+  message(FATAL_ERROR "these need X libraries: ${bad}")
+endif ()
+message(STATUS "${count} files checked, none needs an X library")
