@@ -67,7 +67,10 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
   if (!out || !out->open(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8)))
   {
-    error = OIIO::geterror();
+    // Where the format is known the object keeps the reason, else OpenImageIO does.
+    error = out ? out->geterror() : OIIO::geterror();
+    if (error.empty())
+      error = "cannot open the file for writing";
     return false;
   }
   // Bottom row last: start at our last row and walk upward.
@@ -77,6 +80,8 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
   if (!out->close() || !ok)
   {
     error = out->geterror();
+    if (error.empty())
+      error = "cannot write the file";
     return false;
   }
   return true;
@@ -89,6 +94,8 @@ bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int
   if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8))
   {
     error = in.geterror();
+    if (error.empty())
+      error = "cannot read the file";
     return false;
   }
   if (in.nchannels() < 3)
@@ -109,6 +116,18 @@ bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int
   return true;
 }
 
+bool CanWriteImageFile(const std::string& path, std::string& error)
+{
+  if (!OIIO::ImageOutput::create(path))
+  {
+    error = OIIO::geterror();
+    if (error.empty())
+      error = "OpenImageIO writes no format of that extension";
+    return false;
+  }
+  return true;
+}
+
 const char* ImageFileBackend()
 {
   return "OpenImageIO";
@@ -116,14 +135,21 @@ const char* ImageFileBackend()
 
 #else
 
-bool WriteImageFile(const std::string& path, const unsigned char* pixels, int width, int height,
-  int channels, std::string& error)
+bool CanWriteImageFile(const std::string& path, std::string& error)
 {
   if (!EndsWithPNG(path))
   {
     error = "this build writes PNG only (it was configured without OpenImageIO)";
     return false;
   }
+  return true;
+}
+
+bool WriteImageFile(const std::string& path, const unsigned char* pixels, int width, int height,
+  int channels, std::string& error)
+{
+  if (!CanWriteImageFile(path, error))
+    return false;
   const std::vector<unsigned char> rgb = FirstThree(pixels, std::size_t(width) * height, channels);
   vtkNew<vtkImageData> image;
   image->SetDimensions(width, height, 1);

@@ -26,6 +26,10 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
 bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height,
   std::string& error);
 
+/// Whether this build can write the format that `path`'s extension names; false, with
+/// `error` set, when it cannot (so that a tool can say so before a long render).
+bool CanWriteImageFile(const std::string& path, std::string& error);
+
 /// Which back end this build uses: "OpenImageIO" or "VTK PNG".
 const char* ImageFileBackend();
 

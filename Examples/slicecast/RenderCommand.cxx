@@ -226,6 +226,11 @@ bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& e
 int RunRender(const RenderOptions& o)
 {
   std::string error;
+  if (!CanWriteImageFile(o.Output, error))
+  {
+    std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), error.c_str());
+    return 2;
+  }
   vtkSmartPointer<vtkImageData> image = ReadVolume(o.Input, error);
   if (!image)
   {

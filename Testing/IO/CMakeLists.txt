@@ -16,3 +16,8 @@ target_link_libraries(SliceCastReadersTest PRIVATE
   ZLIB::ZLIB
 )
 add_test(NAME SliceCastReadersTest COMMAND SliceCastReadersTest)
+
+# SliceCastImageFileTest: the tool's and the image tests' image files, either back end.
+add_executable(SliceCastImageFileTest ImageFileTest.cxx)
+target_link_libraries(SliceCastImageFileTest PRIVATE SliceCastImage GTest::gtest_main)
+add_test(NAME SliceCastImageFileTest COMMAND SliceCastImageFileTest)

@@ -149,7 +149,8 @@ if (TARGET slicecast)
       "BadSize|2|bad size|render;x.nii;--size;0x5"
       "NoGLFixedPoint|2|slicecast mapper only|render;x.nii;--no-gl;--mapper;fixedpoint"
       "MidSlicesFixedPoint|2|slicecast mapper only|render;x.nii;--mid-slices;--mapper;fixedpoint"
-      "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png")
+      "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png"
+      "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat")
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 label)
     list(GET fields 1 rc)
