@@ -39,6 +39,27 @@ endif ()
 option(SLICECAST_USE_OPENIMAGEIO "Read and write the tool's and tests' images with OpenImageIO (else VTK's PNG reader and writer)"
   ${slicecast_default_oiio})
 
+# Python: the module wrapped with VTK's own wrapping, as `slicecast` (Wrapping/Python), for
+# the Python that VTK was wrapped for (Debian's python3-vtk9: /usr/bin/python3, whatever
+# python3 comes first on PATH). Only where VTK itself has Python wrapping.
+if (VTK_WRAP_PYTHON)
+  set(slicecast_default_python ON)
+else ()
+  set(slicecast_default_python OFF)
+endif ()
+option(SLICECAST_WRAP_PYTHON "Wrap the module for Python (needs a VTK with Python wrapping)"
+  ${slicecast_default_python})
+if (SLICECAST_WRAP_PYTHON)
+  if (NOT VTK_WRAP_PYTHON)
+    message(FATAL_ERROR "SLICECAST_WRAP_PYTHON is on, but VTK ${VTK_VERSION} from ${VTK_DIR} has no Python wrapping")
+  endif ()
+  if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python that VTK is wrapped for")
+  endif ()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  message(STATUS "Python wrapping for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+endif ()
+
 # Shared libraries: vtk_module_add_module follows BUILD_SHARED_LIBS. Installed programs
 # find the library next to them.
 set(BUILD_SHARED_LIBS ON)
@@ -66,7 +87,29 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast"
   VERSION "${PROJECT_VERSION}"
   # "0" alone would read as false to vtk_module_build and be dropped.
-  SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
+  SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}"
+  ENABLE_WRAPPING ${SLICECAST_WRAP_PYTHON})
+if (SLICECAST_WRAP_PYTHON)
+  # Installed where Debian's Python looks (VTK_PYTHONPATH: lib/python3/dist-packages); in
+  # the build tree under the same path, which the Python tests put on PYTHONPATH.
+  set(SLICECAST_PYTHON_DESTINATION "${VTK_PYTHONPATH}")
+  vtk_module_wrap_python(
+    MODULES ${slicecast_modules}
+    TARGET SliceCast::Python
+    WRAPPED_MODULES slicecast_python_modules
+    PYTHON_PACKAGE slicecast
+    MODULE_DESTINATION "${SLICECAST_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    SOABI "${Python3_SOABI}"
+    BUILD_STATIC OFF
+    INSTALL_HEADERS OFF)
+  # The package's own Python, beside the wrapped module (vtk_module_add_python_package
+  # works only inside the module's folder).
+  configure_file(Wrapping/Python/slicecast/__init__.py
+    "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}/slicecast/__init__.py" COPYONLY)
+  install(FILES Wrapping/Python/slicecast/__init__.py
+    DESTINATION "${SLICECAST_PYTHON_DESTINATION}/slicecast" COMPONENT python)
+endif ()
 
 # The CMake package: find_package(SliceCast) gives VTK::RenderingSliceCast.
 include(CMakePackageConfigHelpers)

@@ -1,0 +1,19 @@
+# Python tests of the wrapped module, run with the Python that VTK is wrapped for and the
+# build tree's package on PYTHONPATH. They open offscreen VTK windows: under Xvfb with
+# Debian's VTK (scripts/test.sh), like the image tests.
+set(python_path "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}")
+function(slicecast_python_test name script)
+  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}"
+    TIMEOUT 600)
+endfunction()
+
+slicecast_python_test(SliceCast.Python.Mapper ${CMAKE_CURRENT_SOURCE_DIR}/test_mapper.py
+  ${SLICECAST_COLIN27})
+slicecast_python_test(SliceCast.Python.SwapMapper ${CMAKE_CURRENT_SOURCE_DIR}/test_swap_mapper.py
+  ${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py ${CMAKE_CURRENT_BINARY_DIR}/Temporary)
+# The interactive example in its smoke mode: a window, a drag sent through the interactor.
+slicecast_python_test(SliceCast.Python.View ${PROJECT_SOURCE_DIR}/Examples/Python/view_head.py
+  ${SLICECAST_COLIN27} --smoke --size 301)
+set_tests_properties(SliceCast.Python.View PROPERTIES
+  PASS_REGULAR_EXPRESSION "coarser while dragging, full resolution when still: yes")

@@ -1,0 +1,181 @@
+"""vtkSliceCastVolumeMapper from Python (Debian's python3-vtk9): the import styles, a
+pipeline fed by a VTK reader against vtkFixedPointVolumeRayCastMapper in one window, the
+GL-free RenderImage, setters and getters, PrintSelf, and a VTK error (not a crash) with no
+input.
+
+    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 test_mapper.py COLIN27
+"""
+import math
+import sys
+import unittest
+
+import numpy
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.vtkIOImage import vtkNIFTIImageReader
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
+                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+                                         vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingVolume import (vtkFixedPointVolumeRayCastMapper,
+                                           vtkVolumeMapper)
+
+from slicecast import vtkSliceCastVolumeMapper
+
+COLIN27 = sys.argv.pop(1) if len(sys.argv) > 1 else "/usr/share/mricron/templates/ch2.nii.gz"
+
+
+def skin_property():
+    opacity = vtkPiecewiseFunction()
+    for value, alpha in ((0, 0.0), (35, 0.0), (60, 0.12), (110, 0.35), (255, 0.6)):
+        opacity.AddPoint(value, alpha)
+    color = vtkColorTransferFunction()
+    for value, r, g, b in ((0, 0, 0, 0), (40, 0.55, 0.3, 0.2), (80, 0.9, 0.65, 0.5),
+                           (140, 1.0, 0.9, 0.8), (255, 1, 1, 1)):
+        color.AddRGBPoint(value, r, g, b)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(opacity)
+    prop.SetColor(color)
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def psnr(a, b):
+    """PSNR in dB of two byte arrays, values scaled to [0, 1]."""
+    mse = numpy.mean(((a.astype(float) - b.astype(float)) / 255.0) ** 2)
+    return math.inf if mse == 0 else -10.0 * math.log10(mse)
+
+
+class Scene:
+    """Colin27 through a vtkNIFTIImageReader, in an offscreen window facing the head."""
+
+    def __init__(self, mapper, size=(301, 300)):
+        self.reader = vtkNIFTIImageReader()
+        self.reader.SetFileName(COLIN27)
+        mapper.SetInputConnection(self.reader.GetOutputPort())
+        self.volume = vtkVolume()
+        self.volume.SetMapper(mapper)
+        self.volume.SetProperty(skin_property())
+        self.renderer = vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(*size)
+        self.window.AddRenderer(self.renderer)
+        camera = self.renderer.GetActiveCamera()
+        camera.SetPosition(0, 1, 0)
+        camera.SetFocalPoint(0, 0, 0)
+        camera.SetViewUp(0, 0, 1)
+        self.renderer.ResetCamera()
+        camera.Azimuth(30)
+        camera.Elevation(15)
+        camera.OrthogonalizeViewUp()
+        self.renderer.ResetCameraClippingRange()
+
+    def render(self):
+        """Renders and returns the window's RGB bytes as an array."""
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.Update()
+        return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())[:, :3].copy()
+
+
+class MapperTest(unittest.TestCase):
+    def test_import_styles(self):
+        import slicecast
+        import slicecast.vtkRenderingSliceCast as wrapped
+        import vtk  # the old all-in-one module, as many scripts still use it
+
+        self.assertIs(slicecast.vtkSliceCastVolumeMapper, wrapped.vtkSliceCastVolumeMapper)
+        mapper = vtkSliceCastVolumeMapper()
+        self.assertIsInstance(mapper, vtkVolumeMapper)
+        self.assertIsInstance(mapper, vtk.vtkVolumeMapper)
+        self.assertTrue(mapper.IsA("vtkVolumeMapper"))
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        self.assertEqual(volume.GetMapper().GetClassName(), "vtkSliceCastVolumeMapper")
+
+    def test_pipeline_matches_fixed_point(self):
+        ours = vtkSliceCastVolumeMapper()
+        scene = Scene(ours)
+        candidate = scene.render()
+        theirs = vtkFixedPointVolumeRayCastMapper()
+        theirs.SetInputConnection(scene.reader.GetOutputPort())
+        scene.volume.SetMapper(theirs)
+        reference = scene.render()
+        lit = int((reference > 8).sum())
+        value = psnr(reference, candidate)
+        print(f"\nSliceCast vs fixed point from Python: PSNR {value:.2f} dB over the whole "
+              f"window (floor 35), {lit} lit channels")
+        self.assertGreater(lit, reference.size // 10)
+        self.assertGreaterEqual(value, 35.0)
+        self.assertGreater(ours.GetLastSampleCount(), 0)
+
+    def test_render_image_without_a_window(self):
+        mapper = vtkSliceCastVolumeMapper()
+        scene = Scene(mapper)
+        scene.reader.Update()
+        image = vtkImageData()
+        self.assertTrue(mapper.RenderImage(scene.volume, scene.renderer.GetActiveCamera(),
+                                           128, 96, image))
+        self.assertEqual(image.GetDimensions(), (128, 96, 1))
+        rgba = vtk_to_numpy(image.GetPointData().GetScalars())
+        self.assertEqual(rgba.shape, (128 * 96, 4))
+        self.assertGreater(int((rgba[:, 3] > 0).sum()), 128 * 96 // 10)
+
+    def test_setters_and_getters_round_trip(self):
+        mapper = vtkSliceCastVolumeMapper()
+        values = {
+            "LeafSize": 4, "EarlyRayTermination": 0, "TerminationOpacity": 0.9,
+            "NumberOfThreads": 3, "FixedPointNearest": 0, "IntermixIntersectingGeometry": 0,
+            "MidSlices": 1, "ImageSampleDistance": 2.5, "AutoAdjustSampleDistances": 0,
+            "MinimumImageSampleDistance": 0.75, "MaximumImageSampleDistance": 6.0,
+            "InteractiveSampleDistance": 3.0, "FinalColorWindow": 0.8,
+            "FinalColorLevel": 0.4, "BlendMode": vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND,
+            "Cropping": 1, "CroppingRegionFlags": 0x2AAA,
+        }
+        for name, value in values.items():
+            getattr(mapper, "Set" + name)(value)
+        for name, value in values.items():
+            with self.subTest(name=name):
+                self.assertAlmostEqual(getattr(mapper, "Get" + name)(), value)
+        # Clamped as in C++.
+        mapper.SetTerminationOpacity(2.0)
+        self.assertEqual(mapper.GetTerminationOpacity(), 1.0)
+        mapper.SetImageSampleDistance(0.0)
+        self.assertAlmostEqual(mapper.GetImageSampleDistance(), 0.1)
+        mapper.SetCroppingRegionPlanes(1, 2, 3, 4, 5, 6)
+        self.assertEqual(mapper.GetCroppingRegionPlanes(), (1, 2, 3, 4, 5, 6))
+
+    def test_print_self(self):
+        mapper = vtkSliceCastVolumeMapper()
+        mapper.SetLeafSize(4)
+        text = str(mapper)
+        self.assertIn("vtkSliceCastVolumeMapper", text)
+        for line in ("LeafSize: 4", "EarlyRayTermination: On", "MidSlices: Off",
+                     "ImageSampleDistance:", "FinalColorWindow:", "LastFrame:"):
+            self.assertIn(line, text)
+
+    def test_no_input_is_a_vtk_error(self):
+        messages = []
+        mapper = vtkSliceCastVolumeMapper()
+        mapper.AddObserver("ErrorEvent", lambda caller, event: messages.append(event))
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(skin_property())
+        renderer = vtkRenderer()
+        renderer.AddVolume(volume)
+        window = vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetSize(64, 64)
+        window.AddRenderer(renderer)
+        window.Render()  # nothing to draw, no crash
+        image = vtkImageData()
+        self.assertFalse(mapper.RenderImage(volume, renderer.GetActiveCamera(), 32, 32, image))
+        self.assertTrue(messages, "no ErrorEvent for RenderImage with no input")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
