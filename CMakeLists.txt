@@ -28,6 +28,15 @@ else ()
   message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
 endif ()
 
+# Debian's own VTK (under /usr), which a Debian package of SliceCast can depend on (CPack,
+# at the end).
+string(FIND "${VTK_DIR}" "/usr/" slicecast_vtk_in_usr)
+if (slicecast_vtk_in_usr EQUAL 0)
+  set(SLICECAST_DEBIAN_PACKAGE ON)
+else ()
+  set(SLICECAST_DEBIAN_PACKAGE OFF)
+endif ()
+
 # Image files of the tool and the image tests go through OpenImageIO, or through VTK's PNG
 # reader and writer. Debian's OpenImageIO links ffmpeg and OpenCV, which load the X
 # libraries, so a VTK for OSMesa defaults to VTK's PNG: the headless build loads no X.
@@ -141,4 +150,29 @@ endif ()
 if (SLICECAST_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+
+# A Debian package of everything installed (library, headers, CMake package, Python module,
+# the slicecast and slicecast-view programs): `cpack -G DEB` in the build folder. Only
+# against Debian's own VTK (a package cannot depend on a VTK in someone's home folder). It
+# installs under /usr, the library in /usr/lib; dpkg-shlibdeps works out the libraries'
+# packages (libvtk9.1, libopenimageio2.4, ...), and the rest are named.
+if (SLICECAST_DEBIAN_PACKAGE)
+  set(CPACK_PACKAGE_NAME slicecast)
+  set(CPACK_PACKAGE_VENDOR "SliceCast")
+  set(CPACK_PACKAGE_CONTACT "SliceCast developers <slicecast@localhost>")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "CPU volume mapper for VTK: object-order ray casting with 2D resampling")
+  set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_STRIP_FILES ON)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION science)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  # The package's own library, for dpkg-shlibdeps' look at the programs that link it.
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_BINARY_DIR}/lib")
+  # Not found by dpkg-shlibdeps: the CMake package needs VTK's, the Python module VTK's Python.
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libvtk9-dev (>= 9.1), python3-vtk9 (>= 9.1), python3")
+  include(CPack)
 endif ()

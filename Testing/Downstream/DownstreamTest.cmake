@@ -1,8 +1,11 @@
 # Run by the SliceCast.Downstream test as cmake -P. Each step must succeed:
-#   1. cmake --install <SliceCast build> --prefix <work>/prefix   (a fresh, empty prefix)
+#   1. cmake --install <SliceCast build> --prefix <work>/prefix   (a fresh, empty prefix);
+#      with -DPACKAGE=ON (SliceCast.Package.Deb) instead cpack -G DEB, a check of the
+#      package's dependencies and files, and dpkg -x into <work>/root, the prefix <work>/root/usr
 #   2. configure project/ with -DCMAKE_PREFIX_PATH=<work>/prefix -G Ninja
 #   3. check that find_package(SliceCast) found the installed package, not another one
-#   4. build it, 5. run it
+#   4. build it, 5. run it; with PACKAGE, also the packaged slicecast tool (-DCOLIN27) and,
+#      with -DPYTHON, an import of the packaged Python module
 # The compilers, flags and build type of the SliceCast build are passed on, so that a
 # sanitizer build links its downstream program with the same runtime.
 cmake_minimum_required(VERSION 3.16)
@@ -29,9 +32,41 @@ function(run_step name)
   endif ()
 endfunction()
 
-run_step("install into ${prefix}"
-  "${CMAKE_COMMAND}" --install "${SLICECAST_BINARY_DIR}" --prefix "${prefix}"
-    --config "${BUILD_TYPE}")
+if (PACKAGE)
+  # The Debian package instead: built with cpack, unpacked into a scratch root with
+  # dpkg -x; the prefix is that root's /usr.
+  set(root "${WORK_DIR}/root")
+  set(prefix "${root}/usr")
+  run_step("cpack -G DEB" "${CPACK_COMMAND}" -G DEB -B "${WORK_DIR}/package"
+    --config "${SLICECAST_BINARY_DIR}/CPackConfig.cmake")
+  file(GLOB deb "${WORK_DIR}/package/*.deb")
+  list(LENGTH deb count)
+  if (NOT count EQUAL 1)
+    message(FATAL_ERROR "SliceCast.Downstream: cpack made ${count} .deb files: ${deb}")
+  endif ()
+  execute_process(COMMAND dpkg-deb --field "${deb}" Package Version Depends
+    OUTPUT_VARIABLE fields RESULT_VARIABLE rc)
+  message(STATUS "${deb}:\n${fields}")
+  foreach (dependency IN ITEMS libvtk9.1 libvtk9-dev python3-vtk9)
+    if (NOT fields MATCHES "[ ,]${dependency}[ ,(]")
+      message(FATAL_ERROR "SliceCast.Downstream: the package does not depend on ${dependency}")
+    endif ()
+  endforeach ()
+  execute_process(COMMAND dpkg-deb --contents "${deb}" OUTPUT_VARIABLE contents RESULT_VARIABLE rc)
+  foreach (file IN ITEMS ./usr/bin/slicecast ./usr/include/SliceCast/vtkSliceCastVolumeMapper.h
+      ./usr/lib/cmake/SliceCast/SliceCastConfig.cmake ./usr/lib/python3/dist-packages/slicecast/__init__.py
+      ./usr/lib/libvtkRenderingSliceCast.so)
+    string(FIND "${contents}" "${file}" at)
+    if (at LESS 0)
+      message(FATAL_ERROR "SliceCast.Downstream: the package holds no ${file}")
+    endif ()
+  endforeach ()
+  run_step("dpkg -x into ${root}" dpkg -x "${deb}" "${root}")
+else ()
+  run_step("install into ${prefix}"
+    "${CMAKE_COMMAND}" --install "${SLICECAST_BINARY_DIR}" --prefix "${prefix}"
+      --config "${BUILD_TYPE}")
+endif ()
 
 set(configure_args -G Ninja -S "${DOWNSTREAM_SOURCE_DIR}" -B "${build}"
   "-DCMAKE_PREFIX_PATH=${prefix}"
@@ -62,3 +97,14 @@ endif ()
 
 run_step("build" "${CMAKE_COMMAND}" --build "${build}")
 run_step("run" "${build}/SliceCastDownstream")
+
+if (PACKAGE)
+  # The package's programs and Python module, from the scratch root.
+  run_step("slicecast from the package" "${prefix}/bin/slicecast" render "${COLIN27}" --no-gl
+    --size 64 -o "${WORK_DIR}/package-render.png")
+  if (PYTHON)
+    run_step("Python module from the package" "${CMAKE_COMMAND}" -E env
+      "PYTHONPATH=${prefix}/lib/python3/dist-packages" "${PYTHON}" -c
+      "import slicecast; from slicecast import vtkSliceCastVolumeMapper as M; assert slicecast.__file__.startswith('${prefix}/'), slicecast.__file__; print(M().GetClassName(), 'from', slicecast.__file__)")
+  endif ()
+endif ()
