@@ -18,7 +18,8 @@ find_package(glm REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2
-  CommonMisc ImagingCore IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering)
+  CommonMisc ImagingCore IOImage IOXML IOXMLParser IOLegacy InteractionStyle TestingRendering
+  OPTIONAL_COMPONENTS RenderingFreeType) # the viewer's on-screen text
 # Either Debian's libvtk9-dev (X, the default) or the OSMesa VTK of
 # scripts/build-osmesa-vtk.sh (-DVTK_DIR=PREFIX/lib/cmake/vtk-9.1), whose config sets
 # VTK_OPENGL_HAS_OSMESA and its own GLEW.

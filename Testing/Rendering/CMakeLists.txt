@@ -132,6 +132,12 @@ if (TARGET slicecast-view)
     COMMAND slicecast-view ${SLICECAST_COLIN27} --frames 8 --rate 10000 --size 301x300)
   set_tests_properties(SliceCast.View.Smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "interactive frames from 1[.]00 to 4[.]00, smoothly; still frame at full quality: yes")
+  # Its window driven through the interactor: a drag and the keys, each checked.
+  add_test(NAME SliceCast.View.Script
+    COMMAND slicecast-view ${SLICECAST_COLIN27} --script --size 301x300)
+  set_tests_properties(SliceCast.View.Script PROPERTIES
+    PASS_REGULAR_EXPRESSION "scripted interaction: [0-9]+ frames rendered, all checks passed"
+    FAIL_REGULAR_EXPRESSION "FAIL")
 endif ()
 
 # The command-line tool (built with SLICECAST_BUILD_EXAMPLES).
