@@ -80,16 +80,13 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 # The engine (Module/) knows nothing of VTK.
 add_subdirectory(Module)
 
-# The VTK module. vtk_module_build adds the folder that holds vtk.module as a subdirectory;
-# ours is the root, so after the scan the module's file is pointed at Rendering/, where the
-# module's CMakeLists.txt and sources live (only the folder of that path is used).
+# The VTK module, described by Rendering/vtk.module; vtk_module_build adds that folder
+# (Rendering/CMakeLists.txt), as VTK does for a remote module's folder.
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module"
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
   REQUEST_MODULES VTK::RenderingSliceCast
   PROVIDES_MODULES slicecast_modules
   ENABLE_TESTS OFF)
-set_property(GLOBAL PROPERTY "_vtk_module_VTK::RenderingSliceCast_file"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
 vtk_module_build(
   MODULES ${slicecast_modules}
   INSTALL_EXPORT SliceCast

@@ -52,7 +52,7 @@ struct DenHeader
 };
 } // namespace
 
-vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error, const ReadProgress&)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)

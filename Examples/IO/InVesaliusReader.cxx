@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -48,14 +49,17 @@ constexpr std::uint64_t MaxPlistBytes = 16 << 20;
 
 using GzFile = std::unique_ptr<gzFile_s, decltype(&gzclose)>;
 
-// Reads exactly `count` bytes (nullptr `buffer`: skips them).
-bool GzRead(gzFile file, void* buffer, std::uint64_t count)
+// Reads exactly `count` bytes (nullptr `buffer`: skips them). With `progress`, reads in
+// chunks of 4 MB and tells it the fraction of the file's `fileBytes` read after each.
+bool GzRead(gzFile file, void* buffer, std::uint64_t count, const ReadProgress& progress = {},
+  std::uint64_t fileBytes = 0)
 {
   char scratch[1 << 16];
   char* out = static_cast<char*>(buffer);
+  const std::uint64_t largest = progress ? 4u << 20 : 1u << 30;
   while (count > 0)
   {
-    const unsigned chunk = static_cast<unsigned>(std::min<std::uint64_t>(count, 1u << 30));
+    const unsigned chunk = static_cast<unsigned>(std::min<std::uint64_t>(count, largest));
     const unsigned want = out ? chunk : std::min<unsigned>(chunk, sizeof(scratch));
     const int got = gzread(file, out ? out : scratch, want);
     if (got <= 0 || static_cast<unsigned>(got) != want)
@@ -66,6 +70,10 @@ bool GzRead(gzFile file, void* buffer, std::uint64_t count)
     if (out)
     {
       out += want;
+    }
+    if (progress && fileBytes > 0)
+    {
+      progress(std::min(1.0, double(gzoffset(file)) / double(fileBytes)));
     }
   }
   return true;
@@ -224,8 +232,10 @@ void AddFieldValue(vtkImageData* image, const char* name, double value)
 }
 } // namespace
 
-vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error, const ReadProgress& progress)
 {
+  std::error_code sizeStatus;
+  const std::uint64_t fileBytes = std::filesystem::file_size(path, sizeStatus);
   GzFile file(gzopen(path.c_str(), "rb"), gzclose);
   if (!file)
   {
@@ -271,7 +281,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
         haveMatrix = true;
       }
       const std::uint64_t padding = (TarBlock - member.Size % TarBlock) % TarBlock;
-      if (!GzRead(file.get(), target, member.Size) || !GzRead(file.get(), nullptr, padding))
+      if (!GzRead(file.get(), target, member.Size, progress, sizeStatus ? 0 : fileBytes) ||
+        !GzRead(file.get(), nullptr, padding))
       {
         error = path + ": truncated project at " + member.Name + " (" + GzReason(file.get()) + ")";
         return nullptr;

@@ -4,6 +4,7 @@
 #include "VolumeReadersPrivate.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
 #include <vtkDICOMImageReader.h>
 #include <vtkDataArray.h>
 #include <vtkErrorCode.h>
@@ -73,10 +74,20 @@ namespace
 // error and produced one scalar value per point; returns a new image holding
 // just those scalars, so the reader and its other arrays can go.
 vtkSmartPointer<vtkImageData> RunReader(
-  vtkAlgorithm* reader, const std::string& path, std::string& error)
+  vtkAlgorithm* reader, const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkNew<ErrorCapture> errors;
   errors->Watch(reader);
+  vtkNew<vtkCallbackCommand> progressObserver;
+  if (progress)
+  {
+    progressObserver->SetClientData(const_cast<ReadProgress*>(&progress));
+    progressObserver->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+      if (data)
+        (*static_cast<const ReadProgress*>(client))(*static_cast<double*>(data));
+    });
+    reader->AddObserver(vtkCommand::ProgressEvent, progressObserver);
+  }
   reader->Update();
 
   auto* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
@@ -109,20 +120,20 @@ vtkSmartPointer<vtkImageData> RunReader(
 }
 
 template <class Reader>
-vtkSmartPointer<vtkImageData> ReadFile(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadFile(const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
-  return RunReader(reader, path, error);
+  return RunReader(reader, path, error, progress);
 }
 
 using PayloadCheck = bool (*)(const std::string&, std::uint64_t, std::string&);
 
 // For the readers that do not report short data themselves (PayloadCheck.cxx).
 template <class Reader, PayloadCheck IsComplete>
-vtkSmartPointer<vtkImageData> ReadCheckedFile(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadCheckedFile(const std::string& path, std::string& error, const ReadProgress& progress)
 {
-  vtkSmartPointer<vtkImageData> volume = ReadFile<Reader>(path, error);
+  vtkSmartPointer<vtkImageData> volume = ReadFile<Reader>(path, error, progress);
   if (!volume)
   {
     return nullptr;
@@ -137,11 +148,11 @@ vtkSmartPointer<vtkImageData> ReadCheckedFile(const std::string& path, std::stri
 // slices stacked from the highest position down, origin 0), except for the
 // in-plane spacing: the reader puts Pixel Spacing's first value on x, but
 // DICOM stores it as (row spacing, column spacing), so y first.
-vtkSmartPointer<vtkImageData> ReadDICOMFolder(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadDICOMFolder(const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkNew<vtkDICOMImageReader> reader;
   reader->SetDirectoryName(path.c_str());
-  vtkSmartPointer<vtkImageData> volume = RunReader(reader, path, error);
+  vtkSmartPointer<vtkImageData> volume = RunReader(reader, path, error, progress);
   if (!volume)
   {
     error = path + ": no DICOM series read from the folder (" + error.substr(path.size() + 2) +
@@ -159,7 +170,7 @@ struct Format
 {
   const char* Extensions[2]; // lower case; the second may be null
   const char* Description;
-  vtkSmartPointer<vtkImageData> (*Read)(const std::string&, std::string&);
+  vtkSmartPointer<vtkImageData> (*Read)(const std::string&, std::string&, const ReadProgress&);
 };
 
 const Format Formats[] = {
@@ -184,7 +195,7 @@ bool EndsWith(const std::string& text, const char* suffix)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error, const ReadProgress& progress)
 {
   error.clear();
   std::error_code status;
@@ -193,9 +204,17 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     error = (path.empty() ? std::string("(empty path)") : path) + ": no such file or folder";
     return nullptr;
   }
+  // A read that succeeds ends at 1, also where the reader stops before the file's end.
+  auto done = [&](vtkSmartPointer<vtkImageData> image) {
+    if (image && progress)
+    {
+      progress(1.0);
+    }
+    return image;
+  };
   if (std::filesystem::is_directory(path, status))
   {
-    return ReadDICOMFolder(path, error);
+    return done(ReadDICOMFolder(path, error, progress));
   }
 
   std::string name = std::filesystem::path(path).filename().string();
@@ -207,7 +226,7 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     {
       if (extension && EndsWith(name, extension))
       {
-        return format.Read(path, error);
+        return done(format.Read(path, error, progress));
       }
     }
   }

@@ -39,15 +39,24 @@
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 
 namespace slicecast
 {
 
+// Told the fraction of a read done so far, 0 to 1, while it runs (on the
+// calling thread): VTK's readers report it through ProgressEvent, the
+// InVesalius reader by the compressed bytes read; a read that succeeds ends
+// with 1.
+using ReadProgress = std::function<void(double)>;
+
 // Reads a volume file or folder into a new vtkImageData with one point-scalar
 // array. Returns nullptr and sets `error` to a one-line reason on failure
-// (missing file, unknown format, corrupt header, truncated data).
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
+// (missing file, unknown format, corrupt header, truncated data). `progress`,
+// where given, hears how far the read is.
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error,
+  const ReadProgress& progress = {});
 
 // Lists the formats for --help text.
 std::string SupportedVolumeFormats();

@@ -3,6 +3,8 @@
 #ifndef SliceCast_VolumeReadersPrivate_h
 #define SliceCast_VolumeReadersPrivate_h
 
+#include "VolumeReaders.h" // ReadProgress
+
 #include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
@@ -34,10 +36,10 @@ protected:
 };
 
 // VolPack .den density file (DenReader.cxx).
-vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error);
+vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error, const ReadProgress& progress);
 
 // InVesalius 3 .inv3 project (InVesaliusReader.cxx).
-vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error);
+vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error, const ReadProgress& progress);
 
 // Whether the data behind a MetaImage or NRRD header (raw encoding) holds the
 // `imageBytes` its reader needed; VTK 9.1 does not report short data for

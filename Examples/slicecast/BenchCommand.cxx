@@ -3,6 +3,7 @@
 #include "ImageFile.h"
 #include "ImageOrderRenderer.h"
 #include "ImageQuality.h"
+#include "Progress.h"
 #include "Renderer.h"
 #include "SceneSetup.h"
 #include "VolPackRenderer.h"
@@ -265,7 +266,11 @@ int RunBench(const BenchOptions& o)
     if (!o.Cases.empty() && std::find(o.Cases.begin(), o.Cases.end(), bc.Name) == o.Cases.end())
       continue;
     std::string error;
-    vtkSmartPointer<vtkImageData> image = bc.Data == "phantom" ? MakePhantom(o.PhantomShrink) : ReadVolume(bc.Data, error);
+    ProgressBar loading("loading " + bc.Name);
+    vtkSmartPointer<vtkImageData> image = bc.Data == "phantom"
+      ? MakePhantom(o.PhantomShrink)
+      : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
+    loading.Clear();
     if (!image)
     {
       std::fprintf(stderr, "bench: %s: cannot read %s: %s\n", bc.Name.c_str(), bc.Data.c_str(), error.c_str());
@@ -339,6 +344,11 @@ int RunBench(const BenchOptions& o)
       };
       std::map<std::pair<std::string, int>, Result> results;
       std::vector<std::pair<std::string, int>> order;
+      // The bar counts frames; renderers skipped (VolPack with several threads) make it end
+      // short of 100 %.
+      ProgressBar bar("bench " + bc.Name + " " + imageText);
+      const int frames = o.Rounds * int(renderers.size()) * int(o.Threads.size()) * (o.Views + 1);
+      int framesDone = 0;
       for (int round = 0; round < o.Rounds; ++round)
       {
         for (const std::string& name : renderers)
@@ -414,6 +424,8 @@ int RunBench(const BenchOptions& o)
                 volpack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
                 elapsed = volpack.LastRenderMilliseconds();
               }
+              bar.Update(double(++framesDone) / frames,
+                name + ", round " + std::to_string(round + 1) + "/" + std::to_string(o.Rounds));
               if (view < 0)
                 continue;
               ms.push_back(elapsed);
@@ -442,6 +454,7 @@ int RunBench(const BenchOptions& o)
               }
             }
             result.RoundMedians.push_back(Median(ms));
+            bar.Clear();
             std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(), imageText.c_str(),
               name.c_str(), threads, round + 1, result.RoundMedians.back());
             std::fflush(stdout);

@@ -1,4 +1,4 @@
-add_executable(slicecast slicecast.cxx RenderCommand.cxx BenchCommand.cxx)
+add_executable(slicecast slicecast.cxx RenderCommand.cxx BenchCommand.cxx Progress.cxx)
 # The benchmark drives the engine (compiled into the module's library) directly.
 target_include_directories(slicecast PRIVATE $<TARGET_PROPERTY:SliceCastEngine,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(slicecast PRIVATE SliceCastScene SliceCastIO SliceCastVolPackPeer SliceCastImage

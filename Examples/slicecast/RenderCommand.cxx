@@ -1,6 +1,7 @@
 #include "RenderCommand.h"
 
 #include "ImageFile.h"
+#include "Progress.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
 
@@ -231,7 +232,10 @@ int RunRender(const RenderOptions& o)
     std::fprintf(stderr, "slicecast: cannot write %s: %s\n", o.Output.c_str(), error.c_str());
     return 2;
   }
-  vtkSmartPointer<vtkImageData> image = ReadVolume(o.Input, error);
+  ProgressBar loading("loading");
+  vtkSmartPointer<vtkImageData> image =
+    ReadVolume(o.Input, error, [&](double done) { loading.Update(done, o.Input); });
+  loading.Clear();
   if (!image)
   {
     std::fprintf(stderr, "slicecast: cannot read %s: %s\n", o.Input.c_str(), error.c_str());
@@ -275,8 +279,10 @@ int RunRender(const RenderOptions& o)
     window = MakeWindow(volume, o.Width, o.Height, true);
     renderer = window->GetRenderers()->GetFirstRenderer();
   }
+  ProgressBar orbit("rendering");
   for (int f = 0; f < o.Frames; ++f)
   {
+    orbit.Update(double(f) / o.Frames, "frame " + std::to_string(f + 1) + "/" + std::to_string(o.Frames));
     SetupCamera(renderer, volume, o.Azimuth + f * 360.0 / o.Frames, o.Elevation, o.Parallel, o.Zoom);
     const auto start = std::chrono::steady_clock::now();
     if (o.NoGL)
@@ -294,7 +300,9 @@ int RunRender(const RenderOptions& o)
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     times.push_back(ms);
+    orbit.Clear();
     std::printf("frame %d azimuth %.1f: %.2f ms\n", f, o.Azimuth + f * 360.0 / o.Frames, ms);
+    std::fflush(stdout);
     if (f == 0)
     {
       if (o.NoGL)

@@ -651,6 +651,37 @@ TEST(ReadRealVolume, CraniumInVesalius)
   EXPECT_EQ(width->GetComponent(0, 0), 406.0);
 }
 
+// Progress: VTK's readers and the InVesalius reader report how far a read is, rising to the
+// end. (The .vti is written here; the CT head is read for the InVesalius reader's chunks.)
+TEST_F(ReadVolume, ReportsProgress)
+{
+  auto volume = MakeVolume(VTK_SHORT);
+  const fs::path vti = this->Dir / "progress.vti";
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(volume);
+  writer->SetFileName(vti.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const char* cranium = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
+  for (const std::string path : { vti.string(), std::string(cranium) })
+  {
+    SCOPED_TRACE(path);
+    if (!fs::exists(path))
+    {
+      ADD_FAILURE() << path << " not installed (Debian invesalius-examples)";
+      continue;
+    }
+    std::vector<double> seen;
+    std::string error;
+    auto image = slicecast::ReadVolume(path, error, [&](double done) { seen.push_back(done); });
+    ASSERT_NE(image, nullptr) << error;
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_GE(seen.front(), 0.0);
+    EXPECT_GT(seen.back(), 0.9);
+    EXPECT_LE(seen.back(), 1.0);
+  }
+}
+
 //------------------------------------------------------------------------------
 // Bad input: nullptr and one line of error, never a crash or a partial image.
 

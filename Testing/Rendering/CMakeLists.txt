@@ -181,6 +181,13 @@ if (TARGET slicecast)
   endif ()
   add_test(NAME SliceCast.Tool.BuildScenes
     COMMAND ${CMAKE_COMMAND} ${scene_arguments} -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildScenes.cmake)
+  # The progress bar: on a terminal only.
+  find_program(SLICECAST_SCRIPT_COMMAND script)
+  if (SLICECAST_SCRIPT_COMMAND)
+    add_test(NAME SliceCast.Tool.Progress
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DDATA=${SLICECAST_CRANIUM}
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary -P ${CMAKE_CURRENT_SOURCE_DIR}/ToolProgress.cmake)
+  endif ()
   add_test(NAME SliceCast.Tool.BenchSmoke
     COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/bench
       -P ${CMAKE_CURRENT_SOURCE_DIR}/BenchSmoke.cmake)
