@@ -14,10 +14,13 @@ set -euo pipefail
 
 # Everything SliceCast needs to build, test and render. libvtk9-dev brings the VTK runtime;
 # mricron-data (Colin27) and invesalius-examples (a CT head) are the real data sets of the
-# image tests; libvolpack1-dev is VolPack, the shear-warp renderer the benchmarks compare with.
+# image tests; libvolpack1-dev is VolPack, the shear-warp renderer the benchmarks compare with;
+# python3-vtk9 (VTK's Python, which the module is wrapped for) and python3-numpy serve the
+# Python tests and examples.
 SLICECAST_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libvtk9-dev libglm-dev libopenimageio-dev openimageio-tools python3-imath
+  python3-vtk9 python3-numpy
   libgtest-dev zlib1g-dev
   xvfb xauth
   libvolpack1-dev
