@@ -2,11 +2,13 @@
 """Renders a head offscreen to a PNG with SliceCast, the way a VTK Python script does.
 
     /usr/bin/python3 Examples/Python/render_head.py [VOLUME.nii.gz] [-o head.png] [--size N]
-        [--azimuth DEG] [--shade]
+        [--azimuth DEG] [--shade] [--no-gl]
 
 VOLUME defaults to Debian's Colin27 T1 MRI head (package mricron-data). The script is
 plain VTK: a reader, a vtkVolumeProperty, a vtkRenderer in an offscreen window, and
-vtkWindowToImageFilter into vtkPNGWriter. Only the mapper is SliceCast's; to compare with
+vtkWindowToImageFilter into vtkPNGWriter (an X display, or Xvfb, with Debian's VTK). With
+--no-gl there is no window: the mapper's RenderImage renders into a vtkImageData, with no
+display and no OpenGL at all. Only the mapper is SliceCast's; to compare with
 VTK's own CPU mapper, import vtkFixedPointVolumeRayCastMapper from
 vtkmodules.vtkRenderingVolume instead (the one-line change that the Python.SwapMapper test
 makes).
@@ -19,7 +21,8 @@ import argparse
 # noqa comments: these imports register VTK's OpenGL render window and volume helpers.
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.vtkImagingCore import vtkImageExtractComponents
 from vtkmodules.vtkIOImage import vtkNIFTIImageReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
                                          vtkRenderWindow, vtkVolume, vtkVolumeProperty,
@@ -53,6 +56,8 @@ def main():
     parser.add_argument("--size", type=int, default=512)
     parser.add_argument("--azimuth", type=float, default=30.0)
     parser.add_argument("--shade", action="store_true")
+    parser.add_argument("--no-gl", action="store_true",
+                        help="no window: RenderImage (SliceCast only)")
     args = parser.parse_args()
 
     reader = vtkNIFTIImageReader()
@@ -78,13 +83,23 @@ def main():
     renderer.ResetCamera()
     camera.Azimuth(args.azimuth)
     renderer.ResetCameraClippingRange()
-    window.Render()
 
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
     writer = vtkPNGWriter()
     writer.SetFileName(args.output)
-    writer.SetInputConnection(grab.GetOutputPort())
+    if args.no_gl:
+        # Premultiplied RGBA over black: its first three components are the picture.
+        image = vtkImageData()
+        if not mapper.RenderImage(volume, camera, args.size, args.size, image):
+            raise SystemExit("RenderImage failed")
+        rgb = vtkImageExtractComponents()
+        rgb.SetInputData(image)
+        rgb.SetComponents(0, 1, 2)
+        writer.SetInputConnection(rgb.GetOutputPort())
+    else:
+        window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(window)
+        writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
     print(f"{mapper.GetClassName()}: wrote {args.output}")
 

@@ -17,3 +17,12 @@ slicecast_python_test(SliceCast.Python.View ${PROJECT_SOURCE_DIR}/Examples/Pytho
   ${SLICECAST_COLIN27} --smoke --size 301)
 set_tests_properties(SliceCast.Python.View PROPERTIES
   PASS_REGULAR_EXPRESSION "coarser while dragging, full resolution when still: yes")
+# The offscreen example with no display at all (RenderImage), against its window image.
+if (TARGET TestSliceCastComparePNG)
+  add_test(NAME SliceCast.Python.RenderNoGL
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+      -DSCRIPT=${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py -DDATA=${SLICECAST_COLIN27}
+      -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderNoGL.cmake)
+  set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}")
+endif ()
