@@ -52,13 +52,8 @@ option(SLICECAST_USE_OPENIMAGEIO "Read and write the tool's and tests' images wi
 # Python: the module wrapped with VTK's own wrapping, as `slicecast` (Wrapping/Python), for
 # the Python that VTK was wrapped for (Debian's python3-vtk9: /usr/bin/python3, whatever
 # python3 comes first on PATH). Only where VTK itself has Python wrapping.
-if (VTK_WRAP_PYTHON)
-  set(slicecast_default_python ON)
-else ()
-  set(slicecast_default_python OFF)
-endif ()
 option(SLICECAST_WRAP_PYTHON "Wrap the module for Python (needs a VTK with Python wrapping)"
-  ${slicecast_default_python})
+  "${VTK_WRAP_PYTHON}")
 if (SLICECAST_WRAP_PYTHON)
   if (NOT VTK_WRAP_PYTHON)
     message(FATAL_ERROR "SLICECAST_WRAP_PYTHON is on, but VTK ${VTK_VERSION} from ${VTK_DIR} has no Python wrapping")

@@ -32,7 +32,7 @@ from slicecast import vtkSliceCastVolumeMapper as VolumeMapper
 COLIN27 = "/usr/share/mricron/templates/ch2.nii.gz"
 
 
-def skin_property(shade):
+def skin_property(shade=False):
     """T1 MRI: scalp and skin above about 40 (the tool's mri-skin preset)."""
     opacity = vtkPiecewiseFunction()
     for value, alpha in ((0, 0.0), (35, 0.0), (60, 0.12), (110, 0.35), (255, 0.6)):
@@ -49,6 +49,35 @@ def skin_property(shade):
     return prop
 
 
+def head_scene(path, mapper, shade=False):
+    """The volume of `path` (NIfTI) through a reader into `mapper`, in a vtkVolume with the
+    skin property, in a renderer of its own: (reader, volume, renderer)."""
+    reader = vtkNIFTIImageReader()
+    reader.SetFileName(path)
+    mapper.SetInputConnection(reader.GetOutputPort())
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(skin_property(shade))
+    renderer = vtkRenderer()
+    renderer.AddVolume(volume)
+    return reader, volume, renderer
+
+
+def face(renderer, azimuth, elevation=0.0):
+    """Points the renderer's camera at the head's face (Colin27's nose points along +y, its
+    top along +z), then turns it by `azimuth` and `elevation` degrees; returns the camera."""
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0, 1, 0)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetViewUp(0, 0, 1)
+    renderer.ResetCamera()
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCameraClippingRange()
+    return camera
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("volume", nargs="?", default=COLIN27)
@@ -60,29 +89,13 @@ def main():
                         help="no window: RenderImage (SliceCast only)")
     args = parser.parse_args()
 
-    reader = vtkNIFTIImageReader()
-    reader.SetFileName(args.volume)
-
     mapper = VolumeMapper()
-    mapper.SetInputConnection(reader.GetOutputPort())
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(skin_property(args.shade))
-
-    renderer = vtkRenderer()
-    renderer.AddVolume(volume)
+    reader, volume, renderer = head_scene(args.volume, mapper, args.shade)
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetSize(args.size, args.size)
     window.AddRenderer(renderer)
-    # Face the head (Colin27's nose points along +y, its top along +z), then orbit.
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 1, 0)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Azimuth(args.azimuth)
-    renderer.ResetCameraClippingRange()
+    camera = face(renderer, args.azimuth)
 
     writer = vtkPNGWriter()
     writer.SetFileName(args.output)

@@ -17,11 +17,9 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401 (the interactor styles' fact
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
-from vtkmodules.vtkIOImage import vtkNIFTIImageReader
-from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow,
-                                         vtkRenderWindowInteractor, vtkVolume)
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderWindowInteractor
 
-from render_head import COLIN27, skin_property
+from render_head import COLIN27, face, head_scene
 from slicecast import vtkSliceCastVolumeMapper
 
 
@@ -52,26 +50,13 @@ def main():
     parser.add_argument("--smoke", action="store_true")
     args = parser.parse_args()
 
-    reader = vtkNIFTIImageReader()
-    reader.SetFileName(args.volume)
     mapper = vtkSliceCastVolumeMapper()
-    mapper.SetInputConnection(reader.GetOutputPort())
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(skin_property(shade=False))
-
-    renderer = vtkRenderer()
-    renderer.AddVolume(volume)
+    reader, volume, renderer = head_scene(args.volume, mapper)
     window = vtkRenderWindow()
     window.SetSize(args.size, args.size)
     window.SetWindowName("SliceCast")
     window.AddRenderer(renderer)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 1, 0)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Azimuth(30)
+    face(renderer, 30.0)
 
     interactor = vtkRenderWindowInteractor()
     interactor.SetRenderWindow(window)

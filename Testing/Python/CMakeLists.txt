@@ -1,7 +1,8 @@
 # Python tests of the wrapped module, run with the Python that VTK is wrapped for and the
 # build tree's package on PYTHONPATH. They open offscreen VTK windows: under Xvfb with
 # Debian's VTK (scripts/test.sh), like the image tests.
-set(python_path "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}")
+# The package, and the examples, whose scene the tests share.
+set(python_path "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Examples/Python")
 function(slicecast_python_test name script)
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}"
@@ -20,9 +21,9 @@ set_tests_properties(SliceCast.Python.View PROPERTIES
 # The offscreen example with no display at all (RenderImage), against its window image.
 if (TARGET TestSliceCastComparePNG)
   add_test(NAME SliceCast.Python.RenderNoGL
-    COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
-      -DSCRIPT=${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py -DDATA=${SLICECAST_COLIN27}
-      -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderNoGL.cmake)
+    COMMAND ${CMAKE_COMMAND}
+      "-DRENDER=${Python3_EXECUTABLE},${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py,${SLICECAST_COLIN27},--size,241"
+      -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/python
+      -P ${PROJECT_SOURCE_DIR}/Testing/Rendering/NoGLMatchesWindow.cmake)
   set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}")
 endif ()

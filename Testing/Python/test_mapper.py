@@ -3,7 +3,8 @@ pipeline fed by a VTK reader against vtkFixedPointVolumeRayCastMapper in one win
 GL-free RenderImage, setters and getters, PrintSelf, and a VTK error (not a crash) with no
 input.
 
-    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 test_mapper.py COLIN27
+    PYTHONPATH=build/lib/python3/dist-packages:Examples/Python xvfb-run -a /usr/bin/python3 \
+        test_mapper.py COLIN27
 """
 import math
 import sys
@@ -13,32 +14,18 @@ import numpy
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
-from vtkmodules.vtkIOImage import vtkNIFTIImageReader
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow, vtkVolume,
                                          vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingVolume import (vtkFixedPointVolumeRayCastMapper,
                                            vtkVolumeMapper)
 
 from slicecast import vtkSliceCastVolumeMapper
 
+# The example's scene (Examples/Python on PYTHONPATH): the reader, property and camera.
+from render_head import face, head_scene, skin_property
+
 COLIN27 = sys.argv.pop(1) if len(sys.argv) > 1 else "/usr/share/mricron/templates/ch2.nii.gz"
-
-
-def skin_property():
-    opacity = vtkPiecewiseFunction()
-    for value, alpha in ((0, 0.0), (35, 0.0), (60, 0.12), (110, 0.35), (255, 0.6)):
-        opacity.AddPoint(value, alpha)
-    color = vtkColorTransferFunction()
-    for value, r, g, b in ((0, 0, 0, 0), (40, 0.55, 0.3, 0.2), (80, 0.9, 0.65, 0.5),
-                           (140, 1.0, 0.9, 0.8), (255, 1, 1, 1)):
-        color.AddRGBPoint(value, r, g, b)
-    prop = vtkVolumeProperty()
-    prop.SetScalarOpacity(opacity)
-    prop.SetColor(color)
-    prop.SetInterpolationTypeToLinear()
-    return prop
 
 
 def psnr(a, b):
@@ -51,27 +38,12 @@ class Scene:
     """Colin27 through a vtkNIFTIImageReader, in an offscreen window facing the head."""
 
     def __init__(self, mapper, size=(301, 300)):
-        self.reader = vtkNIFTIImageReader()
-        self.reader.SetFileName(COLIN27)
-        mapper.SetInputConnection(self.reader.GetOutputPort())
-        self.volume = vtkVolume()
-        self.volume.SetMapper(mapper)
-        self.volume.SetProperty(skin_property())
-        self.renderer = vtkRenderer()
-        self.renderer.AddVolume(self.volume)
+        self.reader, self.volume, self.renderer = head_scene(COLIN27, mapper)
         self.window = vtkRenderWindow()
         self.window.SetOffScreenRendering(1)
         self.window.SetSize(*size)
         self.window.AddRenderer(self.renderer)
-        camera = self.renderer.GetActiveCamera()
-        camera.SetPosition(0, 1, 0)
-        camera.SetFocalPoint(0, 0, 0)
-        camera.SetViewUp(0, 0, 1)
-        self.renderer.ResetCamera()
-        camera.Azimuth(30)
-        camera.Elevation(15)
-        camera.OrthogonalizeViewUp()
-        self.renderer.ResetCameraClippingRange()
+        face(self.renderer, 30.0, 15.0)
 
     def render(self):
         """Renders and returns the window's RGB bytes as an array."""

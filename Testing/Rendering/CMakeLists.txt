@@ -146,9 +146,10 @@ if (TARGET slicecast)
   add_executable(TestSliceCastComparePNG TestSliceCastComparePNG.cxx)
   target_link_libraries(TestSliceCastComparePNG PRIVATE SliceCastImageComparison)
   add_test(NAME SliceCast.Tool.NoGLMatchesWindow
-    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG>
-      -DDATA=${SLICECAST_CRANIUM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/ToolNoGLMatchesWindow.cmake)
+    COMMAND ${CMAKE_COMMAND}
+      "-DRENDER=$<TARGET_FILE:slicecast>,render,${SLICECAST_CRANIUM},--preset,ct-skin,--size,241x199,--azimuth,40,--elevation,15"
+      -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/tool
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/NoGLMatchesWindow.cmake)
   # Bad command lines: the exit code and the message, not a crash.
   foreach (case IN ITEMS
       "Usage|2|no input given|render"
