@@ -50,8 +50,8 @@ option(SLICECAST_USE_OPENIMAGEIO "Read and write the tool's and tests' images wi
   ${slicecast_default_oiio})
 
 # Python: the module wrapped with VTK's own wrapping, as `slicecast` (Wrapping/Python), for
-# the Python that VTK was wrapped for (Debian's python3-vtk9: /usr/bin/python3, whatever
-# python3 comes first on PATH). Only where VTK itself has Python wrapping.
+# the Python that VTK was wrapped for (Debian's python3-vtk9: /usr/bin/python3, not
+# whatever python3 comes first on PATH). Only where VTK itself has Python wrapping.
 option(SLICECAST_WRAP_PYTHON "Wrap the module for Python (needs a VTK with Python wrapping)"
   "${VTK_WRAP_PYTHON}")
 if (SLICECAST_WRAP_PYTHON)
