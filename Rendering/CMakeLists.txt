@@ -12,6 +12,9 @@ endif ()
 vtk_module_add_module(VTK::RenderingSliceCast
   CLASSES vtkSliceCastVolumeMapper
   SOURCES $<TARGET_OBJECTS:SliceCastEngine>)
+# C++17 for the glue too (it includes the engine's headers), also where the project builds
+# with an older standard: VTK 9.1 itself builds with C++11.
+vtk_module_compile_features(VTK::RenderingSliceCast PRIVATE cxx_std_17)
 vtk_module_include(VTK::RenderingSliceCast
   PRIVATE $<TARGET_PROPERTY:SliceCastEngine,INTERFACE_INCLUDE_DIRECTORIES>)
 find_package(Threads REQUIRED)
