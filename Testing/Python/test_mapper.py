@@ -65,9 +65,23 @@ class MapperTest(unittest.TestCase):
         self.assertIsInstance(mapper, vtkVolumeMapper)
         self.assertIsInstance(mapper, vtk.vtkVolumeMapper)
         self.assertTrue(mapper.IsA("vtkVolumeMapper"))
+        # A whole scene from the old module: reader, volume, renderer and window all `vtk.`.
+        reader = vtk.vtkNIFTIImageReader()
+        reader.SetFileName(COLIN27)
+        mapper.SetInputConnection(reader.GetOutputPort())
         volume = vtk.vtkVolume()
         volume.SetMapper(mapper)
+        volume.SetProperty(skin_property())
         self.assertEqual(volume.GetMapper().GetClassName(), "vtkSliceCastVolumeMapper")
+        renderer = vtk.vtkRenderer()
+        renderer.AddVolume(volume)
+        window = vtk.vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetSize(96, 96)
+        window.AddRenderer(renderer)
+        face(renderer, 0.0)
+        window.Render()
+        self.assertGreater(mapper.GetLastSampleCount(), 0)
 
     def test_pipeline_matches_fixed_point(self):
         ours = vtkSliceCastVolumeMapper()
