@@ -61,8 +61,13 @@ run_ctest() {
   if [[ "$display" == none ]]; then
     launcher=(env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY)
   fi
+  # No test is an error, but for a selection (-R ...) that only the other build has.
+  local no_tests=error
+  if [[ "$display" == none && $# -gt 0 ]]; then
+    no_tests=ignore
+  fi
   echo "== Testing $label"
-  "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 "$@" 2>&1 |
+  "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --no-tests="$no_tests" -j2 "$@" 2>&1 |
     tee "$log" || rc=$?
   local summary total=0 failed=0
   summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" |
