@@ -147,8 +147,7 @@ class Viewer
 {
 public:
   Viewer(vtkImageData* image, const Options& o)
-    : Image(image)
-    , CurrentPreset(o.PresetGiven ? o.TransferFunction : slicecast::DefaultPreset(image))
+    : CurrentPreset(o.PresetGiven ? o.TransferFunction : slicecast::DefaultPreset(image))
   {
     this->Ours->SetInputData(image);
     this->Ours->SetNumberOfThreads(o.Threads);
@@ -237,7 +236,6 @@ private:
 #endif
   }
 
-  vtkImageData* Image;
   slicecast::Preset CurrentPreset;
   vtkNew<vtkSliceCastVolumeMapper> Ours;
   vtkNew<vtkFixedPointVolumeRayCastMapper> Theirs;
