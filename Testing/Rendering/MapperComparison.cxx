@@ -6,6 +6,7 @@
 
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkVolume.h>
 #include <vtkVolumeMapper.h>
 
@@ -48,6 +49,31 @@ HeadScene MakeHeadScene(int argc, char* argv[])
   h.Volume->SetMapper(h.Mapper);
   h.Volume->SetProperty(MakeProperty(Preset::MRISkin, true));
   return h;
+}
+
+HeadComparison MakeHeadComparison(int argc, char* argv[])
+{
+  HeadComparison c;
+  c.Head = MakeHeadScene(argc, argv);
+  if (!c.Head.Data)
+  {
+    return c;
+  }
+  c.FixedPoint = MakeMapper(MapperKind::FixedPoint);
+  c.FixedPoint->SetInputData(c.Head.Data);
+  c.Window = MakeWindow(c.Head.Volume, 300, 280, true);
+  c.Renderer = c.Window->GetRenderers()->GetFirstRenderer();
+  return c;
+}
+
+void HeadComparison::View(double azimuth, double elevation, bool parallel) const
+{
+  SetupCamera(this->Renderer, this->Head.Volume, azimuth, elevation, parallel);
+}
+
+MapperComparison HeadComparison::Compare() const
+{
+  return CompareMappers(this->Window, this->Renderer, this->Head.Volume, this->FixedPoint, this->Head.Mapper);
 }
 
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,

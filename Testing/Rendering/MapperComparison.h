@@ -5,13 +5,13 @@
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkImageData.h>
+#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
 #include <string>
 #include <vector>
 
-class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolumeMapper;
 
@@ -49,6 +49,24 @@ HeadScene MakeHeadScene(int argc, char* argv[]);
 /// volume's input already) and compares the two images.
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
   vtkVolumeMapper* reference, vtkVolumeMapper* candidate);
+
+/// The feature tests' scene: the head (MakeHeadScene) and vtkFixedPointVolumeRayCastMapper
+/// on the same data, in an offscreen 300 x 280 window; Head.Data null when
+/// ReadVolumeArgument fails.
+struct HeadComparison
+{
+  HeadScene Head;
+  vtkSmartPointer<vtkVolumeMapper> FixedPoint;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkRenderer* Renderer = nullptr;
+
+  /// Points the renderer's camera at the head (SetupCamera).
+  void View(double azimuth, double elevation, bool parallel) const;
+  /// CompareMappers with the fixed-point mapper as the reference and SliceCast's as the
+  /// candidate.
+  MapperComparison Compare() const;
+};
+HeadComparison MakeHeadComparison(int argc, char* argv[]);
 
 /// The verdict of a feature test (clipping, cropping, intermixed geometry): `with` compares
 /// the feature's image with the fixed-point mapper's, which must reach 33 dB off the box

@@ -6,15 +6,11 @@
 // Usage: TestSliceCastClipping COLIN27
 #include "ImageComparison.h"
 #include "MapperComparison.h"
-#include "SceneSetup.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkPlane.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
@@ -39,38 +35,33 @@ vtkSmartPointer<vtkPlane> Plane(const double origin[3], double nx, double ny, do
 
 int main(int argc, char* argv[])
 {
-  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
-  fixedMapper->SetInputData(head.Data);
-  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
-  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
 
   int failures = 0;
   auto check = [&](const std::string& what, const std::vector<vtkSmartPointer<vtkPlane>>& planes) {
     for (bool parallel : { false, true })
     {
-      slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel);
+      scene.View(35.0, 20.0, parallel);
       head.Mapper->RemoveAllClippingPlanes();
-      fixedMapper->RemoveAllClippingPlanes();
-      const slicecast::testing::MapperComparison whole =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      scene.FixedPoint->RemoveAllClippingPlanes();
+      const slicecast::testing::MapperComparison whole = scene.Compare();
       for (const auto& p : planes)
       {
         head.Mapper->AddClippingPlane(p);
-        fixedMapper->AddClippingPlane(p);
+        scene.FixedPoint->AddClippingPlane(p);
       }
-      const slicecast::testing::MapperComparison m =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison m = scene.Compare();
       const bool ok = slicecast::testing::FeatureShowsAndMatches(
         what + ", " + (parallel ? "parallel" : "perspective"), m, whole, "the unclipped image", 20);
       failures += ok ? 0 : 1;
     }
     head.Mapper->RemoveAllClippingPlanes();
-    fixedMapper->RemoveAllClippingPlanes();
+    scene.FixedPoint->RemoveAllClippingPlanes();
   };
 
   double centre[3];

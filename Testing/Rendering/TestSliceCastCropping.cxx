@@ -6,13 +6,9 @@
 // Usage: TestSliceCastCropping COLIN27
 #include "ImageComparison.h"
 #include "MapperComparison.h"
-#include "SceneSetup.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkImageData.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
@@ -21,15 +17,12 @@
 
 int main(int argc, char* argv[])
 {
-  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> fixed = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
-  fixed->SetInputData(head.Data);
-  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
-  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
 
   // Planes at about a third and two thirds of the head along each axis, in data coordinates.
   double bounds[6];
@@ -55,19 +48,17 @@ int main(int argc, char* argv[])
   for (const Flags& flags : sets)
     for (bool parallel : { false, true })
     {
-      slicecast::SetupCamera(renderer, head.Volume, 35.0, 25.0, parallel);
+      scene.View(35.0, 25.0, parallel);
       head.Mapper->CroppingOff();
-      fixed->CroppingOff();
-      const slicecast::testing::MapperComparison whole =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
-      for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), fixed.GetPointer() })
+      scene.FixedPoint->CroppingOff();
+      const slicecast::testing::MapperComparison whole = scene.Compare();
+      for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), scene.FixedPoint.GetPointer() })
       {
         m->CroppingOn();
         m->SetCroppingRegionPlanes(planes);
         (m->*flags.Set)();
       }
-      const slicecast::testing::MapperComparison m =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
+      const slicecast::testing::MapperComparison m = scene.Compare();
       const bool ok = slicecast::testing::FeatureShowsAndMatches(
         std::string(flags.Name) + ", " + (parallel ? "parallel" : "perspective"), m, whole, "the uncropped image", 50);
       failures += ok ? 0 : 1;

@@ -7,14 +7,10 @@
 // Usage: TestSliceCastGradientOpacity COLIN27
 #include "ImageComparison.h"
 #include "MapperComparison.h"
-#include "SceneSetup.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkImageData.h>
 #include <vtkPiecewiseFunction.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -24,15 +20,12 @@
 
 int main(int argc, char* argv[])
 {
-  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
-  fixedMapper->SetInputData(head.Data);
-  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
-  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
   vtkVolumeProperty* property = head.Volume->GetProperty();
   double range[2];
   head.Data->GetScalarRange(range);
@@ -48,19 +41,16 @@ int main(int argc, char* argv[])
   auto check = [&](const std::string& what) {
     for (bool parallel : { false, true })
     {
-      slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel);
+      scene.View(35.0, 20.0, parallel);
       property->DisableGradientOpacityOn();
-      const slicecast::testing::MapperComparison off =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison off = scene.Compare();
       property->DisableGradientOpacityOff();
-      const slicecast::testing::MapperComparison on =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison on = scene.Compare();
       const std::string label = what + ", " + (parallel ? "parallel" : "perspective");
       failures += slicecast::testing::FeatureShowsAndMatches(label, on, off, "the image without it", 20) ? 0 : 1;
       // Off again: the image without gradient opacity, exactly.
       property->DisableGradientOpacityOn();
-      const slicecast::testing::MapperComparison again =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison again = scene.Compare();
       const bool same = again.Candidate == off.Candidate;
       std::printf("%s, turned off again: %s\n", label.c_str(), same ? "the image without it, ok" : "a different image, FAIL");
       failures += same ? 0 : 1;

@@ -6,13 +6,10 @@
 //
 // Usage: TestSliceCastShading COLIN27
 #include "MapperComparison.h"
-#include "SceneSetup.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkLight.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -21,15 +18,12 @@
 
 int main(int argc, char* argv[])
 {
-  slicecast::testing::HeadScene head = slicecast::testing::MakeHeadScene(argc, argv);
+  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
-  fixedMapper->SetInputData(head.Data);
-  vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 300, 280, true);
-  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
   vtkVolumeProperty* property = head.Volume->GetProperty();
   property->SetAmbient(0.2);
   property->SetDiffuse(0.8);
@@ -40,13 +34,11 @@ int main(int argc, char* argv[])
   auto check = [&](const std::string& what) {
     for (bool parallel : { false, true })
     {
-      slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel);
+      scene.View(35.0, 20.0, parallel);
       property->ShadeOff();
-      const slicecast::testing::MapperComparison flat =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison flat = scene.Compare();
       property->ShadeOn();
-      const slicecast::testing::MapperComparison m =
-        slicecast::testing::CompareMappers(window, renderer, head.Volume, fixedMapper, head.Mapper);
+      const slicecast::testing::MapperComparison m = scene.Compare();
       failures += slicecast::testing::FeatureShowsAndMatches(
                     what + ", " + (parallel ? "parallel" : "perspective"), m, flat, "the unshaded image", 20)
         ? 0
@@ -62,10 +54,10 @@ int main(int argc, char* argv[])
   side->SetColor(1.0, 0.6, 0.3);
   side->SetIntensity(0.7);
   side->SetAmbientColor(1.0, 1.0, 1.0);
-  renderer->AddLight(side);
-  renderer->TwoSidedLightingOff();
+  scene.Renderer->AddLight(side);
+  scene.Renderer->TwoSidedLightingOff();
   check("headlight and a coloured side light, one-sided");
-  renderer->TwoSidedLightingOn();
+  scene.Renderer->TwoSidedLightingOn();
   head.Volume->SetOrientation(10.0, 25.0, -15.0);
   head.Volume->SetPosition(5.0, -8.0, 2.0);
   check("two lights, rotated volume");
