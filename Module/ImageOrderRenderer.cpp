@@ -326,9 +326,7 @@ bool ImageOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
 
   // Bands of rows, about eight per thread, handed out as threads free up.
   const int h = camera.Height;
-  const int threads = settings.Threads > 0
-    ? settings.Threads
-    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = ResolveThreadCount(settings.Threads);
   this->Pool.SetThreadCount(threads);
   this->ThreadCounts.assign(threads, FrameCounters{});
   const int bandRows = threads == 1 ? h : std::max(1, (h + 8 * threads - 1) / (8 * threads));

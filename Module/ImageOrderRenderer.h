@@ -1,8 +1,14 @@
 // The baselines: image-order ray casting with a min-max octree and 3D (trilinear)
 // interpolation, the paper's "octree-3D" peer, and the reference image for quality figures.
+// Test and benchmark oracles, not part of the library users link (SliceCastOracles).
 #pragma once
 
-#include "Renderer.h"
+#include "FrameCounters.h"
+#include "Image.h"
+#include "RenderSettings.h"
+#include "ViewSetup.h"
+#include "VolumeScene.h"
+#include "WorkerPool.h"
 
 #include <vector>
 
@@ -52,8 +58,9 @@ struct ImageOrderSettings
 ///
 /// Threads: rows are handed out in bands over RenderSettings::Threads; a pixel's samples do
 /// not depend on the bands, so the image is bit-identical for any thread count. One Render
-/// at a time per renderer; memory is reused between frames. Limits: one component, no
-/// shading, gradient opacity, cropping or clipping planes (as ObjectOrderRenderer).
+/// at a time per renderer; memory is reused between frames. Limits: one component, composite
+/// only; no shading, gradient opacity, cropping or clipping planes (all of which
+/// ObjectOrderRenderer has).
 class ImageOrderRenderer
 {
 public:

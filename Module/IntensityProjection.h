@@ -42,6 +42,8 @@ struct RayTally
 class IntensityProjection
 {
 public:
+  /// Composite over no transfer function: a placeholder until a frame assigns its own.
+  IntensityProjection() = default;
   /// `averageRange`: the scalars the average counts (vtkVolumeMapper's AverageIPScalarRange).
   IntensityProjection(BlendMode mode, const TransferFunction& tf, const ScalarMapping& mapping,
     double averageLo = -std::numeric_limits<double>::infinity(),
@@ -110,11 +112,12 @@ public:
 private:
   float Scaled(float v) const { return (v - this->Offset) * this->Scale; }
 
-  BlendMode Mode;
-  const TransferFunction* Function;
-  EntryLookup Lookup;
-  float Offset, Scale;
-  double AverageLo, AverageHi;
+  BlendMode Mode = BlendMode::Composite;
+  const TransferFunction* Function = nullptr;
+  EntryLookup Lookup{ ScalarMapping{} };
+  float Offset = 0.0f, Scale = 0.0f;
+  double AverageLo = -std::numeric_limits<double>::infinity();
+  double AverageHi = std::numeric_limits<double>::infinity();
 };
 
 } // namespace slicecast

@@ -1,5 +1,7 @@
 // The reference: one ray at a time over every slice, no octree, no range tree.
-#include "Renderer.h"
+#include "PerRayRenderer.h"
+
+#include "Frame.h"
 #include "SegmentScanner.h"
 
 #include <algorithm>
@@ -11,27 +13,19 @@ namespace
 {
 
 template <class T, Interpolation I, bool Perspective>
-void WalkRays(const VolumeScene& scene, const ViewSetup& view, const ClassificationTable& table,
-  const SampleLight& light, const ChannelTables& mix, const RenderSettings& settings, RGBAImage& image)
+void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings& settings, RGBAImage& image)
 {
-  // Independent components: every channel's light (channel 0's is `light`).
-  std::array<ShadingTable, 3> channelShades;
-  std::array<SampleLight, 4> channelLight;
-  bool channelsLit = false;
-  if (scene.ChannelCount() > 1 && scene.Components() == ComponentMode::Independent)
-  {
-    channelLight[0] = light;
-    channelsLit = light.IsOn();
-    for (int k = 1; k < scene.ChannelCount(); ++k)
-    {
-      channelLight[k] = PrepareChannelLight(scene, settings, k, channelShades[k - 1]);
-      channelsLit = channelsLit || channelLight[k].IsOn();
-    }
-  }
+  const ViewSetup& view = frame.View;
+  const ClassificationTable& table = frame.Table;
+  const SampleLight& light = frame.Light;
+  const ChannelTables& mix = frame.Mix;
+  const std::array<SampleLight, 4>& channelLight = frame.ChannelLight;
+  const bool channelsLit = frame.ChannelsLit;
+  const ChannelExtremes* extremes = frame.Extremes.get();
+  const IntensityProjection& projection = frame.Projection;
+  const std::vector<glm::dvec4>& planes = frame.Planes;
   const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
-  std::unique_ptr<ChannelExtremes> extremes;
-  if (scene.ChannelCount() > 1 && (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum))
-    extremes = std::make_unique<ChannelExtremes>(scene, settings);
+  const bool mid = frame.MidSlices;
   std::vector<EntryLookup> lookups;
   for (int k = 1; k < scene.ChannelCount(); ++k)
     lookups.emplace_back(scene.ChannelMapping(k));
@@ -41,9 +35,6 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
     volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
   const T* data = volume.First<T>();
-  const IntensityProjection projection(
-    settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
-  const std::vector<glm::dvec4> planes = view.SlicePlanes(volume, settings.ClipPlanes);
   const int n = view.SliceCount();
   for (int t = 0; t < view.Height(); ++t)
   {
@@ -61,11 +52,7 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
       {
         split = view.Direction()[a] > 0.0 ? 0 : n;
       }
-      const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite && !multi;
-      const double share = mid ? 0.5 : 1.0;
-      const float units = Perspective
-        ? static_cast<float>(view.SampleSpacing(s, t) / scene.Transfer().UnitDistance * share)
-        : 0.0f;
+      const float units = Perspective ? frame.PixelUnits[std::size_t(t) * view.Width() + s] : 0.0f;
       glm::vec4& pixel = image.At(s, t);
       RayTally tally;
       RayTally tallies[4]; // several components, maximum or minimum
@@ -150,10 +137,10 @@ void WalkRays(const VolumeScene& scene, const ViewSetup& view, const Classificat
         if (mid && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
-          const int mid = lookup.template operator()<T>(0.5f * (previous + value));
+          const int halfway = lookup.template operator()<T>(0.5f * (previous + value));
           const LightFactors between = light.IsOn() ? lightOn(c - dir).Mean(here) : LightFactors{};
           done = AccumulateSample<Perspective>(
-            table, mid, units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
+            table, halfway, units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
           if (done)
             return;
         }
@@ -182,35 +169,34 @@ bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSe
   RGBAImage& image)
 {
   image.Reset(std::max(camera.Width, 0), std::max(camera.Height, 0));
-  ViewSetup view;
-  if (!scene.IsReady() || !view.Compute(scene.GetVolume(), camera))
+  // Every slice is sampled: RenderSettings::SliceStride is not the reference's.
+  RenderSettings everySlice = settings;
+  everySlice.SliceStride = 1;
+  Frame frame;
+  if (!frame.Prepare(scene, camera, everySlice))
   {
     return false;
   }
-  ClassificationTable table;
-  const bool mid = settings.MidSlices && settings.Blend == BlendMode::Composite && scene.ChannelCount() == 1;
-  table.Build(scene.Transfer(), camera.Parallel ? view.ParallelSpacing() * (mid ? 0.5 : 1.0) : scene.Transfer().UnitDistance);
-  ShadingTable shades;
-  const SampleLight light = PrepareLight(scene, settings, shades);
-  std::vector<ClassificationTable> others;
-  const ChannelTables mix = PrepareChannels(scene, table, others, camera.Parallel,
-    camera.Parallel ? view.ParallelSpacing() : scene.Transfer().UnitDistance);
+  if (!camera.Parallel)
+  {
+    frame.ComputePixelUnits(0, camera.Height);
+  }
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
     using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;
     if (camera.Parallel)
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, false>(scene, view, table, light, mix, settings, image);
+        WalkRays<T, Interpolation::Linear, false>(scene, frame, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, false>(scene, view, table, light, mix, settings, image);
+        WalkRays<T, Interpolation::Nearest, false>(scene, frame, settings, image);
     }
     else
     {
       if (linear)
-        WalkRays<T, Interpolation::Linear, true>(scene, view, table, light, mix, settings, image);
+        WalkRays<T, Interpolation::Linear, true>(scene, frame, settings, image);
       else
-        WalkRays<T, Interpolation::Nearest, true>(scene, view, table, light, mix, settings, image);
+        WalkRays<T, Interpolation::Nearest, true>(scene, frame, settings, image);
     }
   });
   return true;

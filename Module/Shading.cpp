@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace slicecast
 {
@@ -119,10 +118,7 @@ void GradientField::Build(const Volume& volume, int threads)
   const double meanSpacing = (glm::length(J[0]) + glm::length(J[1]) + glm::length(J[2])) / 3.0;
   this->MaximumMagnitude = 0.25 * (range[1] - range[0]);
   this->MagnitudeScale = range[1] > range[0] ? 255.0 / this->MaximumMagnitude * meanSpacing : 1.0;
-  if (threads <= 0)
-  {
-    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  }
+  threads = ResolveThreadCount(threads);
   const int slabs = std::max(1, std::min(threads, volume.Dimensions[2]));
   WorkerPool pool;
   pool.SetThreadCount(slabs);

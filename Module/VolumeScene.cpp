@@ -1,7 +1,6 @@
-#include "Renderer.h"
+#include "VolumeScene.h"
 
 #include <algorithm>
-#include <sstream>
 
 namespace slicecast
 {
@@ -111,140 +110,6 @@ const GradientField& VolumeScene::Gradients(int threads) const
   return this->Field;
 }
 
-ChannelExtremes::ChannelExtremes(const VolumeScene& scene, const RenderSettings& settings)
-  : Mode(scene.Components())
-  , Channels(scene.ChannelCount())
-  , Maximum(settings.Blend == BlendMode::Maximum)
-  , Scene(scene)
-{
-  for (int k = 0; k < this->Channels; ++k)
-  {
-    if (k == 0 || this->Mode == ComponentMode::Independent)
-      this->Projections.emplace_back(settings.Blend, scene.ChannelTransfer(k), scene.ChannelMapping(k));
-    this->Lookups.emplace_back(scene.ChannelMapping(k));
-  }
-}
-
-void ChannelExtremes::Take(RayTally* tallies, const int* entries, const float* values) const
-{
-  if (this->Mode == ComponentMode::Independent)
-  {
-    for (int k = 0; k < this->Channels; ++k)
-      if (entries[k] >= 0)
-        this->Projections[k].Extreme(tallies[k], values[k]);
-    return;
-  }
-  if (entries[0] < 0 || !this->Projections[0].Extreme(tallies[0], values[0]))
-    return;
-  for (int k = 1; k < this->Channels; ++k) // the tuple at the new extreme
-  {
-    tallies[k].Value = values[k];
-    tallies[k].Taken = entries[k] >= 0 ? 1 : 0;
-  }
-}
-
-glm::vec4 ChannelExtremes::Pixel(const RayTally* tallies) const
-{
-  if (this->Mode == ComponentMode::Independent)
-  {
-    glm::vec3 rgb(0.0f);
-    float sum = 0.0f;
-    for (int k = 0; k < this->Channels; ++k)
-    {
-      const glm::vec4 p = this->Projections[k].Pixel(tallies[k]) * this->Scene.ChannelWeight(k);
-      rgb += glm::vec3(p);
-      sum += p.a;
-    }
-    return glm::vec4(glm::min(rgb, glm::vec3(1.0f)), std::min(sum, 1.0f));
-  }
-  if (tallies[0].Taken == 0)
-    return glm::vec4(0.0f);
-  const glm::vec4 p = this->Projections[0].Pixel(tallies[0]);
-  if (this->Mode == ComponentMode::ColorAndOpacity)
-  {
-    if (tallies[1].Taken == 0)
-      return glm::vec4(0.0f);
-    const int e = this->Lookups[1].operator()<float>(tallies[1].Value);
-    return glm::vec4(this->Scene.ChannelTransfer(1).Color[e] * p.a, p.a);
-  }
-  const glm::vec3 rgb =
-    glm::clamp(glm::vec3(tallies[1].Value, tallies[2].Value, tallies[3].Value) * (1.0f / 255.0f), 0.0f, 1.0f);
-  return glm::vec4(rgb * p.a, p.a);
-}
-
-SampleLight PrepareChannelLight(
-  const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades)
-{
-  SampleLight light;
-  const bool gradientOpacity = !scene.ChannelTransfer(k).GradientOpacity.empty();
-  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
-  {
-    return light;
-  }
-  const GradientField& field = scene.ChannelGradients(k, settings.Threads);
-  light.Normals = field.Normals.data();
-  light.Magnitudes = field.Magnitudes.data();
-  light.Components = scene.ChannelVolume(k).Components;
-  if (gradientOpacity)
-  {
-    light.GradientOpacity = scene.ChannelTransfer(k).GradientOpacity.data();
-  }
-  if (settings.Light.Shade)
-  {
-    Lighting lighting = settings.Light;
-    const glm::dvec4& m = settings.ChannelMaterials[k - 1];
-    lighting.Ambient = m.x, lighting.Diffuse = m.y, lighting.Specular = m.z, lighting.SpecularPower = m.w;
-    shades.Build(lighting, scene.GetVolume().DataToWorld);
-    light.Shades = &shades;
-  }
-  return light;
-}
-
-ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
-  std::vector<ClassificationTable>& others, bool parallel, double spacing)
-{
-  ChannelTables t;
-  t.Mode = scene.Components();
-  t.Count = scene.ChannelCount();
-  t.Tables[0] = &first;
-  t.Weights[0] = scene.ChannelWeight(0);
-  const bool tables = t.Mode != ComponentMode::RGBA; // RGBA's colour channels are read as they are
-  others.resize(tables ? t.Count - 1 : 0);
-  for (int k = 1; k < t.Count && tables; ++k)
-  {
-    const TransferFunction& tf = scene.ChannelTransfer(k);
-    others[k - 1].Build(tf, parallel ? spacing : tf.UnitDistance);
-    t.Tables[k] = &others[k - 1];
-    t.Weights[k] = scene.ChannelWeight(k);
-    t.UnitRatio[k] = static_cast<float>(scene.Transfer().UnitDistance / tf.UnitDistance);
-  }
-  return t;
-}
-
-SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, ShadingTable& shades)
-{
-  SampleLight light;
-  const bool gradientOpacity = !scene.Transfer().GradientOpacity.empty();
-  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
-  {
-    return light;
-  }
-  const GradientField& field = scene.Gradients(settings.Threads);
-  light.Normals = field.Normals.data();
-  light.Magnitudes = field.Magnitudes.data();
-  light.Components = scene.GetVolume().Components;
-  if (gradientOpacity)
-  {
-    light.GradientOpacity = scene.Transfer().GradientOpacity.data();
-  }
-  if (settings.Light.Shade)
-  {
-    shades.Build(settings.Light, scene.GetVolume().DataToWorld);
-    light.Shades = &shades;
-  }
-  return light;
-}
-
 bool VolumeScene::SetTransferFunctions(
   const std::vector<TransferFunction>& tfs, const std::vector<float>& weights, std::string* why)
 {
@@ -342,39 +207,6 @@ bool VolumeScene::IsReady() const
     if (c.Function.Size() != c.Map.TableSize || c.Function.Size() == 0)
       return false;
   return true;
-}
-
-std::string FrameCounters::ToString() const
-{
-  std::ostringstream os;
-  os << "nodes_visited=" << this->NodesVisited << " skipped_empty=" << this->NodesSkippedEmpty
-     << " skipped_opaque=" << this->NodesSkippedOpaque << " skipped_intensity=" << this->NodesSkippedIntensity << " culled=" << this->NodesCulled << " clipped=" << this->NodesClipped
-     << " range_queries=" << this->RangeQueries << " leaves=" << this->LeavesRendered
-     << " slice_segments=" << this->SliceSegments << " scanlines=" << this->Scanlines
-     << " scanlines_opaque=" << this->ScanlinesOpaque << " samples=" << this->Samples
-     << " samples_transparent=" << this->SamplesTransparent
-     << " pixels_terminated=" << this->PixelsTerminated << " pixels_at_geometry=" << this->PixelsAtGeometry;
-  return os.str();
-}
-
-FrameCounters& FrameCounters::operator+=(const FrameCounters& o)
-{
-  this->NodesVisited += o.NodesVisited;
-  this->NodesSkippedEmpty += o.NodesSkippedEmpty;
-  this->NodesSkippedOpaque += o.NodesSkippedOpaque;
-  this->NodesSkippedIntensity += o.NodesSkippedIntensity;
-  this->NodesCulled += o.NodesCulled;
-  this->NodesClipped += o.NodesClipped;
-  this->RangeQueries += o.RangeQueries;
-  this->LeavesRendered += o.LeavesRendered;
-  this->SliceSegments += o.SliceSegments;
-  this->Scanlines += o.Scanlines;
-  this->ScanlinesOpaque += o.ScanlinesOpaque;
-  this->Samples += o.Samples;
-  this->SamplesTransparent += o.SamplesTransparent;
-  this->PixelsTerminated += o.PixelsTerminated;
-  this->PixelsAtGeometry += o.PixelsAtGeometry;
-  return *this;
 }
 
 } // namespace slicecast

@@ -6,6 +6,11 @@
 namespace slicecast
 {
 
+int ResolveThreadCount(int requested)
+{
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 WorkerPool::~WorkerPool()
 {
   this->SetThreadCount(1);

@@ -10,6 +10,10 @@
 namespace slicecast
 {
 
+/// The threads a setting asks for (RenderSettings::Threads and the like): `requested` when it is
+/// positive, else one per hardware thread, at least 1.
+int ResolveThreadCount(int requested);
+
 /// Runs tasks 0 .. n-1 on the calling thread and the pool's workers, each task on one
 /// thread, handed out in order as threads become free; returns when all are done. Workers
 /// are started once and wait between runs, so a frame starts no threads. Not reentrant:

@@ -13,6 +13,6 @@ add_executable(SliceCastEngineTests
   ScanlineSamplerTest.cpp
   ShadingTest.cpp
   ViewSetupTest.cpp)
-target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine GTest::gtest GTest::gtest_main)
+target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine SliceCastOracles GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(SliceCastEngineTests DISCOVERY_TIMEOUT 60)

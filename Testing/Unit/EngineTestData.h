@@ -1,6 +1,7 @@
 // Procedural volumes, transfer functions and cameras for the engine tests.
 #pragma once
 
+#include "PerRayRenderer.h"
 #include "Renderer.h"
 
 #include <glm/glm.hpp>

@@ -1,0 +1,369 @@
+// What the samples of a run of a scanline's pixels do to their pixels: the five compositors
+// of the object-order traversal (Traversal.cpp, which alone includes this file).
+#pragma once
+
+#include "Frame.h"
+#include "RenderSettings.h"
+#include "ScanlineSampler.h"
+#include "SliceResampler.h"
+#include "Traversal.h"
+#include "VolumeScene.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+namespace slicecast
+{
+
+/// The samples of one run of a scanline's open pixels, as the kernels write them: table
+/// entries (-1 for NaN), interpolated scalars, perspective-corrected opacities, and the other
+/// channels' entries and scalars. Room for the kernel's last group of eight.
+struct RunSamples
+{
+  static constexpr int Chunk = 64; // pixels resampled per call of the kernel
+  int Entries[Chunk + 8];
+  float Alphas[Chunk + 8]; // perspective: the corrected opacities of the entries
+  float Values[Chunk + 8]; // MidSlices, blend modes, components: the interpolated scalars
+  int ChannelEntries[3][Chunk + 8];
+  float ChannelValues[3][Chunk + 8];
+};
+
+/// The five ways a run's samples reach their pixels, one per sample path of the traversal:
+/// Composite (one component, lit or not), Channels (several components), Mid (MidSlices),
+/// Project (maximum, minimum, additive, average) and ProjectChannels (several components'
+/// maximum and minimum). Each takes pixels [first, first + n) of a row, whose samples are in
+/// Samples, classifies them with the frame's tables and composites or tallies them; pixels
+/// that can change no more are closed in the band (early termination, leaping).
+template <class T, Interpolation I, bool Perspective>
+class Compositors
+{
+public:
+  Compositors(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
+    Band& band, const SliceResampler<T, I>& resampler, const EntryLookup& lookup, bool leaping)
+    : Scene(scene)
+    , Settings(settings)
+    , F(frame)
+    , Rays(rays)
+    , B(band)
+    , Resampler(resampler)
+    , Lookup(lookup)
+    , Data(scene.GetVolume().First<T>())
+    , SliceStride(scene.GetVolume().Stride(frame.View.Axis()))
+    , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
+    , Projection(frame.Projection)
+    , Leaping(leaping)
+  {
+  }
+
+  RunSamples Samples;
+
+  // Classifies and composites pixels [first, first + n) of a row from their table entries;
+  // Lit: with shading or gradient opacity, from the gradients of the slice at sliceOffset.
+  template <bool Lit>
+  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points,
+    std::ptrdiff_t sliceOffset)
+  {
+    FrameCounters& count = this->B.Count;
+    const ClassificationTable& table = this->F.Table;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    count.Samples += n;
+    if (Perspective)
+      this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n, this->Samples.Alphas);
+    for (int i = 0; i < n; ++i)
+    {
+      const int e = this->Samples.Entries[i];
+      if (e < 0)
+        continue; // NaN
+      const int s = first + i;
+      const float alpha = Perspective ? this->Samples.Alphas[i] : table.Corrected[e].a;
+      if (!(alpha > 0.0f))
+      {
+        ++count.SamplesTransparent;
+        continue;
+      }
+      glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
+      if constexpr (Lit)
+      {
+        sample = this->LightOf(points, s, sliceOffset).Apply(sample);
+        if (!(sample.a > 0.0f))
+        {
+          ++count.SamplesTransparent;
+          continue;
+        }
+      }
+      this->Accumulate(pixels, s, sample, bandRow, terminate, threshold);
+    }
+  }
+
+  // Several components: mixes the channels' entries and values of pixels [first, first + n)
+  // (MixChannels), lights (dependent components), composites.
+  void Channels(int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points,
+    std::ptrdiff_t sliceOffset)
+  {
+    FrameCounters& count = this->B.Count;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    const int channels = this->Scene.ChannelCount();
+    count.Samples += std::uint64_t(n) * channels;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      int entries[4] = { 0, 0, 0, 0 };
+      float values[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+      this->GatherChannels(i, entries, values);
+      // Independent components lit: each channel's light at the sample; dependent ones: the
+      // opacity channel's, on the mixed sample.
+      LightFactors lights[4];
+      if (this->F.ChannelsLit)
+      {
+        float u, v;
+        points.At<Perspective>(s, u, v);
+        for (int k = 0; k < channels; ++k)
+          lights[k] = this->F.ChannelLight[k].At(this->Resampler, sliceOffset, u, v);
+      }
+      glm::vec4 sample = MixChannels<Perspective>(
+        this->F.Mix, entries, values, Perspective ? units[s] : 0.0f, this->F.ChannelsLit ? lights : nullptr);
+      if (this->F.Mix.Mode != ComponentMode::Independent && this->F.Light.IsOn() && sample.a > 0.0f)
+        sample = this->LightOf(points, s, sliceOffset).Apply(sample);
+      if (!(sample.a > 0.0f))
+      {
+        ++count.SamplesTransparent;
+        continue;
+      }
+      this->Accumulate(pixels, s, sample, bandRow, terminate, threshold);
+    }
+  }
+
+  // MidSlices: before each pixel's slice sample, its ray's sample halfway back to slice
+  // c - dir, the mean of the two slice samples. The ray's sample on c - dir was taken just
+  // before, unless that slice's block was skipped as empty; then it is taken here.
+  void Mid(
+    int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points)
+  {
+    const SampleLight& light = this->F.Light;
+    const ViewSetup& view = this->F.View;
+    const bool lit = light.IsOn();
+    FrameCounters& count = this->B.Count;
+    const ClassificationTable& table = this->F.Table;
+    const bool terminate = this->Settings.EarlyTermination;
+    const float threshold = this->Settings.TerminationOpacity;
+    const std::size_t row = std::size_t(t) * view.Width();
+    float* prevValue = &this->Rays.PrevValue[row];
+    int* prevSlice = &this->Rays.PrevSlice[row];
+    const bool previousExists = c - dir >= 0 && c - dir < view.SliceCount();
+    const T* previousPlane = this->Data + (previousExists ? c - dir : c) * this->SliceStride;
+    // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
+    int w0 = 0, w1 = -1;
+    auto sampleBefore = [&](int s, float& value) {
+      if (this->Settings.Crop.On)
+        return SampleOnSlice<T, I, Perspective>(view, this->Resampler, this->Lookup, this->F.Planes,
+          this->Settings.Crop, previousPlane, c - dir, t, s, value);
+      if (w1 < w0)
+      {
+        WholeSliceInterval<Perspective>(
+          view, this->Resampler.LastOfU(), this->Resampler.LastOfV(), this->F.Planes, c - dir, t, w0, w1);
+        w1 = std::max(w1, w0); // empty, but now known
+      }
+      if (s < w0 || s >= w1)
+        return false;
+      int entry;
+      SampleRun<T, I, Perspective>(
+        this->Resampler, this->Lookup, previousPlane, RowPoints(view.Slice(c - dir), t, Perspective), s, 1, &entry, &value);
+      return true;
+    };
+    // Counted here, where the counts can stay in registers, and added to the band's at the end.
+    std::uint64_t samples = n, transparent = 0, terminated = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      const float value = this->Samples.Values[i];
+      float previous = prevValue[s];
+      const bool hasPrevious = prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous));
+      prevSlice[s] = c;
+      prevValue[s] = value;
+      const float u = Perspective ? units[s] : 0.0f;
+      glm::vec4& p = pixels[s];
+      bool opaque = false;
+      // Lit: the slice sample's light, and the mid sample's, the mean of its two slice samples'.
+      LightFactors here, between;
+      if (lit)
+      {
+        float su, sv;
+        points.At<Perspective>(s, su, sv);
+        here = light.At(this->Resampler, c * this->SliceStride, su, sv);
+        if (hasPrevious)
+        {
+          RowPoints(view.Slice(c - dir), t, Perspective).At<Perspective>(s, su, sv);
+          between = light.At(this->Resampler, (c - dir) * this->SliceStride, su, sv).Mean(here);
+        }
+      }
+      if (hasPrevious)
+      {
+        ++samples;
+        const int mid = this->Lookup.template operator()<T>(0.5f * (previous + value));
+        opaque = AccumulateSample<Perspective>(
+          table, mid, u, lit ? &between : nullptr, p, terminate, threshold, transparent);
+      }
+      if (!opaque)
+        opaque = AccumulateSample<Perspective>(
+          table, this->Samples.Entries[i], u, lit ? &here : nullptr, p, terminate, threshold, transparent);
+      if (opaque)
+      {
+        ++terminated;
+        this->B.Close(s, bandRow);
+      }
+    }
+    count.Samples += samples;
+    count.SamplesTransparent += transparent;
+    count.PixelsTerminated += terminated;
+  }
+
+  // The other blend modes: pixels [first, first + n) of row t take their samples' values.
+  void Project(int first, int n, int t, const float* units, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    count.Samples += n;
+    RayTally* tallies = &this->Rays.Tallies[std::size_t(t) * this->F.View.Width()];
+    const IntensityProjection& projection = this->Projection;
+    switch (projection.Blend())
+    {
+      case BlendMode::Maximum:
+      case BlendMode::Minimum:
+        for (int i = 0; i < n; ++i)
+        {
+          const int e = this->Samples.Entries[i];
+          if (e >= 0 && projection.Extreme(tallies[first + i], this->Samples.Values[i]))
+            this->ReachExtreme(first + i, bandRow, e);
+        }
+        break;
+      case BlendMode::Additive:
+      {
+        const ClassificationTable& table = this->F.Table;
+        if (Perspective)
+          this->CorrectOpacity(
+            table.LogTransparency.data(), this->Samples.Entries, units + first, n, this->Samples.Alphas);
+        for (int i = 0; i < n; ++i)
+        {
+          const int e = this->Samples.Entries[i];
+          if (e < 0)
+            continue;
+          const float alpha = Perspective ? this->Samples.Alphas[i] : table.Corrected[e].a;
+          if (!(alpha > 0.0f))
+          {
+            ++count.SamplesTransparent;
+            continue;
+          }
+          if (projection.Add(tallies[first + i], this->Samples.Values[i], alpha) && this->Settings.EarlyTermination)
+          {
+            ++count.PixelsTerminated;
+            this->B.Close(first + i, bandRow);
+          }
+        }
+        break;
+      }
+      case BlendMode::Average:
+        for (int i = 0; i < n; ++i)
+          if (this->Samples.Entries[i] >= 0)
+            projection.Average(tallies[first + i], this->Samples.Values[i], this->Samples.Entries[i]);
+        break;
+      case BlendMode::Composite: break;
+    }
+  }
+
+  // Maximum and minimum of several components (ChannelExtremes); dependent ones leap and
+  // close by channel 0's extreme, as one component does.
+  void ProjectChannels(int first, int n, int t, int bandRow)
+  {
+    FrameCounters& count = this->B.Count;
+    const int channels = this->Scene.ChannelCount();
+    count.Samples += std::uint64_t(n) * channels;
+    RayTally* tallies = &this->Rays.Tallies[std::size_t(t) * this->F.View.Width() * channels];
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      int entries[4] = { 0, 0, 0, 0 };
+      float values[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+      this->GatherChannels(i, entries, values);
+      RayTally* mine = tallies + std::size_t(s) * channels;
+      const int before = mine[0].Taken;
+      const float extreme = mine[0].Value;
+      this->F.Extremes->Take(mine, entries, values);
+      const int e = entries[0];
+      const bool beyond = e >= 0 && (before == 0 || mine[0].Value != extreme);
+      if (this->Leaping && beyond)
+        this->ReachExtreme(s, bandRow, e);
+    }
+  }
+
+private:
+  // The light of pixel s's sample on the slice whose voxel (0, 0) is at sliceOffset.
+  LightFactors LightOf(const RowPoints& points, int s, std::ptrdiff_t sliceOffset) const
+  {
+    float u, v;
+    points.At<Perspective>(s, u, v);
+    return this->F.Light.At(this->Resampler, sliceOffset, u, v);
+  }
+
+  // Composites a visible sample into pixel s and closes the pixel once it is opaque (the
+  // settings' termination and threshold, which the callers read once: stores to the image
+  // could otherwise alias them).
+  void Accumulate(glm::vec4* pixels, int s, const glm::vec4& sample, int bandRow, bool terminate, float threshold)
+  {
+    glm::vec4& p = pixels[s];
+    CompositeFrontToBack(p, sample);
+    if (terminate && p.a >= threshold)
+    {
+      ++this->B.Count.PixelsTerminated;
+      this->B.Close(s, bandRow);
+    }
+  }
+
+  // Pixel s's ray has a new extreme, of table entry e: the tiles learn it, and a ray whose
+  // extreme has reached a transparent end of the table (every entry from it up, for the
+  // maximum; down, for the minimum) stays transparent whatever it meets next: it is done.
+  void ReachExtreme(int s, int bandRow, int e)
+  {
+    this->B.Extremes.Reach(s, bandRow, e);
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    const bool maximum = this->Projection.Blend() == BlendMode::Maximum;
+    if (this->Settings.EarlyTermination &&
+      (maximum ? empty.IsTransparent(e, this->Scene.Mapping().TableSize - 1) : empty.IsTransparent(0, e)))
+    {
+      ++this->B.Count.PixelsTerminated;
+      this->B.Close(s, bandRow);
+    }
+  }
+
+  // Pixel i of the run's channel entries and values, channel 0 first.
+  void GatherChannels(int i, int* entries, float* values) const
+  {
+    entries[0] = this->Samples.Entries[i];
+    values[0] = this->Samples.Values[i];
+    for (int k = 1; k < this->Scene.ChannelCount(); ++k)
+    {
+      entries[k] = this->Samples.ChannelEntries[k - 1][i];
+      values[k] = this->Samples.ChannelValues[k - 1][i];
+    }
+  }
+
+  const VolumeScene& Scene;
+  const RenderSettings& Settings;
+  const Frame& F;
+  RayState& Rays;
+  Band& B;
+  const SliceResampler<T, I> Resampler;
+  const EntryLookup Lookup;
+  const T* Data;
+  const std::ptrdiff_t SliceStride;
+  const CorrectRunFunction CorrectOpacity;
+  const IntensityProjection Projection;
+  // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
+  // independent components, each of which has its own extreme).
+  const bool Leaping;
+};
+
+} // namespace slicecast

@@ -1,0 +1,130 @@
+#include "Frame.h"
+
+#include "WorkerPool.h"
+
+#include <algorithm>
+
+namespace slicecast
+{
+namespace
+{
+
+// Channel k's SampleLight: off unless the frame composites and either shades or has gradient
+// opacity in the channel's transfer function; then the channel's gradients (built on first
+// use) and, to shade, `shades` built for the settings' lights with the channel's material
+// (channel 0's is the settings' own, the others' RenderSettings::ChannelMaterials) and the
+// scene's matrix.
+SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades)
+{
+  SampleLight light;
+  const TransferFunction& tf = scene.ChannelTransfer(k);
+  const bool gradientOpacity = !tf.GradientOpacity.empty();
+  if (settings.Blend != BlendMode::Composite || (!settings.Light.Shade && !gradientOpacity))
+  {
+    return light;
+  }
+  const GradientField& field = scene.ChannelGradients(k, settings.Threads);
+  light.Normals = field.Normals.data();
+  light.Magnitudes = field.Magnitudes.data();
+  light.Components = scene.ChannelVolume(k).Components;
+  if (gradientOpacity)
+  {
+    light.GradientOpacity = tf.GradientOpacity.data();
+  }
+  if (settings.Light.Shade)
+  {
+    Lighting lighting = settings.Light;
+    if (k > 0)
+    {
+      const glm::dvec4& m = settings.ChannelMaterials[k - 1];
+      lighting.Ambient = m.x, lighting.Diffuse = m.y, lighting.Specular = m.z, lighting.SpecularPower = m.w;
+    }
+    shades.Build(lighting, scene.GetVolume().DataToWorld);
+    light.Shades = &shades;
+  }
+  return light;
+}
+
+// The channels' classification: channel 0's table `first` and the others' in `others`, built
+// for `spacing` (parallel) or per unit distance (perspective), with the scene's weights and
+// unit distances.
+ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTable& first,
+  std::vector<ClassificationTable>& others, bool parallel, double spacing)
+{
+  ChannelTables t;
+  t.Mode = scene.Components();
+  t.Count = scene.ChannelCount();
+  t.Tables[0] = &first;
+  t.Weights[0] = scene.ChannelWeight(0);
+  const bool tables = t.Mode != ComponentMode::RGBA; // RGBA's colour channels are read as they are
+  others.resize(tables ? t.Count - 1 : 0);
+  for (int k = 1; k < t.Count && tables; ++k)
+  {
+    const TransferFunction& tf = scene.ChannelTransfer(k);
+    others[k - 1].Build(tf, parallel ? spacing : tf.UnitDistance);
+    t.Tables[k] = &others[k - 1];
+    t.Weights[k] = scene.ChannelWeight(k);
+    t.UnitRatio[k] = static_cast<float>(scene.Transfer().UnitDistance / tf.UnitDistance);
+  }
+  return t;
+}
+
+} // namespace
+
+bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings)
+{
+  if (!scene.IsReady() || !this->View.Compute(scene.GetVolume(), camera))
+  {
+    return false;
+  }
+  const int channels = scene.ChannelCount();
+  const bool extreme = settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum;
+  this->MidSlices = settings.MidSlices && settings.Blend == BlendMode::Composite && channels == 1;
+  this->SlicesPerSample = settings.MidSlices ? 1 : std::max(1, settings.SliceStride);
+  this->Share = this->MidSlices ? 0.5 : this->SlicesPerSample;
+  this->Threads = ResolveThreadCount(settings.Threads);
+  this->UnitDistance = scene.Transfer().UnitDistance;
+  this->Planes = this->View.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
+
+  // 1. Classification, for the spacing a sample stands for: one number for a parallel view;
+  // per ray for perspective, where the tables are per unit distance and PixelUnits scale them.
+  const double spacing = camera.Parallel ? this->View.ParallelSpacing() * this->Share : this->UnitDistance;
+  this->Table.Build(scene.Transfer(), spacing);
+  this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel, spacing);
+
+  // 2. Shading and gradient opacity, every channel's for independent components.
+  this->Light = PrepareLight(scene, settings, 0, this->Shades);
+  this->ChannelsLit = false;
+  if (channels > 1 && scene.Components() == ComponentMode::Independent)
+  {
+    this->ChannelLight[0] = this->Light;
+    this->ChannelsLit = this->Light.IsOn();
+    for (int k = 1; k < channels; ++k)
+    {
+      this->ChannelLight[k] = PrepareLight(scene, settings, k, this->ChannelShades[k - 1]);
+      this->ChannelsLit = this->ChannelsLit || this->ChannelLight[k].IsOn();
+    }
+  }
+
+  // 3. The other blend modes.
+  this->Projection = IntensityProjection(
+    settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
+  this->Extremes = channels > 1 && extreme ? std::make_unique<ChannelExtremes>(scene, settings.Blend) : nullptr;
+
+  if (!camera.Parallel)
+  {
+    this->PixelUnits.resize(std::size_t(camera.Width) * camera.Height);
+  }
+  return true;
+}
+
+void Frame::ComputePixelUnits(int t0, int t1)
+{
+  const int w = this->View.Width();
+  for (int t = t0; t < t1; ++t)
+    for (int s = 0; s < w; ++s)
+      this->PixelUnits[std::size_t(t) * w + s] =
+        static_cast<float>(this->View.SampleSpacing(s, t) / this->UnitDistance * this->Share);
+}
+
+} // namespace slicecast

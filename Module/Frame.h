@@ -1,0 +1,84 @@
+// The state of one frame: the view, the classification and shading tables, the lights, the
+// clipping planes in slice terms and the per-pixel sample spacings, prepared once.
+#pragma once
+
+#include "ChannelExtremes.h"
+#include "IntensityProjection.h"
+#include "RenderSettings.h"
+#include "ScanlineSampler.h"
+#include "Shading.h"
+#include "TransferFunction.h"
+#include "ViewSetup.h"
+#include "VolumeScene.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace slicecast
+{
+
+/// What every ray of a frame is sampled, classified, lit and clipped with, prepared once from
+/// the scene, the camera and the settings (Prepare), then only read: by every band of the
+/// object-order renderer, and by the per-ray reference, so that both take the same samples
+/// with the same numbers.
+///
+/// Sampling: a sample stands for `Share` slice spacings along its ray, the opacity
+/// correction's spacing: `SlicesPerSample` (RenderSettings::SliceStride, 1 with MidSlices)
+/// without MidSlices, one half with them. MidSlices sample only composite frames of one
+/// component (`MidSlices`).
+///
+/// Not copyable: the channel mix and the lights point into the frame's own tables. Memory is
+/// reused from frame to frame.
+class Frame
+{
+public:
+  Frame() = default;
+  Frame(const Frame&) = delete;
+  Frame& operator=(const Frame&) = delete;
+
+  /// Prepares everything but the pixel units (ComputePixelUnits). Returns false when the scene
+  /// is not ready or the camera is degenerate (then nothing else is prepared).
+  bool Prepare(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings);
+  /// Perspective: the pixel units of rows [t0, t1) (several threads may fill disjoint rows).
+  void ComputePixelUnits(int t0, int t1);
+
+  ViewSetup View;
+  bool MidSlices = false;  // MidSlices sampled: composite, one component
+  int SlicesPerSample = 1; // RenderSettings::SliceStride, or 1 with MidSlices
+  double Share = 1.0;      // slice spacings per sample: 0.5 with MidSlices, else SlicesPerSample
+  int Threads = 1;         // RenderSettings::Threads resolved (ResolveThreadCount)
+
+  /// Channel 0's classification for the frame's spacing (parallel) or per unit distance
+  /// (perspective); several components: every channel's, with their weights (Mix).
+  ClassificationTable Table;
+  std::vector<ClassificationTable> OtherTables; // channels 1 .. (not RGBA)
+  ChannelTables Mix;
+
+  /// Shading and gradient opacity of channel 0 (off when neither is on), and with independent
+  /// components every channel's (ChannelLight[0] is Light), lit when any is (ChannelsLit).
+  ShadingTable Shades;
+  SampleLight Light;
+  std::array<ShadingTable, 3> ChannelShades;
+  std::array<SampleLight, 4> ChannelLight;
+  bool ChannelsLit = false;
+
+  /// The clipping planes in slice terms (ViewSetup::SlicePlanes).
+  std::vector<glm::dvec4> Planes;
+  /// The blend modes other than composite: one component's arithmetic (Projection), and
+  /// several components' maximum or minimum (Extremes, null otherwise).
+  IntensityProjection Projection;
+  std::unique_ptr<ChannelExtremes> Extremes;
+
+  /// Perspective: per pixel (rows bottom to top), the spacing of its ray's samples in unit
+  /// distances of channel 0, Share included; empty for parallel views, whose spacing is in
+  /// the tables.
+  std::vector<float> PixelUnits;
+
+private:
+  double UnitDistance = 1.0;
+};
+
+} // namespace slicecast

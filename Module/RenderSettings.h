@@ -1,0 +1,81 @@
+// What a frame is rendered with: the blend mode, sampling, early termination, threads,
+// clipping, cropping, lights and progress, as the caller (the VTK glue) sets them.
+#pragma once
+
+#include "IntensityProjection.h"
+#include "ScanlineSampler.h"
+#include "SegmentScanner.h"
+#include "Shading.h"
+#include "SliceResampler.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace slicecast
+{
+
+/// How to render a frame. The defaults are those of vtkSliceCastVolumeMapper; the image
+/// depends on these, the scene and the camera only (not on Threads or Instructions).
+struct RenderSettings
+{
+  /// How samples make a pixel (IntensityProjection). Composite is the only mode that shades,
+  /// applies gradient opacity and samples MidSlices; the others take one sample per slice.
+  BlendMode Blend = BlendMode::Composite;
+  /// BlendMode::Average counts only the samples whose scalars lie in [AverageLo, AverageHi].
+  double AverageLo = -std::numeric_limits<double>::infinity();
+  double AverageHi = std::numeric_limits<double>::infinity();
+  Interpolation Interpolate = Interpolation::Linear;
+  NearestVoxel Nearest = NearestVoxel::LowerCorner;
+  bool EarlyTermination = true;
+  /// A ray stops once its opacity reaches this.
+  float TerminationOpacity = DefaultTerminationOpacity;
+  /// Threads rendering the frame, in bands of image rows; 0: one per hardware thread. The
+  /// image is the same, bit for bit, whatever the count.
+  int Threads = 1;
+  /// Also sample every ray halfway between consecutive slices, at the mean of its two slice
+  /// samples (linear along the ray), each sample then weighing half the spacing: twice the
+  /// samples, no more voxel reads, and less aliasing of steep transfer functions and thin
+  /// structures seen edge-on (the spacing along a ray is the slice spacing over the cosine of
+  /// its angle to the principal axis, up to 1.7 times the voxel spacing).
+  bool MidSlices = false;
+  /// Sample only every SliceStride-th slice (those whose index along the principal axis is a
+  /// multiple of it), each sample standing for SliceStride slice spacings in the opacity
+  /// correction: about 1 / SliceStride of the samples and slice segments, for interactive
+  /// frames (the mapper's InteractiveSampleDistance). 1: every slice. Ignored (taken as 1)
+  /// with MidSlices, whose samples need both neighbouring slices; RenderPerRay ignores it.
+  int SliceStride = 1;
+  /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly
+  /// outside one are skipped.
+  std::vector<glm::dvec4> ClipPlanes;
+  /// Cropping regions (index space); nodes wholly in regions that are not drawn are skipped.
+  Cropping Crop;
+  /// Opaque geometry in the scene: per pixel (width x height, rows from the bottom) the
+  /// normalized-device depth of the nearest surface, or null for none. A ray stops at its first
+  /// slice beyond its pixel's depth, before that slice's samples.
+  const float* DepthLimits = nullptr;
+  /// Shading (Lighting::Shade) with the frame's lights, from the scene's gradients.
+  Lighting Light;
+  /// Independent components 1 .. 3: their materials (ambient, diffuse, specular, specular
+  /// power); channel 0's is Light's.
+  std::array<glm::dvec4, 3> ChannelMaterials = { glm::dvec4(0.1, 0.7, 0.2, 10.0), glm::dvec4(0.1, 0.7, 0.2, 10.0),
+    glm::dvec4(0.1, 0.7, 0.2, 10.0) };
+  /// The instructions of the per-sample work: the best this CPU has by default. The image is
+  /// the same, bit for bit, with any of them; tests compare them.
+  InstructionSet Instructions = BestInstructionSet();
+  /// Render progress and abort. Called only on the thread that called Render (so it needs no
+  /// lock), never inside a node's sampling: between the octree nodes of its own bands and,
+  /// once it has none left, about every 2 ms while the workers finish theirs. Each call gives
+  /// the fraction done (bands finished plus the walk's share of the current band), increasing
+  /// by at least a hundredth from call to call, and the last call gives 1, when every band is
+  /// done. With one thread the calls follow the walk; with several, how many there are depends
+  /// on how the threads are scheduled. Returning false stops the frame: each thread leaves its
+  /// band at its next node, and Render returns false with the image cleared, the counters
+  /// zero and Aborted() true. Empty (the default): no calls, and no cost.
+  std::function<bool(double)> Progress;
+};
+
+} // namespace slicecast

@@ -1,0 +1,608 @@
+// The object-order traversal of the paper's Figure 5: one band's walk of the octree.
+#include "Traversal.h"
+
+#include "Compositors.h"
+#include "SegmentScanner.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <limits>
+
+namespace slicecast
+{
+
+namespace
+{
+
+// Progress is reported when the frame has advanced by this share since the last report.
+constexpr double ProgressStep = 0.01;
+
+/// One band's walk of a frame, specialised on scalar type, interpolation and projection.
+template <class T, Interpolation I, bool Perspective>
+class Traversal
+{
+public:
+  Traversal(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
+    Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
+    : F(frame)
+    , B(band)
+    , View(frame.View)
+    , Scene(scene)
+    , Settings(settings)
+    , Multi(scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite)
+    , MultiExtreme(scene.ChannelCount() > 1 &&
+        (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum))
+    , Leaping(!(MultiExtreme && scene.Components() == ComponentMode::Independent))
+    , Mid(frame.MidSlices)
+    , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
+    , Image(image)
+    , Lookup(scene.Mapping())
+    , Resampler(scene.GetVolume().Stride(frame.View.AxisU()), scene.GetVolume().Stride(frame.View.AxisV()),
+        scene.GetVolume().Dimensions[frame.View.AxisU()], scene.GetVolume().Dimensions[frame.View.AxisV()],
+        settings.Nearest)
+    , Data(scene.GetVolume().First<T>())
+    , Dims(scene.GetVolume().Dimensions)
+    , SliceStride(scene.GetVolume().Stride(frame.View.Axis()))
+    , LastInSlice((Dims[frame.View.AxisU()] - 1) * scene.GetVolume().Stride(frame.View.AxisU()) +
+        (Dims[frame.View.AxisV()] - 1) * scene.GetVolume().Stride(frame.View.AxisV()))
+    , VoxelCount(static_cast<std::ptrdiff_t>(scene.GetVolume().ElementsFromFirst()))
+    // The AVX2 kernel addresses a slice with 32-bit offsets: slices of more than 2^31 voxels
+    // (volumes far beyond memory today) take the scalar code.
+    , FastRun(LastInSlice + VectorOverread<T>() < std::numeric_limits<std::int32_t>::max()
+          ? ChooseSampleRun<T, I, Perspective>(settings.Instructions)
+          : &SampleRun<T, I, Perspective>)
+    , Projection(frame.Projection)
+    , Path(MultiExtreme                            ? SamplePath::ChannelExtremes
+          : settings.Blend != BlendMode::Composite ? SamplePath::Projection
+          : Multi                                  ? SamplePath::Channels
+          : Mid                                    ? SamplePath::Mid
+          : frame.Light.IsOn()                     ? SamplePath::Lit
+                                                   : SamplePath::Plain)
+    , Stride(frame.SlicesPerSample)
+    , Compose(scene, settings, frame, rays, band, Resampler, Lookup, Leaping)
+    , Progress(progress)
+    , Reporting(progress.Reporting())
+    , Caller(caller)
+  {
+    // Channels 1 ..: each read through its own lookup, at its component's offset from
+    // channel 0's in the interleaved tuples.
+    for (int k = 1; k < scene.ChannelCount() && (Multi || MultiExtreme); ++k)
+    {
+      this->Lookups.emplace_back(scene.ChannelMapping(k));
+      this->Offsets[k] = scene.ChannelVolume(k).Component - scene.GetVolume().Component;
+      this->MaxOffset = std::max(this->MaxOffset, this->Offsets[k]);
+    }
+  }
+
+  void Run()
+  {
+    const int top = this->Tree.LevelCount() - 1;
+    this->Visit(top, 0, 0, 0);
+  }
+
+private:
+  // OSRayCasting(node, level): skip empty nodes, stop at opaque footprints, recurse front
+  // to back, render leaves.
+  void Visit(int level, int i, int j, int k)
+  {
+    const Checkpoint checkpoint(*this, level);
+    if (checkpoint.Stop)
+      return;
+    FrameCounters& count = this->B.Count;
+    ++count.NodesVisited;
+    const EntryRange& range = this->Tree.Node(level, i, j, k);
+    // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
+    // average take every sample.
+    // For maximum intensity a node is skipped when every entry up to its largest is
+    // transparent: a ray whose maximum lies in it is transparent, and so is any smaller
+    // maximum that skipping it leaves; for minimum intensity, every entry from its smallest up.
+    const BlendMode blend = this->Settings.Blend;
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
+          (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : empty.IsTransparent(range.Lo, range.Hi))) ||
+      (this->Leaping && blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
+      (this->Leaping && blend == BlendMode::Minimum && empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
+    {
+      ++count.NodesSkippedEmpty;
+      return;
+    }
+    const int size = this->Tree.NodeSize(level);
+    const glm::ivec3 lo(i * size, j * size, k * size);
+    IndexBox box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Lo[a] = lo[a];
+      box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
+    }
+    if (this->WhollyClipped(box))
+    {
+      ++count.NodesClipped;
+      return;
+    }
+    PixelRect footprint = this->View.Footprint(box);
+    footprint.Y0 = std::max(footprint.Y0, this->B.Y0) - this->B.Y0; // band rows
+    footprint.Y1 = std::min(footprint.Y1, this->B.Y1) - this->B.Y0;
+    if (footprint.IsEmpty())
+    {
+      ++count.NodesCulled;
+      return;
+    }
+    // Line (B), asked of leaves too: about a fifth of the leaves of a head behind its skin
+    // are wholly covered by the time the walk reaches them, and a query costs far less than
+    // scanning their slices' rows to find every pixel closed.
+    if (this->Settings.EarlyTermination || this->Settings.DepthLimits)
+    {
+      ++count.RangeQueries;
+      if (this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
+      {
+        ++count.NodesSkippedOpaque;
+        return;
+      }
+    }
+    // Maximum and minimum: nothing in the node goes beyond what its footprint's rays have.
+    if (this->Projection.IsExtreme() && this->Leaping &&
+      this->B.Extremes.CannotChange(
+        footprint.X0, footprint.Y0, footprint.X1, footprint.Y1, range.Lo, range.Hi, this->MultiExtreme))
+    {
+      ++count.NodesSkippedIntensity;
+      return;
+    }
+    // A leaf, or a node of solid leaves small enough to render as one block (MaxBlock).
+    // (Rendering minified non-solid nodes whole, to save the per-segment work of their
+    // children, took more time in transparent samples than it saved on the phantom.)
+    // (Not for maximum and minimum intensity, whose skipping needs the finer nodes.)
+    if (level == 0 ||
+      (!this->Projection.IsExtreme() && size <= MaxBlock && this->Scene.Solid().IsSolid(level, i, j, k)))
+    {
+      this->RenderBlock(lo, size);
+      return;
+    }
+    // Children front to back: per axis, the side of the split the rays enter first.
+    const int half = size / 2;
+    const std::array<int, 3>& childDims = this->Tree.LevelDimensions(level - 1);
+    int first[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = this->View.LowerFirst(a, lo[a] + half) ? 0 : 1;
+    }
+    for (int dz = 0; dz < 2; ++dz)
+    {
+      const int ck = 2 * k + (dz ^ first[2]);
+      if (ck >= childDims[2])
+        continue;
+      for (int dy = 0; dy < 2; ++dy)
+      {
+        const int cj = 2 * j + (dy ^ first[1]);
+        if (cj >= childDims[1])
+          continue;
+        for (int dx = 0; dx < 2; ++dx)
+        {
+          const int ci = 2 * i + (dx ^ first[0]);
+          if (ci < childDims[0])
+          {
+            this->Visit(level - 1, ci, cj, ck);
+          }
+        }
+      }
+    }
+  }
+
+  // A block's slice segments, front to back: a leaf, or a solid node of `size` voxels; with
+  // cropping, the parts of it in each drawn region, front to back.
+  void RenderBlock(const glm::ivec3& lo, int size)
+  {
+    ++this->B.Count.LeavesRendered;
+    const int L = size;
+    const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
+    const double u0 = lo[au], u1 = std::min(lo[au] + L, this->Dims[au] - 1);
+    const double v0 = lo[av], v1 = std::min(lo[av] + L, this->Dims[av] - 1);
+    if (!(u0 < u1 && v0 < v1))
+    {
+      return;
+    }
+    const int c0 = lo[a], c1 = std::min(lo[a] + L, this->Dims[a]); // slices [c0, c1)
+    this->Prefetch(lo, size);
+    const Cropping& crop = this->Settings.Crop;
+    if (!crop.On)
+    {
+      this->RenderBox(c0, c1, u0, u1, v0, v1);
+      return;
+    }
+    // The block's range along each index axis (slices as whole numbers), cut by the region
+    // planes into up to three pieces, put in front-to-back order: a grid of boxes, and the
+    // nested loops below visit it front to back for every ray, as the octree's children.
+    struct Piece
+    {
+      int Region;
+      double From, To;
+    };
+    Piece pieces[3][3];
+    int counts[3] = { 0, 0, 0 };
+    double from[3], to[3];
+    from[a] = c0, to[a] = c1, from[au] = u0, to[au] = u1, from[av] = v0, to[av] = v1;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        double f = from[axis], e = to[axis];
+        crop.Clip(axis, r, f, e);
+        if (axis == a) // slices c with f <= c < e
+          f = std::ceil(f), e = std::ceil(e);
+        if (f < e)
+          pieces[axis][counts[axis]++] = { r, f, e };
+      }
+      auto key = [&](const Piece& p) {
+        if (!Perspective)
+          return this->View.Direction()[axis] > 0.0 ? p.From : -p.From;
+        const double eye = this->View.Eye()[axis];
+        return eye < p.From ? p.From - eye : (eye >= p.To ? eye - p.To : -1.0);
+      };
+      std::stable_sort(pieces[axis], pieces[axis] + counts[axis],
+        [&](const Piece& x, const Piece& y) { return key(x) < key(y); });
+    }
+    for (int i = 0; i < counts[2]; ++i)
+      for (int j = 0; j < counts[1]; ++j)
+        for (int k = 0; k < counts[0]; ++k)
+        {
+          const Piece* p[3] = { &pieces[0][k], &pieces[1][j], &pieces[2][i] };
+          if (!crop.Drawn(p[0]->Region, p[1]->Region, p[2]->Region))
+            continue;
+          this->RenderBox(static_cast<int>(p[a]->From), static_cast<int>(p[a]->To), p[au]->From, p[au]->To,
+            p[av]->From, p[av]->To);
+        }
+  }
+
+  // The slice segments of a box: slices [c0, c1), [u0, u1) x [v0, v1) on each, front to back.
+  // For perspective the slices on the far side of the eye plane go outward from it in both
+  // directions; each ray meets only one side. With a slice stride k, only the slices that are
+  // multiples of k.
+  void RenderBox(int c0, int c1, double u0, double u1, double v0, double v1)
+  {
+    const int a = this->View.Axis();
+    const int k = this->Stride;
+    auto up = [k](int c) { return (c + k - 1) / k * k; }; // c >= 0
+    auto down = [k](int c) { return c < 0 ? -k : c / k * k; }; // c >= -1
+    if (!Perspective)
+    {
+      if (this->View.Direction()[a] > 0.0)
+        for (int c = up(c0); c < c1; c += k)
+          this->RenderSegment(c, 1, u0, u1, v0, v1);
+      else
+        for (int c = down(c1 - 1); c >= c0; c -= k)
+          this->RenderSegment(c, -1, u0, u1, v0, v1);
+      return;
+    }
+    const double eye = this->View.Eye()[a];
+    // The first slice at or beyond the eye plane (clamped in double: the eye may be far away).
+    const int split = static_cast<int>(std::clamp(std::ceil(eye), double(c0), double(c1)));
+    for (int c = up(split); c < c1; c += k)
+      this->RenderSegment(c, 1, u0, u1, v0, v1);
+    for (int c = down(split - 1); c >= c0; c -= k)
+      this->RenderSegment(c, -1, u0, u1, v0, v1);
+  }
+
+  // Whether the box lies wholly outside one clipping plane: the plane's largest value over
+  // the box, term by term, is below zero by more than round-off, so that no point the
+  // scanner would keep is lost.
+  bool WhollyClipped(const IndexBox& box) const
+  {
+    const Cropping& crop = this->Settings.Crop;
+    if (crop.On)
+    {
+      // The regions the closed box touches along each axis (one more at a plane it ends on).
+      int first[3], last[3];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        first[axis] = crop.Region(axis, box.Lo[axis]);
+        last[axis] = crop.Region(axis, box.Hi[axis]);
+      }
+      bool any = false;
+      for (int k = first[2]; k <= last[2] && !any; ++k)
+        for (int j = first[1]; j <= last[1] && !any; ++j)
+          for (int i = first[0]; i <= last[0] && !any; ++i)
+            any = crop.Drawn(i, j, k);
+      if (!any)
+        return true;
+    }
+    const int axes[3] = { this->View.Axis(), this->View.AxisU(), this->View.AxisV() };
+    for (const glm::dvec4& p : this->F.Planes)
+    {
+      double most = p.w, scale = std::abs(p.w);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double lo = p[k] * box.Lo[axes[k]], hi = p[k] * box.Hi[axes[k]];
+        most += std::max(lo, hi);
+        scale += std::max(std::abs(lo), std::abs(hi));
+      }
+      if (most < -1e-9 * scale)
+        return true;
+    }
+    return false;
+  }
+
+  // Asks for the cache lines of the leaf's voxels, its (L + 1)^3 block, all at once: the
+  // slices then read them in an order (one plane after another, across x rows) that the
+  // hardware prefetcher does not foresee, and each miss would otherwise wait alone.
+  void Prefetch(const glm::ivec3& lo, int L)
+  {
+    if (L > 16)
+      return; // a large block's lines would not all stay in the cache until it is read
+    const glm::ivec3 hi = glm::min(lo + L, glm::ivec3(this->Dims[0], this->Dims[1], this->Dims[2]) - 1);
+    const Volume& volume = this->Scene.GetVolume();
+    const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
+    const std::ptrdiff_t vy = this->Dims[0], vz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1]; // voxels
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+      {
+        const T* row = this->Data + z * sz + y * sy;
+        __builtin_prefetch(row + lo.x * sx);
+        __builtin_prefetch(row + hi.x * sx);
+        if (this->F.Light.IsOn()) // and its gradients
+        {
+          const std::ptrdiff_t at = z * vz + y * vy;
+          __builtin_prefetch(this->F.Light.Normals + at + lo.x);
+          __builtin_prefetch(this->F.Light.Normals + at + hi.x);
+          __builtin_prefetch(this->F.Light.Magnitudes + at + lo.x);
+        }
+      }
+  }
+
+  // Line (A): the rays of non-opaque pixels that cross slice c in [u0, u1) x [v0, v1), whose
+  // rays go from slice c - dir to c. Per scanline: the pixels of the segment, split into runs
+  // of open pixels; per run, the resampling and lookup for all its pixels at once (eight at a
+  // time with AVX2), then classification and compositing pixel by pixel.
+  void RenderSegment(int c, int dir, double u0, double u1, double v0, double v1)
+  {
+    FrameCounters& count = this->B.Count;
+    int t0, t1;
+    const bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    t0 = std::max(t0, this->B.Y0);
+    t1 = std::min(t1, this->B.Y1);
+    if (t0 >= t1)
+      return;
+    ++count.SliceSegments;
+    const SliceMap& slice = this->View.Slice(c);
+    const T* plane = this->Data + c * this->SliceStride;
+    const SampleRunFunction<T, I, Perspective> sampleRun =
+      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() + this->MaxOffset < this->VoxelCount
+      ? this->FastRun
+      : &SampleRun<T, I, Perspective>;
+    const int width = this->View.Width();
+    // Pixels close when their rays meet opaque geometry, or can change no more (all but the
+    // average: see Composite and Project).
+    const bool saturate = this->Settings.Blend != BlendMode::Average;
+    const bool closing = (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
+    RunSamples& samples = this->Compose.Samples;
+    const SegmentScanner<Perspective> scanner(
+      slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->F.Planes, c));
+    for (int t = t0; t < t1; ++t)
+    {
+      int s0, s1;
+      scanner.Interval(t, s0, s1);
+      if (s0 >= s1)
+        continue;
+      ++count.Scanlines;
+      const RowPoints points(slice, t, Perspective);
+      glm::vec4* pixels = &this->Image.At(0, t);
+      const float* units = Perspective ? &this->F.PixelUnits[std::size_t(t) * width] : nullptr;
+      const int bandRow = t - this->B.Y0;
+      if (this->Settings.DepthLimits)
+        this->StopAtGeometry(slice.Z.Row(t), t, s0, s1, bandRow);
+      int s = closing ? this->B.Runs.NextOpen(s0, bandRow) : s0;
+      if (s >= s1)
+        ++count.ScanlinesOpaque;
+      while (s < s1)
+      {
+        const int end = closing ? this->B.Runs.OpenRunEnd(s, s1, bandRow) : s1;
+        for (int first = s; first < end; first += RunSamples::Chunk)
+        {
+          const int n = std::min(RunSamples::Chunk, end - first);
+          switch (this->Path)
+          {
+            case SamplePath::Plain:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              this->Compose.template Composite<false>(first, n, pixels, units, bandRow, points, 0);
+              break;
+            case SamplePath::Lit:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              this->Compose.template Composite<true>(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              break;
+            case SamplePath::Mid:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+              this->Compose.Mid(c, dir, t, first, n, pixels, units, bandRow, points);
+              break;
+            case SamplePath::Channels:
+              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->Compose.Channels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              break;
+            case SamplePath::Projection:
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+              this->Compose.Project(first, n, t, units, bandRow);
+              break;
+            case SamplePath::ChannelExtremes:
+              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->Compose.ProjectChannels(first, n, t, bandRow);
+              break;
+          }
+        }
+        s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
+      }
+    }
+  }
+
+  // Closes the open pixels of [s0, s1) on row t whose slice point (depth z) lies beyond the
+  // geometry in front of them: their rays stop there, before this slice's samples.
+  void StopAtGeometry(const ScanlineForm& z, int t, int s0, int s1, int bandRow)
+  {
+    const float* limits = this->Settings.DepthLimits + std::size_t(t) * this->View.Width();
+    for (int s = this->B.Runs.NextOpen(s0, bandRow); s < s1; s = this->B.Runs.NextOpen(s + 1, bandRow))
+    {
+      if (z.At(s) > limits[s])
+      {
+        ++this->B.Count.PixelsAtGeometry;
+        this->B.Close(s, bandRow);
+      }
+    }
+  }
+
+  // Every channel's entries and values of pixels [first, first + n) of a row.
+  void SampleChannels(SampleRunFunction<T, I, Perspective> sampleRun, const T* plane, const RowPoints& points,
+    int first, int n)
+  {
+    RunSamples& samples = this->Compose.Samples;
+    sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+    for (int k = 1; k < this->Scene.ChannelCount(); ++k)
+      sampleRun(this->Resampler, this->Lookups[k - 1], plane + this->Offsets[k], points, first, n,
+        samples.ChannelEntries[k - 1], samples.ChannelValues[k - 1]);
+  }
+
+  // Solid nodes of up to this many voxels a side are rendered as one block. On the CT head at
+  // 512x512 (leaves of 8) this cut the scanlines of a frame from 408 k to 292 k and the time
+  // by about a tenth; 64 saved few more scanlines and lost range-tree culling, and leaves of
+  // 4 with blocks of 16 to 64 were no faster.
+  static constexpr int MaxBlock = 32;
+
+  // Several components: channels 1 ..'s lookups and offsets.
+  std::vector<EntryLookup> Lookups;
+  std::ptrdiff_t Offsets[4] = { 0, 0, 0, 0 };
+  std::ptrdiff_t MaxOffset = 0;
+
+  const Frame& F;
+  Band& B;
+  const ViewSetup& View;
+  const VolumeScene& Scene;
+  const RenderSettings& Settings;
+  // What a run of a scanline's samples goes through, decided once a frame.
+  enum class SamplePath
+  {
+    Plain,          // one component, composite
+    Lit,            // one component, composite, shading or gradient opacity
+    Mid,            // one component, composite, MidSlices
+    Channels,       // several components, composite
+    Projection,     // one component, the other blend modes
+    ChannelExtremes // several components, maximum or minimum
+  };
+  const bool Multi; // several components, composited
+  const bool MultiExtreme; // several components, maximum or minimum intensity (ChannelExtremes)
+  // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
+  // independent components, each of which has its own extreme).
+  const bool Leaping;
+  const bool Mid;   // MidSlices, which only compositing of one component samples
+  const MinMaxOctree& Tree;
+  RGBAImage& Image;
+  const EntryLookup Lookup;
+  const SliceResampler<T, I> Resampler;
+  const T* Data;
+  const std::array<int, 3> Dims;
+  const std::ptrdiff_t SliceStride;
+  // The offset of a slice's last voxel from its first, and the volume's size: slices whose
+  // last voxel is within VectorOverread of the end take the scalar kernel.
+  const std::ptrdiff_t LastInSlice;
+  const std::ptrdiff_t VoxelCount;
+  const SampleRunFunction<T, I, Perspective> FastRun;
+  const IntensityProjection Projection;
+  const SamplePath Path;
+  const int Stride; // slices per sample (Frame::SlicesPerSample)
+  // The run's samples and what they do to their pixels.
+  Compositors<T, I, Perspective> Compose;
+
+  // Progress and abort between nodes (RenderSettings::Progress). The walk's position in its
+  // band: each node stands for an eighth of its parent's share, whether it is rendered or
+  // skipped. The calling thread's walk reports (bands done + position) / bands; every walk
+  // stops at its next node once a report has returned false.
+  FrameProgress& Progress;
+  const bool Reporting;
+  const bool Caller; // the band runs on the thread that called Render
+  double Position = 0.0;
+  struct Checkpoint
+  {
+    Checkpoint(Traversal& t, int level)
+      : Walk(t)
+      , Start(t.Position)
+      , Share(t.Reporting ? std::ldexp(1.0, -3 * (t.Tree.LevelCount() - 1 - level)) : 0.0)
+      , Stop(t.Reporting && t.StopHere())
+    {
+    }
+    ~Checkpoint() { Walk.Position = Start + Share; }
+    Traversal& Walk;
+    const double Start, Share;
+    const bool Stop;
+  };
+  bool StopHere()
+  {
+    if (this->Caller)
+      this->Progress.Report(this->Position);
+    return this->Progress.Stopping();
+  }
+};
+
+} // namespace
+
+void RayState::Reset(const VolumeScene& scene, const Frame& frame, const RenderSettings& settings)
+{
+  const std::size_t pixels = std::size_t(frame.View.Width()) * frame.View.Height();
+  if (settings.Blend != BlendMode::Composite)
+  {
+    this->Tallies.assign(pixels * (frame.Extremes ? scene.ChannelCount() : 1), RayTally{});
+  }
+  if (frame.MidSlices)
+  {
+    this->PrevValue.assign(pixels, 0.0f);
+    this->PrevSlice.assign(pixels, INT_MIN);
+  }
+}
+
+void FrameProgress::Start(const RenderSettings& settings, int bands)
+{
+  this->Callback = settings.Progress ? &settings.Progress : nullptr;
+  this->Bands = bands;
+  this->Reported = 0.0;
+  this->Done.store(0);
+  this->Stop.store(false);
+}
+
+void FrameProgress::Report(double position)
+{
+  if (this->Stopping())
+    return;
+  const double done = (this->Done.load(std::memory_order_relaxed) + position) / this->Bands;
+  if (done >= this->Reported + ProgressStep && done < 1.0)
+  {
+    this->Reported = done;
+    if (!(*this->Callback)(done))
+      this->Stop.store(true, std::memory_order_relaxed);
+  }
+}
+
+bool FrameProgress::Finish()
+{
+  if (this->Callback && !this->Stopping() && !(*this->Callback)(1.0))
+    this->Stop.store(true);
+  return !this->Stop.load();
+}
+
+void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
+  Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
+{
+  DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
+    using T = decltype(tag);
+    const bool linear = settings.Interpolate == Interpolation::Linear;
+    if (frame.View.IsParallel())
+    {
+      if (linear)
+        Traversal<T, Interpolation::Linear, false>(scene, settings, frame, rays, band, progress, caller, image).Run();
+      else
+        Traversal<T, Interpolation::Nearest, false>(scene, settings, frame, rays, band, progress, caller, image).Run();
+    }
+    else
+    {
+      if (linear)
+        Traversal<T, Interpolation::Linear, true>(scene, settings, frame, rays, band, progress, caller, image).Run();
+      else
+        Traversal<T, Interpolation::Nearest, true>(scene, settings, frame, rays, band, progress, caller, image).Run();
+    }
+  });
+}
+
+} // namespace slicecast
