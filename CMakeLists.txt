@@ -131,7 +131,8 @@ if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING)
     # OpenImageIO's own CMake config is unreliable on Debian 12; its pkg-config module is not.
     pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
   endif ()
-  find_package(ZLIB REQUIRED)
+  find_package(ZLIB REQUIRED) # the reader tests write gzip files
+  find_package(LibArchive REQUIRED) # InVesalius projects (gzipped tar)
   add_subdirectory(Examples/IO)
   add_subdirectory(Examples/Image)
   add_subdirectory(Examples/Scene)

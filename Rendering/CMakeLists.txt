@@ -11,6 +11,8 @@ if (NOT TARGET SliceCastEngine)
 endif ()
 vtk_module_add_module(VTK::RenderingSliceCast
   CLASSES vtkSliceCastVolumeMapper
+  # The engine's door for this repository's benchmark: built, exported, not installed.
+  PRIVATE_HEADERS vtkSliceCastEngineAccess.h
   SOURCES $<TARGET_OBJECTS:SliceCastEngine>)
 # C++17 for the glue too (it includes the engine's headers), also where the project builds
 # with an older standard: VTK 9.1 itself builds with C++11.

@@ -1,6 +1,5 @@
 #include "vtkSliceCastVolumeMapper.h"
 
-#include "vtkAutoInit.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -21,16 +20,14 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "vtkSliceCastEngineAccess.h"
+
 #include "Renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
-
-// The display helper is an abstract VTK class whose OpenGL implementation registers itself
-// through an object factory; make sure that factory is there for every program that links us.
-VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkSliceCastVolumeMapper);
 
@@ -71,6 +68,17 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
     for (int c = 0; c < 4; ++c)
       g[c][r] = m->GetElement(r, c);
   return g;
+}
+
+// VTK's camera and an image size (aspect: width / height of the viewport) in the engine's terms.
+slicecast::Camera EngineCamera(vtkCamera* cam, int width, int height, double aspect)
+{
+  slicecast::Camera camera;
+  camera.Width = width;
+  camera.Height = height;
+  camera.Parallel = cam->GetParallelProjection() != 0;
+  camera.WorldToClip = ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  return camera;
 }
 
 // True when a gradient opacity function has no effect: absent, or 1 everywhere (the
@@ -248,11 +256,6 @@ vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
   , TerminationOpacity(slicecast::DefaultTerminationOpacity)
   , Internal(new Internals)
 {
-  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->PreMultipliedColorsOn();
-  }
 }
 
 vtkSliceCastVolumeMapper::~vtkSliceCastVolumeMapper()
@@ -289,22 +292,24 @@ std::string vtkSliceCastVolumeMapper::GetLastCounterSummary()
   return this->Internal->Renderer.Counters().ToString();
 }
 
-const slicecast::VolumeScene* vtkSliceCastVolumeMapper::PrepareEngineScene(vtkVolume* vol)
+const slicecast::VolumeScene* vtkSliceCastEngineAccess::PrepareScene(
+  vtkSliceCastVolumeMapper* mapper, vtkVolume* volume)
 {
-  if (!vol || !this->UpdateScene(vol))
+  if (!volume || !mapper->UpdateScene(volume))
   {
     return nullptr;
   }
-  return &this->Internal->Scene;
+  return &mapper->Internal->Scene;
 }
 
-void vtkSliceCastVolumeMapper::GetEngineCamera(
-  vtkCamera* cam, int width, int height, double aspect, slicecast::Camera& camera)
+slicecast::Camera vtkSliceCastEngineAccess::ToEngineCamera(vtkCamera* cam, int width, int height, double aspect)
 {
-  camera.Width = width;
-  camera.Height = height;
-  camera.Parallel = cam->GetParallelProjection() != 0;
-  camera.WorldToClip = ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  return EngineCamera(cam, width, height, aspect);
+}
+
+const slicecast::FrameCounters& vtkSliceCastEngineAccess::LastCounters(vtkSliceCastVolumeMapper* mapper)
+{
+  return mapper->Internal->Renderer.Counters();
 }
 
 int vtkSliceCastVolumeMapper::GetOctreeBuildCount()
@@ -331,7 +336,7 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   // 1. The input: bring the pipeline up to date, then check what we can render.
   if (this->GetNumberOfInputConnections(0) < 1 || !this->GetInputAlgorithm())
   {
-    vtkErrorMacro("No input: connect a vtkImageData with one-component point scalars.");
+    vtkErrorMacro("No input: connect a vtkImageData with point or cell scalars.");
     return false;
   }
   this->GetInputAlgorithm()->UpdateWholeExtent();
@@ -450,8 +455,7 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   {
     return false;
   }
-  // Warnings first: the property's getters may create its default functions, which
-  // changes its MTime, and the table cache below must see the final one.
+  // Warnings about the settings, once per change of the property or the mapper.
   const vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
   if (settingsTime != in.WarnedPropertyTime)
   {
@@ -516,8 +520,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   vtkVolumeProperty* property = vol->GetProperty();
 
   // 3. The view: VTK's camera and image size in the engine's terms.
-  slicecast::Camera camera;
-  GetEngineCamera(cam, width, height, aspect, camera);
+  const slicecast::Camera camera = EngineCamera(cam, width, height, aspect);
 
   // 4. Render into the engine's premultiplied RGBA image.
   slicecast::RenderSettings settings;
@@ -663,9 +666,22 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
+  // The display helper's implementation comes from an object factory
+  // (VTK::RenderingVolumeOpenGL2), which the program may initialise after creating the mapper.
   if (!this->ImageDisplayHelper)
   {
-    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available.");
+    this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
+    if (this->ImageDisplayHelper)
+    {
+      this->ImageDisplayHelper->PreMultipliedColorsOn();
+    }
+  }
+  if (!this->ImageDisplayHelper)
+  {
+    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available: initialise "
+                  "VTK::RenderingVolumeOpenGL2 (vtk_module_autoinit in CMake, or import "
+                  "vtkmodules.vtkRenderingVolumeOpenGL2 in Python), as for "
+                  "vtkFixedPointVolumeRayCastMapper.");
     return;
   }
   int size[2] = { w, h };

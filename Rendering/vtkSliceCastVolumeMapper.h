@@ -92,10 +92,16 @@
  * ones take the opacity component's extreme and the colour of the tuple there.
  *
  * Not supported yet (each gives one warning or error, never a crash): additive and average
- * intensity with several components (error); MidSlices with several components (ignored);
- * the isosurface and slice blend modes (error); clipping planes beyond the sixth (warning,
- * ignored); a volume with fewer than two voxels (points, or cells for cell scalars) along an
- * axis (error).
+ * intensity with several components (error); the isosurface and slice blend modes (error);
+ * clipping planes beyond the sixth (warning, ignored); a volume with fewer than two voxels
+ * (points, or cells for cell scalars) along an axis (error). MidSlices is ignored, without a
+ * message, with several components and with the blend modes other than composite (one
+ * sample per slice).
+ *
+ * Drawing in a window goes through vtkRayCastImageDisplayHelper, whose OpenGL implementation
+ * is in VTK::RenderingVolumeOpenGL2, as for vtkFixedPointVolumeRayCastMapper: a program
+ * initialises that module (vtk_module_autoinit, or `import vtkmodules.vtkRenderingVolumeOpenGL2`
+ * in Python; `import vtk` does). RenderImage needs neither OpenGL nor a window.
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread
@@ -119,11 +125,6 @@ class vtkCamera;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
 class vtkRenderWindow;
-namespace slicecast
-{
-struct Camera;
-class VolumeScene;
-}
 
 class VTKRENDERINGSLICECAST_EXPORT vtkSliceCastVolumeMapper : public vtkVolumeMapper
 {
@@ -311,19 +312,6 @@ public:
    */
   bool RenderImage(vtkVolume* vol, vtkCamera* camera, int width, int height, vtkImageData* output);
 
-  ///@{
-  /**
-   * For programs that drive the engine (Module/Renderer.h) themselves, such as benchmarks:
-   * PrepareEngineScene brings the engine's scene (volume, octree, transfer-function tables,
-   * the prop's matrix) up to date for `vol` without rendering, and returns it, or nullptr
-   * with an error when the input or property cannot be rendered; the scene stays valid
-   * until the mapper's input, settings or `vol` change. GetEngineCamera translates a VTK
-   * camera and image size (aspect: width / height of the viewport) as Render does.
-   */
-  const slicecast::VolumeScene* PrepareEngineScene(vtkVolume* vol);
-  static void GetEngineCamera(vtkCamera* camera, int width, int height, double aspect, slicecast::Camera& out);
-  ///@}
-
   /**
    * Releases the display helper's texture.
    */
@@ -352,6 +340,7 @@ protected:
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
 private:
+  friend class vtkSliceCastEngineAccess; // this repository's benchmark (not installed)
   vtkSliceCastVolumeMapper(const vtkSliceCastVolumeMapper&) = delete;
   void operator=(const vtkSliceCastVolumeMapper&) = delete;
 

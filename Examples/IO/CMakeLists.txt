@@ -1,8 +1,6 @@
 # SliceCastIO: slicecast::ReadVolume and the format readers behind it.
-# The parent project has already found VTK.
-if(NOT TARGET ZLIB::ZLIB)
-  find_package(ZLIB REQUIRED)
-endif()
+# The parent project has already found VTK and libarchive (Debian: libarchive-dev), which
+# reads InVesalius projects (gzipped tar).
 
 add_library(SliceCastIO STATIC
   VolumeReaders.cxx
@@ -23,5 +21,5 @@ target_link_libraries(SliceCastIO
     VTK::IOImage
     VTK::IOXML
     VTK::IOXMLParser
-    ZLIB::ZLIB
+    LibArchive::LibArchive
 )

@@ -9,8 +9,9 @@
 //   matrix.dat      the volume as a headerless numpy memmap: little-endian,
 //                   C order over (z, y, x), so x runs fastest as in VTK
 //   mask_*, surface_*, measurements.plist   segmentation results, skipped
-// The tar is walked as it inflates, so only these two members are held in
-// memory and nothing is written to disk.
+// The archive is read with libarchive (gzip, and tar in any of its dialects: ustar, pax,
+// GNU long names) as it inflates, so only these two members are held in memory and nothing
+// is written to disk.
 #include "VolumeReadersPrivate.h"
 
 #include <vtkDataArray.h>
@@ -25,13 +26,15 @@
 #include <vtkByteSwap.h>
 #endif
 
-#include <zlib.h>
+#include <archive.h>
+#include <archive_entry.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -42,103 +45,51 @@ namespace slicecast
 namespace
 {
 //------------------------------------------------------------------------------
-// Tar, as it comes out of gzread().
+// The archive.
 
-constexpr std::size_t TarBlock = 512;
 constexpr std::uint64_t MaxPlistBytes = 16 << 20;
+// Memory set aside for a member before its bytes arrive: its header's size, but at most this
+// much; the rest grows with the data read, so that a header that lies costs no more than the
+// data that really follows it.
+constexpr std::uint64_t MaxReserveBytes = 64 << 20;
 
-using GzFile = std::unique_ptr<gzFile_s, decltype(&gzclose)>;
+using Archive = std::unique_ptr<archive, decltype(&archive_read_free)>;
 
-// Reads exactly `count` bytes (nullptr `buffer`: skips them). With `progress`, reads in
-// chunks of 4 MB and tells it the fraction of the file's `fileBytes` read after each.
-bool GzRead(gzFile file, void* buffer, std::uint64_t count, const ReadProgress& progress = {},
-  std::uint64_t fileBytes = 0)
+std::string ArchiveReason(archive* a)
 {
-  char scratch[1 << 16];
-  char* out = static_cast<char*>(buffer);
-  const std::uint64_t largest = progress ? 4u << 20 : 1u << 30;
-  while (count > 0)
+  const char* text = archive_error_string(a);
+  return text && *text ? text : "unexpected end of file";
+}
+
+// Reads the current member's data into `out` (nullptr: skips it). With `progress`, tells it
+// the fraction of the file's `fileBytes` consumed (compressed bytes) after each block.
+bool ReadMember(archive* a, std::vector<char>* out, std::uint64_t expected, const ReadProgress& progress,
+  std::uint64_t fileBytes)
+{
+  if (!out)
   {
-    const unsigned chunk = static_cast<unsigned>(std::min<std::uint64_t>(count, largest));
-    const unsigned want = out ? chunk : std::min<unsigned>(chunk, sizeof(scratch));
-    const int got = gzread(file, out ? out : scratch, want);
-    if (got <= 0 || static_cast<unsigned>(got) != want)
+    return archive_read_data_skip(a) == ARCHIVE_OK;
+  }
+  out->clear();
+  out->reserve(static_cast<std::size_t>(std::min(expected, MaxReserveBytes)));
+  char block[1 << 16];
+  for (;;)
+  {
+    const la_ssize_t got = archive_read_data(a, block, sizeof block);
+    if (got < 0)
     {
       return false;
     }
-    count -= want;
-    if (out)
+    if (got == 0)
     {
-      out += want;
+      return true;
     }
+    out->insert(out->end(), block, block + got);
     if (progress && fileBytes > 0)
     {
-      progress(std::min(1.0, double(gzoffset(file)) / double(fileBytes)));
+      progress(std::min(1.0, double(archive_filter_bytes(a, -1)) / double(fileBytes)));
     }
   }
-  return true;
-}
-
-std::string GzReason(gzFile file)
-{
-  int code = Z_OK;
-  const char* text = gzerror(file, &code);
-  return code == Z_OK || !text || !*text ? "unexpected end of file" : text;
-}
-
-// Octal number field of a tar header, NUL- or space-terminated.
-bool ParseOctal(const unsigned char* field, std::size_t width, std::uint64_t& value)
-{
-  value = 0;
-  std::size_t i = 0;
-  while (i < width && field[i] == ' ')
-  {
-    ++i;
-  }
-  const std::size_t first = i;
-  for (; i < width && field[i] >= '0' && field[i] <= '7'; ++i)
-  {
-    value = value * 8 + (field[i] - '0');
-  }
-  return i > first && (i == width || field[i] == ' ' || field[i] == '\0');
-}
-
-struct TarMember
-{
-  std::string Name;
-  std::uint64_t Size = 0;
-  char Type = '0';
-};
-
-// One 512-byte header block. False when the checksum does not match, which is
-// how a tar reader tells a header from anything else.
-bool ParseTarHeader(const unsigned char* block, TarMember& member)
-{
-  std::uint64_t stored = 0;
-  if (!ParseOctal(block + 148, 8, stored) || !ParseOctal(block + 124, 12, member.Size))
-  {
-    return false;
-  }
-  std::uint64_t sum = 0;
-  for (std::size_t i = 0; i < TarBlock; ++i)
-  {
-    sum += (i >= 148 && i < 156) ? ' ' : block[i];
-  }
-  if (sum != stored)
-  {
-    return false;
-  }
-  auto field = [block](std::size_t offset, std::size_t width) {
-    const char* text = reinterpret_cast<const char*>(block + offset);
-    return std::string(text, strnlen(text, width));
-  };
-  member.Name = field(0, 100);
-  if (std::memcmp(block + 257, "ustar", 5) == 0 && block[345] != '\0')
-  {
-    member.Name = field(345, 155) + "/" + member.Name;
-  }
-  member.Type = static_cast<char>(block[156]);
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -236,55 +187,63 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
 {
   std::error_code sizeStatus;
   const std::uint64_t fileBytes = std::filesystem::file_size(path, sizeStatus);
-  GzFile file(gzopen(path.c_str(), "rb"), gzclose);
-  if (!file)
+  Archive reader(archive_read_new(), archive_read_free);
+  archive_read_support_filter_gzip(reader.get());
+  archive_read_support_format_tar(reader.get());
+  if (!std::ifstream(path, std::ios::binary))
   {
     error = path + ": cannot open file";
     return nullptr;
   }
-  gzbuffer(file.get(), 1 << 17);
+  // Opening reads ahead, to recognise the compression and the archive's format: a file that
+  // fails here is no gzipped tar, or a damaged one.
+  if (archive_read_open_filename(reader.get(), path.c_str(), 1 << 17) != ARCHIVE_OK)
+  {
+    error = path + ": not an InVesalius project, or a damaged one (" + ArchiveReason(reader.get()) + ")";
+    return nullptr;
+  }
 
-  // 1. Walk the tar until both main.plist and matrix.dat have been read.
-  std::string plist;
-  std::vector<char> matrix;
-  bool havePlist = false, haveMatrix = false;
+  // 1. Walk the archive until both main.plist and matrix.dat have been read.
+  std::vector<char> plistBytes, matrix;
+  bool havePlist = false, haveMatrix = false, anyMember = false;
   try
   {
-    unsigned char block[TarBlock];
+    archive_entry* entry = nullptr;
     while (!(havePlist && haveMatrix))
     {
-      const int got = gzread(file.get(), block, TarBlock);
-      if (got == 0 || std::all_of(block, block + got, [](unsigned char c) { return c == 0; }))
+      const int status = archive_read_next_header(reader.get(), &entry);
+      if (status == ARCHIVE_EOF)
       {
-        break; // end of archive
+        break;
       }
-      TarMember member;
-      if (got != static_cast<int>(TarBlock) || !ParseTarHeader(block, member))
+      if (status != ARCHIVE_OK)
       {
-        error = path + ": not an InVesalius project (no tar header after " +
-          (havePlist || haveMatrix ? "the first members)" : "decompression)");
+        error = path + ": " +
+          (anyMember ? "corrupt or truncated project after its first members (" : "not an InVesalius project (") +
+          ArchiveReason(reader.get()) + ")";
         return nullptr;
       }
-      const std::string base = member.Name.substr(member.Name.rfind('/') + 1);
-      const bool regular = member.Type == '0' || member.Type == '\0';
-      char* target = nullptr;
-      if (regular && base == "main.plist" && !havePlist && member.Size <= MaxPlistBytes)
+      anyMember = true;
+      const std::string name = archive_entry_pathname(entry) ? archive_entry_pathname(entry) : "";
+      const std::string base = name.substr(name.rfind('/') + 1);
+      const bool regular = archive_entry_filetype(entry) == AE_IFREG;
+      const std::uint64_t size = archive_entry_size_is_set(entry) ? std::uint64_t(archive_entry_size(entry)) : 0;
+      std::vector<char>* target = nullptr;
+      if (regular && base == "main.plist" && !havePlist && size <= MaxPlistBytes)
       {
-        plist.resize(member.Size);
-        target = &plist[0];
+        target = &plistBytes;
         havePlist = true;
       }
       else if (regular && base == "matrix.dat" && !haveMatrix)
       {
-        matrix.resize(member.Size);
-        target = matrix.data();
+        target = &matrix;
         haveMatrix = true;
       }
-      const std::uint64_t padding = (TarBlock - member.Size % TarBlock) % TarBlock;
-      if (!GzRead(file.get(), target, member.Size, progress, sizeStatus ? 0 : fileBytes) ||
-        !GzRead(file.get(), nullptr, padding))
+      if (!ReadMember(reader.get(), target, size, target == &matrix ? progress : ReadProgress{},
+            sizeStatus ? 0 : fileBytes) ||
+        (target && target->size() != size))
       {
-        error = path + ": truncated project at " + member.Name + " (" + GzReason(file.get()) + ")";
+        error = path + ": corrupt or truncated project at " + name + " (" + ArchiveReason(reader.get()) + ")";
         return nullptr;
       }
     }
@@ -300,6 +259,7 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
       (havePlist ? "matrix.dat" : "main.plist") + " in the archive)";
     return nullptr;
   }
+  const std::string plist(plistBytes.begin(), plistBytes.end());
 
   // 2. main.plist: shape, dtype, spacing and window.
   vtkNew<vtkXMLDataParser> parser;

@@ -1,14 +1,19 @@
 #include "BenchCommand.h"
 
+#include "BenchReport.h"
 #include "ImageFile.h"
 #include "ImageOrderRenderer.h"
 #include "ImageQuality.h"
 #include "Progress.h"
 #include "Renderer.h"
 #include "SceneSetup.h"
+#include "Statistics.h"
 #include "VolPackRenderer.h"
 #include "VolumeReaders.h"
+#include "vtkSliceCastEngineAccess.h"
 #include "vtkSliceCastVolumeMapper.h"
+
+#include <CLI/CLI.hpp>
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -26,6 +31,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,10 +39,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <functional>
 #include <map>
 #include <memory>
-#include <sstream>
 
 namespace slicecast
 {
@@ -65,15 +69,6 @@ std::vector<BenchCase> AllCases(const BenchOptions& o)
     { "VHBONE", "phantom", "Visible-Human-sized phantom, bone", Preset::PhantomBone, vh },
     { "VHSKIN", "phantom", "Visible-Human-sized phantom, skin", Preset::PhantomSkin, vh },
   };
-}
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::vector<unsigned char> ToRGB(const RGBAImage& image)
@@ -135,479 +130,344 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
     std::fprintf(stderr, "slicecast bench: cannot write %s: %s\n", path.c_str(), error.c_str());
 }
 
-std::string Json(const std::string& s)
-{
-  return "\"" + s + "\"";
-}
-
-struct Row
-{
-  std::string Case, Volume, Image, Renderer;
-  int Threads = 1;
-  double MedianMs = 0.0, PSNR = 0.0, SSIM = 0.0;
-  std::string Counters;
-};
-
-void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::vector<std::string>& renderers);
-
-// The engine's counters, "name=value name=value ...", as a JSON object of numbers.
-std::string CountersAsJson(const std::string& summary)
-{
-  std::istringstream in(summary);
-  std::string pair, json = "{";
-  while (in >> pair)
-  {
-    const std::size_t eq = pair.find('=');
-    if (eq == std::string::npos)
-      continue;
-    json += (json.size() > 1 ? ",\"" : "\"") + pair.substr(0, eq) + "\":" + pair.substr(eq + 1);
-  }
-  return json + "}";
-}
-
 const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid", "fixedpoint", "octree3d",
   "volpack-dynamic", "volpack-classified" };
 
-} // namespace
-
-const char* BenchUsage()
+double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  return "usage: slicecast bench [-o DIR] [--sizes 256,512] [--threads 1,2] [--views N] [--rounds N]\n"
-         "                       [--reference-views N] [--cases BB,BH,...] [--phantom-shrink N]\n"
-         "                       [--renderers slicecast,fixedpoint,...]\n"
-         "  cases: BB BB-small BH BONESKIN ENGINE VHBONE VHSKIN (default: all)\n"
-         "  renderers: slicecast slicecast-nogl slicecast-mid (no GL, MidSlices on) fixedpoint\n"
-         "             octree3d volpack-dynamic volpack-classified (default: all)\n"
-         "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
-         "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
-         "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
-         "renderers taking turns; the figure is the median of the rounds.";
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool ParseBenchOptions(int argc, char* argv[], BenchOptions& o, std::string& error)
+// A case's data and every renderer of it, set up once per case.
+struct CaseSetup
 {
-  auto list = [](const std::string& text) {
-    std::vector<std::string> items;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ','))
-      if (!item.empty())
-        items.push_back(item);
-    return items;
-  };
-  for (int i = 0; i < argc; ++i)
+  std::string VolumeText; // "WxHxD type"
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkVolume> Volume;
+  vtkSmartPointer<vtkSliceCastVolumeMapper> Ours;
+  vtkSmartPointer<vtkVolumeMapper> FixedMapper;
+  vtkFixedPointVolumeRayCastMapper* Fixed = nullptr;
+  EightBitVolume Eight;
+  VolPackRenderer VolPack;
+  bool VolPackReady = false;
+  // One window per case, resized for each image size: the fixed-point mapper does not
+  // survive being moved to a new window's context.
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkRenderer* Renderer = nullptr;
+};
+
+// Reads the case's data and sets its renderers up; false, with a message, when the data
+// cannot be read.
+bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height, CaseSetup& c)
+{
+  std::string error;
+  ProgressBar loading("loading " + bc.Name);
+  c.Image = bc.Data == "phantom" ? MakePhantom(o.PhantomShrink)
+                                 : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
+  loading.Clear();
+  if (!c.Image)
   {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc)
+    std::fprintf(stderr, "bench: %s: cannot read %s: %s\n", bc.Name.c_str(), bc.Data.c_str(), error.c_str());
+    return false;
+  }
+  int dims[3];
+  c.Image->GetDimensions(dims);
+  c.VolumeText = std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " +
+    c.Image->GetScalarTypeAsString();
+  std::printf("== %s: %s, %s, preset %s\n", bc.Name.c_str(), bc.Description.c_str(), c.VolumeText.c_str(),
+    PresetName(bc.TransferFunction));
+  std::fflush(stdout);
+
+  c.Volume = vtkSmartPointer<vtkVolume>::New();
+  c.Volume->SetProperty(MakeProperty(bc.TransferFunction, true));
+  c.Ours = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
+  c.Ours->SetInputData(c.Image);
+  c.FixedMapper = MakeMapper(MapperKind::FixedPoint);
+  c.Fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(c.FixedMapper);
+  c.Fixed->SetInputData(c.Image);
+  c.Volume->SetMapper(c.Ours);
+  c.Eight = ToEightBits(c.Image, c.Volume->GetProperty());
+  c.VolPackReady = c.VolPack.SetScene(c.Eight.Scene, &error);
+  if (!c.VolPackReady)
+    std::fprintf(stderr, "bench: VolPack: %s\n", error.c_str());
+  c.Window = MakeWindow(c.Volume, width, height, true);
+  c.Renderer = c.Window->GetRenderers()->GetFirstRenderer();
+  return true;
+}
+
+// One image size of a case: its orbit and the engine's scene, with the reference images of
+// its first views.
+struct SizeSetup
+{
+  int Width = 0, Height = 0;
+  std::string Text; // "WxH"
+  const VolumeScene* Scene = nullptr;
+  std::vector<std::vector<unsigned char>> References; // RGB
+};
+
+// The renderer's camera for view `view` of the orbit.
+vtkCamera* OrbitCamera(const CaseSetup& c, const BenchOptions& o, int view)
+{
+  SetupCamera(c.Renderer, c.Volume, view * 360.0 / o.Views, 15.0, true);
+  return c.Renderer->GetActiveCamera();
+}
+
+void RenderReferences(const CaseSetup& c, const BenchOptions& o, SizeSetup& size)
+{
+  for (int view = 0; view < std::min(o.ReferenceViews, o.Views); ++view)
+  {
+    const Camera camera = vtkSliceCastEngineAccess::ToEngineCamera(
+      OrbitCamera(c, o, view), size.Width, size.Height, double(size.Width) / size.Height);
+    RGBAImage reference;
+    const auto start = std::chrono::steady_clock::now();
+    RenderReference(*size.Scene, camera, reference, 0.1, 0);
+    size.References.push_back(ToRGB(reference));
+    std::printf("   reference %s view %d: %.1f s\n", size.Text.c_str(), view, MillisecondsSince(start) / 1000.0);
+    std::fflush(stdout);
+  }
+}
+
+// One view of one renderer: its time and, when asked, its RGB image (rows bottom to top).
+struct TimedView
+{
+  double Milliseconds = 0.0;
+  std::vector<unsigned char> RGB;
+};
+
+TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& name, int threads, vtkCamera* cam,
+  bool keepImage, ImageOrderRenderer& octree3d)
+{
+  const int w = size.Width, h = size.Height;
+  TimedView result;
+  std::vector<unsigned char>& rgb = result.RGB;
+  const auto start = std::chrono::steady_clock::now();
+  if (name == "slicecast" || name == "fixedpoint")
+  {
+    c.Volume->SetMapper(name == "slicecast" ? static_cast<vtkVolumeMapper*>(c.Ours) : c.Fixed);
+    c.Window->Render();
+    result.Milliseconds = MillisecondsSince(start);
+    if (keepImage)
+      rgb = ReadPixels(c.Window);
+  }
+  else if (name == "slicecast-nogl" || name == "slicecast-mid")
+  {
+    auto out = vtkSmartPointer<vtkImageData>::New();
+    c.Ours->SetMidSlices(name == "slicecast-mid");
+    c.Ours->RenderImage(c.Volume, cam, w, h, out);
+    c.Ours->SetMidSlices(false);
+    result.Milliseconds = MillisecondsSince(start);
+    if (keepImage)
     {
-      error = "missing value after " + arg;
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (arg == "-o" || arg == "--output")
-      o.Output = v;
-    else if (arg == "--sizes" || arg == "--threads")
-    {
-      std::vector<int> numbers;
-      for (const std::string& item : list(v))
-      {
-        const int n = std::atoi(item.c_str());
-        if (n < 1 || n > 8192)
-        {
-          error = "bad value '" + item + "' in " + arg;
-          return false;
-        }
-        numbers.push_back(n);
-      }
-      (arg == "--sizes" ? o.Sizes : o.Threads) = numbers;
-    }
-    else if (arg == "--views" || arg == "--reference-views" || arg == "--phantom-shrink" || arg == "--rounds")
-    {
-      const int n = std::atoi(v.c_str());
-      if (n < (arg == "--reference-views" ? 0 : 1) || n > 360)
-      {
-        error = "bad value '" + v + "' for " + arg;
-        return false;
-      }
-      (arg == "--views" ? o.Views
-                        : (arg == "--reference-views" ? o.ReferenceViews
-                                                      : (arg == "--rounds" ? o.Rounds : o.PhantomShrink))) = n;
-    }
-    else if (arg == "--cases")
-      o.Cases = list(v);
-    else if (arg == "--renderers")
-    {
-      o.Renderers = list(v);
-      for (const std::string& r : o.Renderers)
-        if (std::find(AllRenderers.begin(), AllRenderers.end(), r) == AllRenderers.end())
-        {
-          error = "unknown renderer '" + r + "'";
-          return false;
-        }
-    }
-    else
-    {
-      error = "unknown option " + arg;
-      return false;
+      const auto* p = static_cast<const unsigned char*>(out->GetScalarPointer());
+      for (int i = 0; i < w * h; ++i)
+        rgb.insert(rgb.end(), p + i * 4, p + i * 4 + 3);
     }
   }
-  return true;
+  else if (name == "octree3d")
+  {
+    const Camera camera = vtkSliceCastEngineAccess::ToEngineCamera(cam, w, h, double(w) / h);
+    RenderSettings settings;
+    settings.Threads = threads;
+    RGBAImage out;
+    const auto inner = std::chrono::steady_clock::now();
+    octree3d.Render(*size.Scene, camera, settings, ImageOrderSettings{}, out);
+    result.Milliseconds = MillisecondsSince(inner);
+    if (keepImage)
+      rgb = ToRGB(out);
+  }
+  else
+  {
+    VolPackView v;
+    vtkSmartPointer<vtkMatrix4x4> indexToWorld = vtkSmartPointer<vtkMatrix4x4>::New();
+    vtkMatrix4x4::Multiply4x4(c.Volume->GetMatrix(), c.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    RowMajor(indexToWorld, v.IndexToWorld);
+    RowMajor(cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1.0, 1.0), v.WorldToClip);
+    v.Width = w;
+    v.Height = h;
+    std::string error;
+    c.VolPack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
+    result.Milliseconds = c.VolPack.LastRenderMilliseconds();
+  }
+  return result;
+}
+
+// What a renderer and thread count measured over the rounds.
+struct Measurement
+{
+  std::vector<double> RoundMedians, PSNR, SSIM;
+  nlohmann::ordered_json Counters; // of the first round's first view, where the renderer has them
+};
+
+// Every renderer and thread count over the orbit: its median over the views, once per round,
+// the renderers taking turns within a round so that the machine's noise falls on all of them
+// alike; the row gets the median of the round medians. Quality and counters come from the
+// first round.
+std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const BenchCase& bc, const BenchOptions& o,
+  const std::vector<std::string>& renderers)
+{
+  std::map<std::pair<std::string, int>, Measurement> results;
+  std::vector<std::pair<std::string, int>> order;
+  // The bar counts frames; renderers skipped (VolPack with several threads) make it end
+  // short of 100 %.
+  ProgressBar bar("bench " + bc.Name + " " + size.Text);
+  const int frames = o.Rounds * int(renderers.size()) * int(o.Threads.size()) * (o.Views + 1);
+  int framesDone = 0;
+  for (int round = 0; round < o.Rounds; ++round)
+  {
+    for (const std::string& name : renderers)
+    {
+      const bool volpack = name.rfind("volpack", 0) == 0;
+      if (volpack && !c.VolPackReady)
+        continue;
+      for (int threads : o.Threads)
+      {
+        if (volpack && threads != 1)
+          continue; // VolPack renders with one thread
+        c.Ours->SetNumberOfThreads(threads);
+        c.Fixed->SetNumberOfThreads(threads);
+        ImageOrderRenderer octree3d;
+        Measurement& result = results[{ name, threads }];
+        if (round == 0)
+          order.push_back({ name, threads });
+        std::vector<double> ms;
+        const bool first = round == 0;
+        for (int view = -1; view < o.Views; ++view) // view -1 warms the caches up
+        {
+          const bool referenced = view >= 0 && view < int(size.References.size());
+          const TimedView frame =
+            RenderView(c, size, name, threads, OrbitCamera(c, o, std::max(view, 0)), referenced, octree3d);
+          bar.Update(double(++framesDone) / frames,
+            name + ", round " + std::to_string(round + 1) + "/" + std::to_string(o.Rounds));
+          if (view < 0)
+            continue;
+          ms.push_back(frame.Milliseconds);
+          const bool compared = first && referenced && !frame.RGB.empty();
+          if (compared && std::getenv("SLICECAST_BENCH_IMAGES"))
+          {
+            // Optional: every compared image as PNG, for a look.
+            const std::string stem = o.Output + "/" + bc.Name + "_" + size.Text + "_";
+            WriteRGB(stem + name + "_" + std::to_string(view) + ".png", frame.RGB, size.Width, size.Height);
+            WriteRGB(stem + "reference_" + std::to_string(view) + ".png", size.References[view], size.Width,
+              size.Height);
+          }
+          if (compared)
+          {
+            result.PSNR.push_back(ImagePSNR(size.References[view], frame.RGB));
+            result.SSIM.push_back(ImageSSIM(size.References[view], frame.RGB, size.Width, size.Height));
+          }
+          if (first && view == 0 && name == "slicecast-nogl")
+            result.Counters = CountersJson(vtkSliceCastEngineAccess::LastCounters(c.Ours));
+          if (first && view == 0 && name == "octree3d") // the counters it keeps (ImageOrderRenderer)
+            result.Counters =
+              CountersJson(octree3d.Counters(), { "nodes_visited", "skipped_empty", "samples", "pixels_terminated" });
+        }
+        result.RoundMedians.push_back(Median(ms));
+        bar.Clear();
+        std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(), size.Text.c_str(),
+          name.c_str(), threads, round + 1, result.RoundMedians.back());
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::vector<BenchRow> rows;
+  for (const auto& key : order)
+  {
+    const Measurement& result = results[key];
+    // Quality is NaN where no view had a reference (--reference-views 0).
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    BenchRow r{ bc.Name, c.VolumeText, size.Text, key.first, key.second, Median(result.RoundMedians),
+      result.PSNR.empty() ? none : 0.0, result.SSIM.empty() ? none : 0.0, result.Counters };
+    for (double p : result.PSNR)
+      r.PSNR += p / result.PSNR.size();
+    for (double s : result.SSIM)
+      r.SSIM += s / result.SSIM.size();
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+} // namespace
+
+void AddBenchOptions(CLI::App& c, BenchOptions& o)
+{
+  c.add_option("-o,--output", o.Output, "folder for bench.jsonl, bench.md and bench.svg")->capture_default_str();
+  c.add_option("--sizes", o.Sizes, "square image sizes")
+    ->delimiter(',')
+    ->check(CLI::Range(1, 8192))
+    ->capture_default_str();
+  c.add_option("--threads", o.Threads, "thread counts")->delimiter(',')->check(CLI::Range(1, 8192))->capture_default_str();
+  c.add_option("--views", o.Views, "orbit views per case (azimuth steps of 360 / N)")
+    ->check(CLI::Range(1, 360))
+    ->capture_default_str();
+  c.add_option("--reference-views", o.ReferenceViews, "views compared with a reference (PSNR, SSIM)")
+    ->check(CLI::Range(0, 360))
+    ->capture_default_str();
+  c.add_option("--rounds", o.Rounds, "timing rounds; each time is the median of the rounds' medians")
+    ->check(CLI::Range(1, 360))
+    ->capture_default_str();
+  std::vector<std::string> cases;
+  for (const BenchCase& bc : AllCases(o))
+    cases.push_back(bc.Name);
+  c.add_option("--cases", o.Cases, "cases (default all: " + CLI::detail::join(cases, " ") + ")")->delimiter(',');
+  c.add_option("--renderers", o.Renderers, "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
+    ->delimiter(',')
+    ->check(CLI::IsMember(AllRenderers));
+  c.add_option("--phantom-shrink", o.PhantomShrink, "the Visible-Human-sized phantom divided by N")
+    ->check(CLI::Range(1, 360))
+    ->capture_default_str();
+  c.footer("renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-mid (RenderImage, MidSlices on),\n"
+           "fixedpoint, octree3d, volpack-dynamic, volpack-classified.\n"
+           "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
+           "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
+           "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
+           "renderers taking turns; the figure is the median of the rounds.");
 }
 
 int RunBench(const BenchOptions& o)
 {
   std::filesystem::create_directories(o.Output);
   std::ofstream jsonl(o.Output + "/bench.jsonl");
-  std::vector<Row> rows;
+  std::vector<BenchRow> rows;
   const std::vector<std::string> renderers = o.Renderers.empty() ? AllRenderers : o.Renderers;
 
   for (const BenchCase& bc : AllCases(o))
   {
     if (!o.Cases.empty() && std::find(o.Cases.begin(), o.Cases.end(), bc.Name) == o.Cases.end())
       continue;
-    std::string error;
-    ProgressBar loading("loading " + bc.Name);
-    vtkSmartPointer<vtkImageData> image = bc.Data == "phantom"
-      ? MakePhantom(o.PhantomShrink)
-      : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
-    loading.Clear();
-    if (!image)
-    {
-      std::fprintf(stderr, "bench: %s: cannot read %s: %s\n", bc.Name.c_str(), bc.Data.c_str(), error.c_str());
-      return 1;
-    }
-    int dims[3];
-    image->GetDimensions(dims);
-    const std::string volumeText = std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
-      std::to_string(dims[2]) + " " + image->GetScalarTypeAsString();
-    std::printf("== %s: %s, %s, preset %s\n", bc.Name.c_str(), bc.Description.c_str(), volumeText.c_str(),
-      PresetName(bc.TransferFunction));
-    std::fflush(stdout);
-
-    auto volume = vtkSmartPointer<vtkVolume>::New();
-    volume->SetProperty(MakeProperty(bc.TransferFunction, true));
-    auto ours = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-    ours->SetInputData(image);
-    vtkSmartPointer<vtkVolumeMapper> fixedMapper = MakeMapper(MapperKind::FixedPoint);
-    auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(fixedMapper);
-    fixed->SetInputData(image);
-    volume->SetMapper(ours);
-    EightBitVolume eight = ToEightBits(image, volume->GetProperty());
-    VolPackRenderer volpack;
-    const bool volpackReady = volpack.SetScene(eight.Scene, &error);
-    if (!volpackReady)
-      std::fprintf(stderr, "bench: VolPack: %s\n", error.c_str());
-
     std::vector<std::array<int, 2>> sizes = bc.Sizes;
     if (sizes.empty())
       for (int s : o.Sizes)
         sizes.push_back({ s, s });
-    // One window per case, resized for each image size: the fixed-point mapper does not
-    // survive being moved to a new window's context.
-    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(volume, sizes[0][0], sizes[0][1], true);
-    vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
-    for (const auto& size : sizes)
+    CaseSetup c;
+    if (!LoadCase(bc, o, sizes[0][0], sizes[0][1], c))
+      return 1;
+    for (const auto& wh : sizes)
     {
-      const int w = size[0], h = size[1];
-      const std::string imageText = std::to_string(w) + "x" + std::to_string(h);
-      window->SetSize(w, h);
-      auto camera = [&](int view) {
-        SetupCamera(renderer, volume, view * 360.0 / o.Views, 15.0, true);
-        return renderer->GetActiveCamera();
-      };
-      const VolumeScene* scene = ours->PrepareEngineScene(volume);
-      if (!scene)
+      SizeSetup size;
+      size.Width = wh[0];
+      size.Height = wh[1];
+      size.Text = std::to_string(size.Width) + "x" + std::to_string(size.Height);
+      c.Window->SetSize(size.Width, size.Height);
+      size.Scene = vtkSliceCastEngineAccess::PrepareScene(c.Ours, c.Volume);
+      if (!size.Scene)
         return 1;
-      // The reference images.
-      std::vector<std::vector<unsigned char>> references;
-      for (int view = 0; view < std::min(o.ReferenceViews, o.Views); ++view)
+      RenderReferences(c, o, size);
+      for (const BenchRow& r : MeasureSize(c, size, bc, o, renderers))
       {
-        Camera c;
-        vtkSliceCastVolumeMapper::GetEngineCamera(camera(view), w, h, double(w) / h, c);
-        RGBAImage ref;
-        const auto start = std::chrono::steady_clock::now();
-        RenderReference(*scene, c, ref, 0.1, 0);
-        references.push_back(ToRGB(ref));
-        std::printf("   reference %s view %d: %.1f s\n", imageText.c_str(), view,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        std::fflush(stdout);
-      }
-
-      // Each renderer and thread count: its median over the views, once per round, the
-      // renderers taking turns within a round so that the machine's noise falls on all of them
-      // alike; the row gets the median of the round medians. Quality and counters come from the
-      // first round.
-      struct Result
-      {
-        std::vector<double> RoundMedians, PSNR, SSIM;
-        std::string Counters;
-      };
-      std::map<std::pair<std::string, int>, Result> results;
-      std::vector<std::pair<std::string, int>> order;
-      // The bar counts frames; renderers skipped (VolPack with several threads) make it end
-      // short of 100 %.
-      ProgressBar bar("bench " + bc.Name + " " + imageText);
-      const int frames = o.Rounds * int(renderers.size()) * int(o.Threads.size()) * (o.Views + 1);
-      int framesDone = 0;
-      for (int round = 0; round < o.Rounds; ++round)
-      {
-        for (const std::string& name : renderers)
-        {
-          const bool volpackRenderer = name.rfind("volpack", 0) == 0;
-          if (volpackRenderer && !volpackReady)
-            continue;
-          for (int threads : o.Threads)
-          {
-            if (volpackRenderer && threads != 1)
-              continue; // VolPack renders with one thread
-            ours->SetNumberOfThreads(threads);
-            fixed->SetNumberOfThreads(threads);
-            ImageOrderRenderer octree3d;
-            RenderSettings settings;
-            settings.Threads = threads;
-            Result& result = results[{ name, threads }];
-            if (round == 0)
-              order.push_back({ name, threads });
-            std::vector<double> ms;
-            std::vector<double>& psnr = result.PSNR;
-            std::vector<double>& ssim = result.SSIM;
-            std::string& counters = result.Counters;
-            const bool first = round == 0;
-            for (int view = -1; view < o.Views; ++view) // view -1 warms the caches up
-            {
-              vtkCamera* cam = camera(std::max(view, 0));
-              std::vector<unsigned char> rgb;
-              double elapsed = 0.0;
-              const auto start = std::chrono::steady_clock::now();
-              if (name == "slicecast" || name == "fixedpoint")
-              {
-                volume->SetMapper(name == "slicecast" ? static_cast<vtkVolumeMapper*>(ours) : fixed);
-                window->Render();
-                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-                if (view >= 0 && view < int(references.size()))
-                  rgb = ReadPixels(window);
-              }
-              else if (name == "slicecast-nogl" || name == "slicecast-mid")
-              {
-                auto out = vtkSmartPointer<vtkImageData>::New();
-                ours->SetMidSlices(name == "slicecast-mid");
-                ours->RenderImage(volume, cam, w, h, out);
-                ours->SetMidSlices(false);
-                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-                if (view >= 0 && view < int(references.size()))
-                {
-                  const auto* p = static_cast<const unsigned char*>(out->GetScalarPointer());
-                  for (int i = 0; i < w * h; ++i)
-                    rgb.insert(rgb.end(), p + i * 4, p + i * 4 + 3);
-                }
-              }
-              else if (name == "octree3d")
-              {
-                Camera c;
-                vtkSliceCastVolumeMapper::GetEngineCamera(cam, w, h, double(w) / h, c);
-                RGBAImage out;
-                const auto inner = std::chrono::steady_clock::now();
-                octree3d.Render(*scene, c, settings, ImageOrderSettings{}, out);
-                elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - inner).count();
-                if (view >= 0 && view < int(references.size()))
-                  rgb = ToRGB(out);
-              }
-              else
-              {
-                VolPackView v;
-                vtkSmartPointer<vtkMatrix4x4> indexToWorld = vtkSmartPointer<vtkMatrix4x4>::New();
-                vtkMatrix4x4::Multiply4x4(volume->GetMatrix(), image->GetIndexToPhysicalMatrix(), indexToWorld);
-                RowMajor(indexToWorld, v.IndexToWorld);
-                RowMajor(cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1.0, 1.0), v.WorldToClip);
-                v.Width = w;
-                v.Height = h;
-                volpack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
-                elapsed = volpack.LastRenderMilliseconds();
-              }
-              bar.Update(double(++framesDone) / frames,
-                name + ", round " + std::to_string(round + 1) + "/" + std::to_string(o.Rounds));
-              if (view < 0)
-                continue;
-              ms.push_back(elapsed);
-              const bool compared = first && view < int(references.size()) && !rgb.empty();
-              if (compared && std::getenv("SLICECAST_BENCH_IMAGES"))
-              {
-                // Optional: every compared image as PNG, for a look.
-                WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_" + name + "_" + std::to_string(view) + ".png", rgb, w, h);
-                WriteRGB(o.Output + "/" + bc.Name + "_" + imageText + "_reference_" + std::to_string(view) + ".png",
-                  references[view], w, h);
-              }
-              if (compared)
-              {
-                psnr.push_back(ImagePSNR(references[view], rgb));
-                ssim.push_back(ImageSSIM(references[view], rgb, w, h));
-              }
-              if (first && view == 0 && name == "slicecast-nogl")
-                counters = CountersAsJson(ours->GetLastCounterSummary());
-              if (first && view == 0 && name == "octree3d")
-              {
-                const FrameCounters& f = octree3d.Counters();
-                std::ostringstream c;
-                c << "{\"nodes_visited\":" << f.NodesVisited << ",\"nodes_skipped_empty\":" << f.NodesSkippedEmpty
-                  << ",\"samples\":" << f.Samples << ",\"pixels_terminated\":" << f.PixelsTerminated << "}";
-                counters = c.str();
-              }
-            }
-            result.RoundMedians.push_back(Median(ms));
-            bar.Clear();
-            std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(), imageText.c_str(),
-              name.c_str(), threads, round + 1, result.RoundMedians.back());
-            std::fflush(stdout);
-          }
-        }
-      }
-      for (const auto& key : order)
-      {
-        const Result& result = results[key];
-        const std::vector<double>& psnr = result.PSNR;
-        const std::vector<double>& ssim = result.SSIM;
-        // Quality is NaN where no view had a reference (--reference-views 0).
-        const double none = std::numeric_limits<double>::quiet_NaN();
-        Row r{ bc.Name, volumeText, imageText, key.first, key.second, Median(result.RoundMedians),
-          psnr.empty() ? none : 0.0, ssim.empty() ? none : 0.0, result.Counters };
-        for (double p : psnr)
-          r.PSNR += p / psnr.size();
-        for (double s : ssim)
-          r.SSIM += s / ssim.size();
         rows.push_back(r);
-        jsonl << "{\"case\":" << Json(r.Case) << ",\"volume\":" << Json(r.Volume) << ",\"image\":" << Json(r.Image)
-              << ",\"renderer\":" << Json(r.Renderer) << ",\"threads\":" << r.Threads << ",\"median_ms\":" << r.MedianMs
-              << ",\"views\":" << o.Views << ",\"rounds\":" << o.Rounds
-              << ",\"psnr\":" << (psnr.empty() ? std::string("null") : std::to_string(r.PSNR))
-              << ",\"ssim\":" << (ssim.empty() ? std::string("null") : std::to_string(r.SSIM))
-              << ",\"counters\":" << (r.Counters.empty() ? std::string("null") : r.Counters) << "}\n";
+        jsonl << RowJson(r, o.Views, o.Rounds).dump() << "\n";
         jsonl.flush();
         std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n", bc.Name.c_str(),
-          imageText.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR, r.SSIM);
+          size.Text.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR, r.SSIM);
         std::fflush(stdout);
       }
-      volume->SetMapper(ours);
+      c.Volume->SetMapper(c.Ours);
     }
   }
-
-  // The paper's layout: one row per case and image size, per thread count.
-  std::ofstream md(o.Output + "/bench.md");
-  auto find = [&](const std::string& c, const std::string& img, const std::string& r, int t) -> const Row* {
-    for (const Row& row : rows)
-      if (row.Case == c && row.Image == img && row.Renderer == r && row.Threads == t)
-        return &row;
-    return nullptr;
-  };
-  for (int t : o.Threads)
-  {
-    md << "\n### " << t << " thread" << (t > 1 ? "s" : "") << " (median ms per frame over " << o.Views
-       << " views; PSNR in dB against the reference)\n\n";
-    md << "| data | volume | image | octree-3D | SliceCast | speed-up | SliceCast no GL | fixed point | speed-up "
-          "| SliceCast mid-slices | speed-up | VolPack dynamic | VolPack classified | PSNR SliceCast | PSNR no GL "
-          "| PSNR mid-slices | PSNR fixed point | PSNR octree-3D | PSNR VolPack |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    std::map<std::string, bool> seen;
-    for (const Row& row : rows)
-    {
-      const std::string key = row.Case + row.Image;
-      if (seen[key])
-        continue;
-      seen[key] = true;
-      const Row *ours = find(row.Case, row.Image, "slicecast", t), *nogl = find(row.Case, row.Image, "slicecast-nogl", t),
-                *mid = find(row.Case, row.Image, "slicecast-mid", t),
-                *fixed = find(row.Case, row.Image, "fixedpoint", t), *oct = find(row.Case, row.Image, "octree3d", t),
-                *vd = find(row.Case, row.Image, "volpack-dynamic", 1), *vc = find(row.Case, row.Image, "volpack-classified", 1);
-      auto number = [](bool known, const char* format, double value) {
-        char text[32] = "-";
-        if (known)
-          std::snprintf(text, sizeof text, format, value);
-        return std::string(text);
-      };
-      auto ms = [&](const Row* r) { return number(r, "%.1f", r ? r->MedianMs : 0.0); };
-      auto ratio = [&](const Row* a, const Row* b) {
-        return number(a && b && b->MedianMs > 0.0, "%.2f", a && b && b->MedianMs > 0.0 ? a->MedianMs / b->MedianMs : 0.0);
-      };
-      auto db = [&](const Row* r) { return number(r && !std::isnan(r->PSNR), "%.1f", r ? r->PSNR : 0.0); };
-      md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct) << " | " << ms(ours) << " | "
-         << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(mid)
-         << " | " << ratio(fixed, mid) << " | " << ms(vd) << " | " << ms(vc) << " | " << db(ours) << " | " << db(nogl)
-         << " | " << db(mid) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";
-    }
-  }
-  WriteSVG(o.Output + "/bench.svg", rows, renderers);
+  WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, o.Views);
+  WriteBenchSVG(o.Output + "/bench.svg", rows, renderers);
   std::printf("wrote %s/bench.jsonl, bench.md, bench.svg\n", o.Output.c_str());
   return 0;
 }
 
-namespace
-{
-
-// Two panels: median ms per frame per case and renderer (log scale), and ms against PSNR.
-void WriteSVG(const std::string& path, const std::vector<Row>& rows, const std::vector<std::string>& renderers)
-{
-  const char* palette[] = { "#1f77b4", "#17becf", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#7f7f7f" };
-  auto colours = [&](std::size_t k) { return palette[k % (sizeof palette / sizeof palette[0])]; };
-  std::vector<std::string> groups;
-  for (const Row& r : rows)
-  {
-    const std::string g = r.Case + " " + r.Image + " " + std::to_string(r.Threads) + "t";
-    if (std::find(groups.begin(), groups.end(), g) == groups.end())
-      groups.push_back(g);
-  }
-  double maxMs = 1.0;
-  for (const Row& r : rows)
-    maxMs = std::max(maxMs, r.MedianMs);
-  const double logMax = std::ceil(std::log10(maxMs)), logMin = std::floor(std::log10(std::max(1.0, maxMs / 1e4)));
-  const int bar = 8, groupWidth = bar * int(renderers.size()) + 12, left = 60, top = 30, height = 300;
-  const int width = left + groupWidth * int(groups.size()) + 20;
-  std::ofstream svg(path);
-  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << std::max(width, 700) << "' height='" << top + height + 420
-      << "' font-family='sans-serif' font-size='10'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  svg << "<text x='" << left << "' y='18' font-size='13'>median ms per frame (log scale), by case, image size and threads</text>\n";
-  auto y = [&](double ms) { return top + height - (std::log10(std::max(ms, 1.0)) - logMin) / (logMax - logMin) * height; };
-  for (double e = logMin; e <= logMax; ++e)
-    svg << "<line x1='" << left << "' x2='" << width - 10 << "' y1='" << y(std::pow(10, e)) << "' y2='" << y(std::pow(10, e))
-        << "' stroke='#ddd'/><text x='5' y='" << y(std::pow(10, e)) + 3 << "'>" << std::pow(10, e) << " ms</text>\n";
-  for (std::size_t g = 0; g < groups.size(); ++g)
-  {
-    const int x0 = left + int(g) * groupWidth;
-    for (std::size_t k = 0; k < renderers.size(); ++k)
-      for (const Row& r : rows)
-        if (r.Case + " " + r.Image + " " + std::to_string(r.Threads) + "t" == groups[g] && r.Renderer == renderers[k])
-          svg << "<rect x='" << x0 + int(k) * bar << "' y='" << y(r.MedianMs) << "' width='" << bar - 1 << "' height='"
-              << top + height - y(r.MedianMs) << "' fill='" << colours(k) << "'/>\n";
-    svg << "<text transform='translate(" << x0 + 4 << "," << top + height + 8 << ") rotate(60)'>" << groups[g] << "</text>\n";
-  }
-  for (std::size_t k = 0; k < renderers.size(); ++k)
-    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112 << "' width='10' height='10' fill='" << colours(k)
-        << "'/><text x='" << left + int(k) * 110 + 14 << "' y='" << top + height + 121 << "'>" << renderers[k] << "</text>\n";
-  // Speed against quality.
-  const int py = top + height + 130, ph = 250, pw = 500;
-  double minDb = 60, maxDb = 10;
-  for (const Row& r : rows)
-    if (r.PSNR > 0 && std::isfinite(r.PSNR))
-    {
-      minDb = std::min(minDb, r.PSNR);
-      maxDb = std::max(maxDb, r.PSNR);
-    }
-  minDb = std::floor(minDb) - 1;
-  maxDb = std::ceil(maxDb) + 1;
-  svg << "<text x='" << left << "' y='" << py - 8 << "' font-size='13'>PSNR against the reference (dB) vs median ms per frame (log)</text>\n";
-  svg << "<rect x='" << left << "' y='" << py << "' width='" << pw << "' height='" << ph << "' fill='none' stroke='#999'/>\n";
-  for (const Row& r : rows)
-  {
-    if (!(r.PSNR > 0) || !std::isfinite(r.PSNR))
-      continue;
-    const std::size_t k = std::find(renderers.begin(), renderers.end(), r.Renderer) - renderers.begin();
-    const double px = left + (std::log10(std::max(r.MedianMs, 1.0)) - logMin) / (logMax - logMin) * pw;
-    const double pyy = py + ph - (r.PSNR - minDb) / (maxDb - minDb) * ph;
-    svg << "<circle cx='" << px << "' cy='" << pyy << "' r='3' fill='" << colours(k) << "'/>\n";
-  }
-  svg << "<text x='" << left << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMin) << " ms</text><text x='" << left + pw - 40
-      << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMax) << " ms</text>\n";
-  svg << "<text x='5' y='" << py + 10 << "'>" << maxDb << " dB</text><text x='5' y='" << py + ph << "'>" << minDb << " dB</text>\n";
-  svg << "</svg>\n";
-}
-
-} // namespace
 } // namespace slicecast

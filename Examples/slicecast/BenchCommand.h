@@ -5,6 +5,11 @@
 #include <string>
 #include <vector>
 
+namespace CLI
+{
+class App;
+}
+
 namespace slicecast
 {
 
@@ -21,8 +26,9 @@ struct BenchOptions
   int PhantomShrink = 1;   // the Visible-Human-sized phantom divided by this
 };
 
-bool ParseBenchOptions(int argc, char* argv[], BenchOptions& options, std::string& error);
-const char* BenchUsage();
+/// Declares the command's options on `command` (CLI11), each with its help text and its
+/// check, writing into `options`.
+void AddBenchOptions(CLI::App& command, BenchOptions& options);
 int RunBench(const BenchOptions& options);
 
 } // namespace slicecast

@@ -2,8 +2,11 @@
 
 #include "ImageFile.h"
 #include "Progress.h"
+#include "Statistics.h"
 #include "VolumeReaders.h"
 #include "vtkSliceCastVolumeMapper.h"
+
+#include <CLI/CLI.hpp>
 
 #include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
@@ -18,7 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -27,6 +30,7 @@ namespace slicecast
 namespace
 {
 
+// "WxH" or "N" (N x N), each 1 to 16384.
 bool ParseSize(const std::string& text, int& width, int& height)
 {
   int w = 0, h = 0;
@@ -43,185 +47,83 @@ bool ParseSize(const std::string& text, int& width, int& height)
   return true;
 }
 
-bool ParseNumber(const std::string& text, double& value)
-{
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end && *end == '\0' && !text.empty();
-}
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
-
 } // namespace
 
-const char* RenderUsage()
+// An option that takes one of `choices` by name and sets `target` to its value: the help
+// lists the names, and so does the error for any other.
+template <class T>
+CLI::Option* AddChoice(CLI::App& c, const std::string& name, T& target,
+  const std::vector<std::pair<std::string, T>>& choices, const std::string& help)
 {
-  return "usage: slicecast render INPUT -o OUT.png [options]\n"
-         "  --size WxH | N           image size (default 512x512)\n"
-         "  --azimuth DEG            camera azimuth about the volume (default 0: the face)\n"
-         "  --elevation DEG          camera elevation (default 0)\n"
-         "  --zoom Z                 camera zoom (default 1)\n"
-         "  --parallel               parallel projection (default perspective)\n"
-         "  --preset NAME            mri-skin | ct-skin | ct-bone (default: by data range)\n"
-         "  --interpolation KIND     linear | nearest (default linear)\n"
-         "  --mapper NAME            slicecast | fixedpoint (default slicecast)\n"
-         "  --frames N               render an orbit of N frames (azimuth steps of 360/N);\n"
-         "                           the first frame is written\n"
-         "  --leaf-size N            octree leaf size 2, 4 or 8 (default 8)\n"
-         "  --threads N              rendering threads (default: one per hardware thread)\n"
-         "  --no-gl                  render with no window and no OpenGL (slicecast only)\n"
-         "  --mid-slices             also sample halfway between slices (slicecast only)\n"
-         "  --shade                  shade under the renderer's headlight (either mapper)\n"
-         "  --blend MODE             composite | maximum | minimum | additive | average\n"
-         "                           (default composite)\n"
-         "Prints the milliseconds of each frame and their median.";
+  std::vector<std::string> names;
+  for (const auto& choice : choices)
+    names.push_back(choice.first);
+  return c
+    .add_option_function<std::string>(name,
+      [&target, choices](const std::string& v) {
+        for (const auto& choice : choices)
+          if (choice.first == v)
+            target = choice.second;
+      },
+      help)
+    ->check(CLI::IsMember(names));
 }
 
-bool ParseRenderOptions(int argc, char* argv[], RenderOptions& o, std::string& error)
+void AddRenderOptions(CLI::App& c, RenderOptions& o)
 {
-  for (int i = 0; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc)
-      {
-        error = "missing value after " + arg;
-        return false;
-      }
-      out = argv[++i];
-      return true;
-    };
-    std::string v;
-    double number = 0.0;
-    if (arg == "-o" || arg == "--output")
-    {
-      if (!value(o.Output))
-        return false;
-    }
-    else if (arg == "--size")
-    {
-      if (!value(v))
-        return false;
-      if (!ParseSize(v, o.Width, o.Height))
-      {
-        error = "bad size '" + v + "' (WxH or N, 1 to 16384)";
-        return false;
-      }
-    }
-    else if (arg == "--azimuth" || arg == "--elevation" || arg == "--zoom")
-    {
-      if (!value(v))
-        return false;
-      if (!ParseNumber(v, number) || (arg == "--zoom" && !(number > 0.0)))
-      {
-        error = "bad number '" + v + "' for " + arg;
-        return false;
-      }
-      (arg == "--azimuth" ? o.Azimuth : arg == "--elevation" ? o.Elevation : o.Zoom) = number;
-    }
-    else if (arg == "--parallel")
-      o.Parallel = true;
-    else if (arg == "--no-gl")
-      o.NoGL = true;
-    else if (arg == "--mid-slices")
-      o.MidSlices = true;
-    else if (arg == "--shade")
-      o.Shade = true;
-    else if (arg == "--blend")
-    {
-      if (!value(v))
-        return false;
-      const char* modes[] = { "composite", "maximum", "minimum", "average", "additive" };
-      o.Blend = -1;
-      for (int m = 0; m < 5; ++m)
-        if (v == modes[m])
-          o.Blend = m; // vtkVolumeMapper's numbers, in this order
-      if (o.Blend < 0)
-      {
-        error = "unknown blend mode '" + v + "'";
-        return false;
-      }
-    }
-    else if (arg == "--preset")
-    {
-      if (!value(v))
-        return false;
-      if (!ParsePreset(v, o.TransferFunction))
-      {
-        error = "unknown preset '" + v + "'";
-        return false;
-      }
-      o.PresetGiven = true;
-    }
-    else if (arg == "--interpolation")
-    {
-      if (!value(v))
-        return false;
-      if (v != "linear" && v != "nearest")
-      {
-        error = "interpolation must be linear or nearest";
-        return false;
-      }
-      o.Linear = v == "linear";
-    }
-    else if (arg == "--mapper")
-    {
-      if (!value(v))
-        return false;
-      if (!ParseMapper(v, o.Mapper))
-      {
-        error = "unknown mapper '" + v + "'";
-        return false;
-      }
-    }
-    else if (arg == "--frames" || arg == "--leaf-size" || arg == "--threads")
-    {
-      if (!value(v))
-        return false;
-      const int n = std::atoi(v.c_str());
-      const bool ok = arg == "--frames" ? n >= 1 && n <= 100000
-                                        : (arg == "--threads" ? n >= 1 && n <= 256 : n == 2 || n == 4 || n == 8);
-      if (!ok)
-      {
-        error = "bad value '" + v + "' for " + arg;
-        return false;
-      }
-      (arg == "--frames" ? o.Frames : (arg == "--threads" ? o.Threads : o.LeafSize)) = n;
-    }
-    else if (!arg.empty() && arg[0] == '-')
-    {
-      error = "unknown option " + arg;
-      return false;
-    }
-    else if (o.Input.empty())
-      o.Input = arg;
-    else
-    {
-      error = "more than one input: " + arg;
-      return false;
-    }
-  }
+  c.add_option("input", o.Input, "the volume (the formats are listed below)");
+  c.add_option("-o,--output", o.Output, "the image to write")->capture_default_str();
+  c.add_option_function<std::string>("--size",
+     [&o](const std::string& text) { ParseSize(text, o.Width, o.Height); },
+     "image size WxH or N (default 512x512)")
+    ->check(CLI::Validator(
+      [](std::string& text) {
+        int w, h;
+        return ParseSize(text, w, h) ? std::string() : "bad size '" + text + "' (WxH or N, 1 to 16384)";
+      },
+      "WxH"));
+  c.add_option("--azimuth", o.Azimuth, "camera azimuth about the volume, degrees (0: the face)")
+    ->capture_default_str();
+  c.add_option("--elevation", o.Elevation, "camera elevation, degrees")->capture_default_str();
+  c.add_option("--zoom", o.Zoom, "camera zoom")->check(CLI::PositiveNumber)->capture_default_str();
+  c.add_flag("--parallel", o.Parallel, "parallel projection (default perspective)");
+  std::vector<std::pair<std::string, Preset>> presets;
+  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone, Preset::CTBoneSkin, Preset::PhantomBone,
+         Preset::PhantomSkin })
+    presets.emplace_back(PresetName(p), p);
+  AddChoice(c, "--preset", o.TransferFunction, presets, "transfer-function preset (default: by the data's range)")
+    ->each([&o](const std::string&) { o.PresetGiven = true; });
+  AddChoice<bool>(c, "--interpolation", o.Linear, { { "linear", true }, { "nearest", false } }, "default linear");
+  AddChoice<MapperKind>(c, "--mapper", o.Mapper,
+    { { MapperName(MapperKind::SliceCast), MapperKind::SliceCast },
+      { MapperName(MapperKind::FixedPoint), MapperKind::FixedPoint } },
+    "default slicecast");
+  c.add_option("--frames", o.Frames,
+     "render an orbit of N frames (azimuth steps of 360/N); the first frame is written")
+    ->check(CLI::Range(1, 100000))
+    ->capture_default_str();
+  c.add_option("--leaf-size", o.LeafSize, "octree leaf size")->check(CLI::IsMember({ 2, 4, 8 }))->capture_default_str();
+  c.add_option("--threads", o.Threads, "rendering threads (default: one per hardware thread)")
+    ->check(CLI::Range(1, 256));
+  c.add_flag("--no-gl", o.NoGL, "render with no window and no OpenGL (slicecast only)");
+  c.add_flag("--mid-slices", o.MidSlices, "also sample halfway between slices (slicecast only)");
+  c.add_flag("--shade", o.Shade, "shade under the renderer's headlight (either mapper)");
+  // vtkVolumeMapper's numbers.
+  AddChoice<int>(c, "--blend", o.Blend,
+    { { "composite", 0 }, { "maximum", 1 }, { "minimum", 2 }, { "additive", 4 }, { "average", 3 } },
+    "default composite");
+  c.footer("Prints the milliseconds of each frame and their median.\nFormats: " + SupportedVolumeFormats());
+}
+
+bool CheckRenderOptions(const RenderOptions& o, std::string& error)
+{
   if (o.Input.empty())
-  {
     error = "no input given";
-    return false;
-  }
-  if (o.NoGL && o.Mapper != MapperKind::SliceCast)
-  {
+  else if (o.NoGL && o.Mapper != MapperKind::SliceCast)
     error = "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
-    return false;
-  }
-  if (o.MidSlices && o.Mapper != MapperKind::SliceCast)
-  {
+  else if (o.MidSlices && o.Mapper != MapperKind::SliceCast)
     error = "--mid-slices works with the slicecast mapper only";
-    return false;
-  }
-  return true;
+  return error.empty();
 }
 
 int RunRender(const RenderOptions& o)

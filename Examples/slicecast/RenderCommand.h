@@ -6,6 +6,11 @@
 
 #include <string>
 
+namespace CLI
+{
+class App;
+}
+
 namespace slicecast
 {
 
@@ -32,9 +37,12 @@ struct RenderOptions
   int Threads = 0; // 0: the mapper's default (one per hardware thread)
 };
 
-/// Parses the arguments after `render`. Returns false with a message in `error`.
-bool ParseRenderOptions(int argc, char* argv[], RenderOptions& options, std::string& error);
-const char* RenderUsage();
+/// Declares the command's options on `command` (CLI11), each with its help text and its
+/// check, writing into `options`.
+void AddRenderOptions(CLI::App& command, RenderOptions& options);
+/// What no single option can check: an input, and the options that need SliceCast. False
+/// with a message in `error`.
+bool CheckRenderOptions(const RenderOptions& options, std::string& error);
 
 /// Runs the command; returns the process exit code.
 int RunRender(const RenderOptions& options);

@@ -1,43 +1,58 @@
 // slicecast: renders volumes with vtkSliceCastVolumeMapper (or, for comparison,
-// vtkFixedPointVolumeRayCastMapper) and writes PNG images.
+// vtkFixedPointVolumeRayCastMapper) and writes PNG images; benchmarks it against its peers.
 #include "BenchCommand.h"
 #include "RenderCommand.h"
 #include "VolumeReaders.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+  // The commands and their options (RenderCommand, BenchCommand): their --help texts and
+  // their error messages come from the same declarations.
+  CLI::App app("slicecast: renders volumes with vtkSliceCastVolumeMapper (or "
+               "vtkFixedPointVolumeRayCastMapper) to images, and benchmarks it",
+    "slicecast");
+  app.footer("Formats: " + slicecast::SupportedVolumeFormats());
+  app.require_subcommand(1);
+  slicecast::RenderOptions render;
+  CLI::App* renderCommand = app.add_subcommand("render", "render one volume, one or more views, to an image");
+  slicecast::AddRenderOptions(*renderCommand, render);
+  slicecast::BenchOptions bench;
+  CLI::App* benchCommand = app.add_subcommand("bench", "the paper's Table 1, side by side with every peer");
+  slicecast::AddBenchOptions(*benchCommand, bench);
+  if (argc < 2)
   {
-    std::printf("%s\n%s\nFormats: %s\n", slicecast::RenderUsage(), slicecast::BenchUsage(),
-      slicecast::SupportedVolumeFormats().c_str());
-    return argc < 2 ? 2 : 0;
-  }
-  if (std::string(argv[1]) == "bench")
-  {
-    slicecast::BenchOptions options;
-    std::string error;
-    if (!slicecast::ParseBenchOptions(argc - 2, argv + 2, options, error))
-    {
-      std::fprintf(stderr, "slicecast bench: %s\n%s\n", error.c_str(), slicecast::BenchUsage());
-      return 2;
-    }
-    return slicecast::RunBench(options);
-  }
-  if (std::string(argv[1]) != "render")
-  {
-    std::fprintf(stderr, "slicecast: unknown command '%s' (try --help)\n", argv[1]);
+    std::printf("%s", app.help().c_str());
     return 2;
   }
-  slicecast::RenderOptions options;
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& help)
+  {
+    return app.exit(help);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    const CLI::App* command = renderCommand->parsed() ? renderCommand : (benchCommand->parsed() ? benchCommand : &app);
+    const std::string name = command == &app ? "slicecast" : "slicecast " + command->get_name();
+    std::fprintf(stderr, "%s: %s (try %s --help)\n", name.c_str(), e.what(), name.c_str());
+    return 2;
+  }
+  if (benchCommand->parsed())
+  {
+    return slicecast::RunBench(bench);
+  }
   std::string error;
-  if (!slicecast::ParseRenderOptions(argc - 2, argv + 2, options, error))
+  if (!slicecast::CheckRenderOptions(render, error))
   {
-    std::fprintf(stderr, "slicecast render: %s\n%s\n", error.c_str(), slicecast::RenderUsage());
+    std::fprintf(stderr, "slicecast render: %s (try slicecast render --help)\n", error.c_str());
     return 2;
   }
-  return slicecast::RunRender(options);
+  return slicecast::RunRender(render);
 }

@@ -14,6 +14,7 @@ target_link_libraries(SliceCastReadersTest PRIVATE
   VTK::IOImage
   VTK::IOXML
   ZLIB::ZLIB
+  LibArchive::LibArchive
 )
 add_test(NAME SliceCastReadersTest COMMAND SliceCastReadersTest)
 

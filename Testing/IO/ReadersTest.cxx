@@ -15,6 +15,8 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <zlib.h>
+#include <archive.h>
+#include <archive_entry.h>
 
 #include <unistd.h>
 
@@ -512,6 +514,40 @@ TEST_F(ReadVolume, InVesaliusKeepsEveryVoxel)
     ASSERT_TRUE(width && level);
     EXPECT_EQ(width->GetComponent(0, 0), 406.0);
     EXPECT_EQ(level->GetComponent(0, 0), -18.0);
+  }
+}
+
+// A project whose folder name is longer than a ustar header holds (100 characters), as GNU
+// tar writes it (a ././@LongLink member before each) and as a pax archive (an extended header
+// before each): the reader must take the members' real names from those.
+TEST_F(ReadVolume, InVesaliusReadsLongNames)
+{
+  auto volume = MakeVolume(VTK_SHORT);
+  volume->SetOrigin(0.0, 0.0, 0.0);
+  const std::string folder = std::string(180, 'f') + "/";
+  for (const bool gnu : { true, false })
+  {
+    SCOPED_TRACE(gnu ? "GNU tar" : "pax");
+    const fs::path file = this->Dir / (gnu ? "gnu.inv3" : "pax.inv3");
+    archive* a = archive_write_new();
+    ASSERT_EQ(gnu ? archive_write_set_format_gnutar(a) : archive_write_set_format_pax(a), ARCHIVE_OK);
+    ASSERT_EQ(archive_write_add_filter_gzip(a), ARCHIVE_OK);
+    ASSERT_EQ(archive_write_open_filename(a, file.c_str()), ARCHIVE_OK);
+    auto add = [&](const std::string& name, const std::string& data) {
+      archive_entry* entry = archive_entry_new();
+      archive_entry_set_pathname(entry, (folder + name).c_str());
+      archive_entry_set_size(entry, static_cast<la_int64_t>(data.size()));
+      archive_entry_set_filetype(entry, AE_IFREG);
+      archive_entry_set_perm(entry, 0644);
+      EXPECT_EQ(archive_write_header(a, entry), ARCHIVE_OK);
+      EXPECT_EQ(archive_write_data(a, data.data(), data.size()), static_cast<la_ssize_t>(data.size()));
+      archive_entry_free(entry);
+    };
+    add("main.plist", MainPlist(VTK_SHORT, Dims, Spacing));
+    add("matrix.dat", RawBytes(volume));
+    ASSERT_EQ(archive_write_close(a), ARCHIVE_OK);
+    archive_write_free(a);
+    ExpectSameVolume(volume, Read(file));
   }
 }
 

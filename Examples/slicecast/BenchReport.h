@@ -1,0 +1,42 @@
+// What `slicecast bench` writes: a JSON line per measurement, the paper's table in Markdown,
+// and a picture of time per frame and of speed against quality.
+#ifndef SliceCast_BenchReport_h
+#define SliceCast_BenchReport_h
+
+#include "FrameCounters.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace slicecast
+{
+
+/// One case, image size, renderer and thread count: its median time over the rounds and its
+/// mean quality over the compared views (NaN where no view was compared), with the engine's
+/// counters of its first view where the renderer has them.
+struct BenchRow
+{
+  std::string Case, Volume, Image, Renderer;
+  int Threads = 1;
+  double MedianMs = 0.0, PSNR = 0.0, SSIM = 0.0;
+  nlohmann::ordered_json Counters; // null where the renderer has none
+};
+
+/// Counters as a JSON object, `fields` of FrameCounters::Fields by name (all when empty).
+nlohmann::ordered_json CountersJson(const FrameCounters& counters, const std::vector<std::string>& fields = {});
+
+/// The row as one JSON object (a line of bench.jsonl); `views` and `rounds` as run.
+nlohmann::ordered_json RowJson(const BenchRow& row, int views, int rounds);
+
+/// bench.md: per thread count, one row per case and image size with every renderer's time,
+/// the speed-ups and the PSNRs.
+void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<int>& threads, int views);
+
+/// bench.svg: median ms per frame per case and renderer (log scale), and ms against PSNR.
+void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<std::string>& renderers);
+
+} // namespace slicecast
+
+#endif
