@@ -1,7 +1,28 @@
 # SliceCast: a VTK volume mapper that renders by object-order ray casting with 2D resampling.
+#
+# Two ways in, both from the module's descriptor, vtk.module, here at the root:
+#  - standalone (`cmake -S .`, what the README and CI do): this file is the project; it
+#    finds VTK and builds the module (Rendering/, with the engine of Module/), the tool,
+#    the examples, the tests and the packages;
+#  - as a remote module of VTK (this repository as Remote/SliceCast of a VTK source tree,
+#    -DVTK_MODULE_ENABLE_VTK_RenderingSliceCast=YES): VTK's scan finds vtk.module and its
+#    vtk_module_build adds this folder; then only the module is built (scripts/
+#    check-remote-module.sh builds it so in CI).
 cmake_minimum_required(VERSION 3.16)
+
+if (NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  # Added by VTK's vtk_module_build: the module and the engine it carries, nothing else.
+  if (NOT TARGET glm::glm)
+    find_package(glm REQUIRED)
+  endif ()
+  add_subdirectory(Module)
+  add_subdirectory(Rendering)
+  return ()
+endif ()
+
 # C as well as C++: Debian's VTK exports VTK::mpi, which needs MPI::MPI_C.
 project(SliceCast VERSION 0.1.0 LANGUAGES C CXX)
+set(SLICECAST_STANDALONE ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -75,10 +96,12 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 # The engine (Module/) knows nothing of VTK.
 add_subdirectory(Module)
 
-# The VTK module, described by Rendering/vtk.module; vtk_module_build adds that folder
-# (Rendering/CMakeLists.txt), as VTK does for a remote module's folder.
+# The VTK module. vtk_module_build adds the folder of the descriptor it was given as the
+# module's; for VTK's own build that is this root (see the top of this file), but this root
+# is already the project, so the standalone scan reads the descriptor through a link in
+# Rendering/, whose CMakeLists.txt then builds the module: one descriptor for both builds.
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/RenderingSliceCast.module"
   REQUEST_MODULES VTK::RenderingSliceCast
   PROVIDES_MODULES slicecast_modules
   ENABLE_TESTS OFF)
@@ -112,6 +135,9 @@ if (SLICECAST_WRAP_PYTHON)
   install(FILES Wrapping/Python/slicecast/__init__.py
     DESTINATION "${SLICECAST_PYTHON_DESTINATION}/slicecast" COMPONENT python)
 endif ()
+
+# The license (VTK 9.1's vtk.module cannot name it: see there).
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/slicecast" COMPONENT runtime)
 
 # The CMake package: find_package(SliceCast) gives VTK::RenderingSliceCast.
 include(CMakePackageConfigHelpers)

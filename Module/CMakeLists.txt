@@ -58,13 +58,15 @@ target_include_directories(SliceCastEngine PUBLIC
 find_package(Threads REQUIRED)
 target_link_libraries(SliceCastEngine PUBLIC glm::glm Threads::Threads)
 
-install(FILES ${engine_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine COMPONENT development)
+if (SLICECAST_STANDALONE)
+  install(FILES ${engine_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/SliceCast/Engine COMPONENT development)
+endif ()
 
 # The oracles of the tests and the benchmark (the per-ray walk, the image-order octree-3D
 # renderer, the fine reference), kept out of the library users link. They call the engine but
 # do not carry it: a program links them with the engine's objects (the unit tests) or with the
 # module's library, which holds the engine (the tool and its benchmark).
-if (SLICECAST_BUILD_TESTING OR SLICECAST_BUILD_EXAMPLES)
+if (SLICECAST_STANDALONE AND (SLICECAST_BUILD_TESTING OR SLICECAST_BUILD_EXAMPLES))
   add_library(SliceCastOracles STATIC ImageOrderRenderer.cpp PerRayRenderer.cpp)
   set_target_properties(SliceCastOracles PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(SliceCastOracles PRIVATE ${engine_options})

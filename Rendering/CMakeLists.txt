@@ -1,14 +1,8 @@
-# The VTK glue: vtkSliceCastVolumeMapper, module VTK::RenderingSliceCast (vtk.module here).
-# Built by vtk_module_build, from SliceCast's root CMakeLists.txt or, as a remote module,
-# from VTK's own build, where the engine (../Module) is added here. The engine's object
-# code is compiled into the same shared library (as sources, not as a link dependency, so
-# that the exported module needs nothing more).
-if (NOT TARGET SliceCastEngine)
-  if (NOT TARGET glm::glm)
-    find_package(glm REQUIRED)
-  endif ()
-  add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Module" "${CMAKE_CURRENT_BINARY_DIR}/Engine")
-endif ()
+# The VTK glue: vtkSliceCastVolumeMapper, module VTK::RenderingSliceCast (../vtk.module).
+# Built by vtk_module_build, from SliceCast's root CMakeLists.txt, standalone or as VTK's
+# remote module; the engine (SliceCastEngine, ../Module) is added before. The engine's
+# object code is compiled into the same shared library (as sources, not as a link
+# dependency, so that the exported module needs nothing more).
 vtk_module_add_module(VTK::RenderingSliceCast
   CLASSES vtkSliceCastVolumeMapper
   # The engine's door for this repository's benchmark: built, exported, not installed.

@@ -1,3 +1,9 @@
+# The tests of the standalone project. VTK's own build, which may add this folder as the
+# remote module's tests (VTK_BUILD_TESTING), builds none of them: they need the project's
+# engine tests, tool and data (scripts/check-remote-module.sh checks the remote module).
+if (NOT SLICECAST_STANDALONE)
+  return ()
+endif ()
 find_package(GTest REQUIRED)
 add_subdirectory(Unit)
 add_subdirectory(Rendering)

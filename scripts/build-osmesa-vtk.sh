@@ -6,10 +6,14 @@
 #   cmake -G Ninja -S . -B build-osmesa -DVTK_DIR="$prefix/lib/cmake/vtk-9.1"
 #
 # SLICECAST_OSMESA_PREFIX  where to install (default ~/.cache/slicecast/vtk-9.1-osmesa-VERSION)
-# SLICECAST_OSMESA_WORK    where to unpack and build (default PREFIX.build, removed on success)
+# SLICECAST_OSMESA_WORK    where to unpack and build (default PREFIX.build)
 # SLICECAST_OSMESA_JOBS    ninja -j (default 2)
 #
-# A prefix that holds .slicecast-complete is taken as built and the script exits at once.
+# The source and build trees are kept in the work folder: scripts/check-remote-module.sh
+# builds SliceCast as a remote module of that same VTK there (only the module is compiled;
+# nothing is installed into the prefix again). A prefix whose .slicecast-complete names this
+# recipe (RECIPE below) and whose work folder still holds its build tree is taken as built,
+# and the script exits at once; anything else is built afresh.
 # Runs apt-get as root (through sudo where it is not root). Three traps, each seen:
 # - Debian's tarball has no bundled GLEW and Debian's libGLEW is a GLX build: under OSMesa
 #   glewInit fails ("Missing GL version"). We compile glew.c from Debian's glew source
@@ -31,12 +35,15 @@ if [[ -z "$version" ]]; then
   exit 1
 fi
 prefix="${SLICECAST_OSMESA_PREFIX:-$HOME/.cache/slicecast/vtk-9.1-osmesa-$version}"
-if [[ -f "$prefix/.slicecast-complete" ]]; then
-  log "cached: $prefix"
+work="${SLICECAST_OSMESA_WORK:-$prefix.build}"
+# 2: the build tree is kept for the remote-module build (1 removed it).
+RECIPE=2
+if [[ "$(cat "$prefix/.slicecast-complete" 2> /dev/null)" == "recipe $RECIPE" &&
+  -f "$work/build/build.ninja" ]]; then
+  log "cached: $prefix (build tree $work/build)"
   echo "$prefix"
   exit 0
 fi
-work="${SLICECAST_OSMESA_WORK:-$prefix.build}"
 jobs="${SLICECAST_OSMESA_JOBS:-2}"
 start=$SECONDS
 
@@ -123,8 +130,6 @@ EOF
 } > "$config.new"
 mv "$config.new" "$config"
 
-cd /
-rm -rf "$work"
-touch "$prefix/.slicecast-complete"
+echo "recipe $RECIPE" > "$prefix/.slicecast-complete"
 log "built in $((SECONDS - start)) s; $(du -sh "$prefix" | cut -f1) installed in $prefix"
 echo "$prefix"

@@ -5,7 +5,8 @@
 #      windows);
 #   2. the VTK for OSMesa of scripts/build-osmesa-vtk.sh (built once, then cached): the same
 #      tests with no DISPLAY and no X server, plus the headless checks (no X library in any
-#      program or in a rendering process) and the comparison of the two builds' images.
+#      program or in a rendering process) and the comparison of the two builds' images;
+#      then SliceCast built as a remote module inside that VTK (scripts/check-remote-module.sh).
 #
 #   scripts/test.sh [ctest options...]     e.g. scripts/test.sh -R Downstream
 #
@@ -135,6 +136,18 @@ build_osmesa() {
   ninja -C "$(osmesa_build_dir)"
 }
 
+# SliceCast as a remote module of that same VTK (scripts/check-remote-module.sh); a failure
+# fails the run, as a failed test does, and the other steps go on.
+check_remote_module() {
+  echo "== Building SliceCast as a remote module of the OSMesa VTK"
+  if bash scripts/check-remote-module.sh; then
+    echo "remote module: passed"
+  else
+    echo "remote module: FAILED"
+    tests_status=1
+  fi
+}
+
 timed install install_packages_if_needed
 timed configure configure_if_needed
 timed build build
@@ -144,6 +157,7 @@ if [[ "${SLICECAST_HEADLESS:-1}" != 0 ]]; then
   timed configure-osmesa configure_osmesa
   timed build-osmesa build_osmesa
   timed test-osmesa run_ctest "$(osmesa_build_dir)" "OSMesa VTK, no display" none "$@"
+  timed remote-module check_remote_module
 else
   echo "== SLICECAST_HEADLESS=0: the OSMesa build and its tests are skipped"
 fi

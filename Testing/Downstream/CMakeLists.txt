@@ -14,6 +14,7 @@ add_test(NAME SliceCast.Downstream
     "-DC_FLAGS=${CMAKE_C_FLAGS}"
     "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
     "-DBUILD_TYPE=$<CONFIG>"
+    "-DVTK_DIR=${VTK_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/DownstreamTest.cmake")
 set_tests_properties(SliceCast.Downstream PROPERTIES TIMEOUT 600)
 
@@ -33,6 +34,7 @@ if (SLICECAST_DEBIAN_PACKAGE)
       "-DC_COMPILER=${CMAKE_C_COMPILER}"
       "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
       "-DBUILD_TYPE=$<CONFIG>"
+      "-DVTK_DIR=${VTK_DIR}"
       "-DCPACK_COMMAND=${CMAKE_CPACK_COMMAND}"
       "-DCOLIN27=${SLICECAST_COLIN27}"
       -DPACKAGE=ON ${python_argument}

@@ -2,7 +2,8 @@
 #   1. cmake --install <SliceCast build> --prefix <work>/prefix   (a fresh, empty prefix);
 #      with -DPACKAGE=ON (SliceCast.Package.Deb) instead cpack -G DEB, a check of the
 #      package's dependencies and files, and dpkg -x into <work>/root, the prefix <work>/root/usr
-#   2. configure project/ with -DCMAKE_PREFIX_PATH=<work>/prefix -G Ninja
+#   2. configure project/ with -DCMAKE_PREFIX_PATH=<work>/prefix -G Ninja, and the VTK that
+#      SliceCast was built with (-DVTK_DIR), as a user of a VTK outside /usr names it
 #   3. check that find_package(SliceCast) found the installed package, not another one
 #   4. build it, 5. run it; with PACKAGE, also the packaged slicecast tool (-DCOLIN27) and,
 #      with -DPYTHON, an import of the packaged Python module
@@ -74,7 +75,7 @@ set(configure_args -G Ninja -S "${DOWNSTREAM_SOURCE_DIR}" -B "${build}"
   # Only the fresh prefix may provide SliceCast: no package registries.
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
   -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
-foreach (pair IN ITEMS MAKE_PROGRAM:CMAKE_MAKE_PROGRAM C_COMPILER:CMAKE_C_COMPILER
+foreach (pair IN ITEMS VTK_DIR:VTK_DIR MAKE_PROGRAM:CMAKE_MAKE_PROGRAM C_COMPILER:CMAKE_C_COMPILER
     CXX_COMPILER:CMAKE_CXX_COMPILER C_FLAGS:CMAKE_C_FLAGS CXX_FLAGS:CMAKE_CXX_FLAGS)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 from)

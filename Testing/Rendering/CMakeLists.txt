@@ -109,6 +109,10 @@ foreach (view IN ITEMS colin27-front colin27-oblique-parallel cranium-bone-side)
 endforeach ()
 
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
+# The module's library loads no graphics (vtk.module: OpenGL in TEST_DEPENDS only).
+add_test(NAME SliceCast.ModuleNeedsNoGL
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:VTK::RenderingSliceCast>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/ModuleNeedsNoGL.cmake)
 
 # Against a VTK for OSMesa: rendering with no display and no X library loaded, and no
 # program or library of ours that needs one (the tool's too, with SLICECAST_BUILD_EXAMPLES).

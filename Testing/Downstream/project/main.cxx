@@ -1,7 +1,10 @@
-// A program outside SliceCast, built against its installed CMake package: renders a small
-// procedural sphere with vtkSliceCastVolumeMapper twice, once with no window (RenderImage)
-// and once in an offscreen vtkRenderWindow, and checks that both images show it: a lit
-// centre and a black corner. Exits non-zero otherwise, or when the mapper reports an error.
+// A program outside SliceCast, built against its installed CMake package (or a VTK that
+// carries it as a remote module): renders a small procedural sphere with
+// vtkSliceCastVolumeMapper twice, once with no window (RenderImage) and once in an offscreen
+// vtkRenderWindow, and checks that both images show it: a lit centre and a black corner.
+// Exits non-zero otherwise, or when the mapper reports an error. It times the renders with
+// vtkTimerLog, of a VTK module (CommonSystem) that only the program's own find_package(VTK)
+// asks for.
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkCallbackCommand.h>
@@ -13,6 +16,7 @@
 #include <vtkPiecewiseFunction.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTimerLog.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -123,7 +127,11 @@ int main()
 
   // 1. No window: the mapper's own image, premultiplied RGBA.
   vtkNew<vtkImageData> noGL;
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
   bool ok = mapper->RenderImage(volume, renderer->GetActiveCamera(), ImageSize, ImageSize, noGL);
+  timer->StopTimer();
+  std::printf("RenderImage: %.1f ms\n", 1000.0 * timer->GetElapsedTime());
   if (!ok)
   {
     std::fprintf(stderr, "RenderImage failed\n");
@@ -138,7 +146,10 @@ int main()
   window->SetOffScreenRendering(1);
   window->SetSize(ImageSize, ImageSize);
   window->AddRenderer(renderer);
+  timer->StartTimer();
   window->Render();
+  timer->StopTimer();
+  std::printf("vtkRenderWindow: %.1f ms\n", 1000.0 * timer->GetElapsedTime());
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
