@@ -69,7 +69,6 @@ enum class InstructionSet
 
 /// The best set this CPU runs (AVX2 when it has it).
 InstructionSet BestInstructionSet();
-const char* InstructionSetName(InstructionSet set);
 
 /// Whether the AVX2 kernel exists for scalar type T: 8, 16 and 32-bit integers and float.
 /// The others (64-bit integers, whose conversion to float the hardware lacks; unsigned 32-bit

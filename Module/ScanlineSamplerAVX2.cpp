@@ -23,11 +23,6 @@ InstructionSet BestInstructionSet()
 #endif
 }
 
-const char* InstructionSetName(InstructionSet set)
-{
-  return set == InstructionSet::AVX2 ? "avx2" : "scalar";
-}
-
 void CorrectRun(
   const float* logTransparency, const int* entries, const float* units, int n, float* alphas)
 {

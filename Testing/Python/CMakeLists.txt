@@ -5,7 +5,8 @@
 set(python_path "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Examples/Python")
 function(slicecast_python_test name script)
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${script} ${ARGN})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}"
+  # No __pycache__ written into the source tree (the examples are on the path).
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600)
 endfunction()
 
@@ -25,5 +26,5 @@ if (TARGET TestSliceCastComparePNG)
       "-DRENDER=${Python3_EXECUTABLE},${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py,${SLICECAST_COLIN27},--size,241"
       -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/python
       -P ${PROJECT_SOURCE_DIR}/Testing/Rendering/NoGLMatchesWindow.cmake)
-  set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}")
+  set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1")
 endif ()
