@@ -2,7 +2,7 @@
 # Runs SliceCast's whole test suite twice, once against each VTK it supports:
 #   1. Debian's libvtk9-dev (X): engine unit tests, reader tests, VTK image tests and the
 #      downstream find_package(SliceCast) test, under one Xvfb (the image tests open VTK
-#      windows);
+#      windows); then all of them again under ASan + UBSan (build-asan);
 #   2. the VTK for OSMesa of scripts/build-osmesa-vtk.sh (built once, then cached): the same
 #      tests with no DISPLAY and no X server, plus the headless checks (no X library in any
 #      program or in a rendering process) and the comparison of the two builds' images;
@@ -13,10 +13,12 @@
 # First does what scripts/setup.sh does, but only what is needed: the Debian packages are
 # installed only when one is missing, cmake configures only a build folder that has none,
 # and ninja rebuilds only what changed. Exits non-zero when any step or test fails, or no
-# test ran. The ctest options apply to both runs.
+# test ran. The ctest options apply to every run.
 # SLICECAST_BUILD_DIR overrides the first build folder (default: build),
-# SLICECAST_OSMESA_BUILD_DIR the second (default: build-osmesa). SLICECAST_HEADLESS=0 skips
-# the second run (for a quick local run; a cold cache adds the VTK build, 15 to 45 minutes).
+# SLICECAST_ASAN_BUILD_DIR the sanitizer one (default: build-asan),
+# SLICECAST_OSMESA_BUILD_DIR the OSMesa one (default: build-osmesa). SLICECAST_HEADLESS=0 skips
+# the OSMesa run and the remote module (for a quick local run; a cold cache adds the VTK build,
+# 20 to 40 minutes).
 # Where SLICECAST_TIMINGS names a file, the seconds of each step are appended to it as
 # "step seconds" lines.
 set -euo pipefail
@@ -47,25 +49,22 @@ timed() {
 }
 
 # ctest in build folder $1, labelled $2 in the log; the rest are ctest's options. Under
-# Xvfb for the X build ($3 = xvfb), with no DISPLAY at all for the OSMesa build ($3 = none).
-# Adds the build's passed and failed counts to tests_passed / tests_failed, and sets
-# tests_status to 1 when ctest failed; returns 0 either way, so that both builds' tests run.
+# Xvfb for the X build ($3 = xvfb), with no DISPLAY at all for the OSMesa and sanitizer
+# builds ($3 = none). $4 is what no test at all is: "error", or "ignore" for a selection of
+# the user's (-R ...) that only another build has. Adds the build's passed and failed counts
+# to tests_passed / tests_failed, and sets tests_status to 1 when ctest failed; returns 0
+# either way, so that every build's tests run.
 tests_passed=0
 tests_failed=0
 tests_status=0
 run_ctest() {
-  local build="$1" label="$2" display="$3" log rc=0
-  shift 3
+  local build="$1" label="$2" display="$3" no_tests="$4" log rc=0
+  shift 4
   log="$build/Testing/ctest-output.log"
   mkdir -p "$build/Testing"
   local launcher=(xvfb-run -a -s "-screen 0 1280x1024x24")
   if [[ "$display" == none ]]; then
     launcher=(env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY)
-  fi
-  # No test is an error, but for a selection (-R ...) that only the other build has.
-  local no_tests=error
-  if [[ "$display" == none && $# -gt 0 ]]; then
-    no_tests=ignore
   fi
   echo "== Testing $label"
   "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --no-tests="$no_tests" -j2 "$@" 2>&1 |
@@ -103,6 +102,41 @@ run_ctest() {
   if [[ "$rc" -ne 0 ]]; then
     tests_status=1
   fi
+}
+
+# Every test once more, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (CMakePresets.json's asan: unoptimised, which compiles the engine's many template instances
+# in a minute where -O2 takes ten; no Python wrapping, which would need the sanitizers' runtime
+# in Debian's Python). The engine and reader tests (ctest label "sanitized") with leaks
+# checked, but for VTK's own (Testing/lsan.supp); the rest, which open windows, under Xvfb
+# with leak checking off (the GL driver keeps allocations until exit). Any report fails its
+# test.
+asan_build_dir() {
+  echo "${SLICECAST_ASAN_BUILD_DIR:-build-asan}"
+}
+
+build_asan() {
+  local build
+  build="$(asan_build_dir)"
+  if [[ ! -f "$build/build.ninja" ]]; then
+    echo "== Configuring $build (ASan + UBSan)"
+    cmake --preset asan -B "$build" -DSLICECAST_WRAP_PYTHON=OFF > /dev/null
+  fi
+  echo "== Building $build"
+  ninja -C "$build"
+}
+
+test_asan() {
+  local root options="abort_on_error=1:strict_string_checks=1"
+  root="$(slicecast_root)"
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ASAN_OPTIONS="detect_leaks=1:$options" \
+    LSAN_OPTIONS="suppressions=$root/Testing/lsan.supp:print_suppressions=0" \
+    run_ctest "$(asan_build_dir)" "ASan + UBSan: engine and readers, leaks checked" none "$1" \
+    -L sanitized "${@:2}"
+  ASAN_OPTIONS="detect_leaks=0:$options" \
+    run_ctest "$(asan_build_dir)" "ASan + UBSan: the rest, Xvfb" xvfb "$1" -LE sanitized "${@:2}"
+  unset UBSAN_OPTIONS
 }
 
 osmesa_build_dir() {
@@ -151,12 +185,19 @@ check_remote_module() {
 timed install install_packages_if_needed
 timed configure configure_if_needed
 timed build build
-timed test run_ctest "$(slicecast_build_dir)" "Debian VTK, Xvfb" xvfb "$@"
+# A selection of the user's (-R ...) may match no test of the later builds.
+selection=error
+if [[ $# -gt 0 ]]; then
+  selection=ignore
+fi
+timed test run_ctest "$(slicecast_build_dir)" "Debian VTK, Xvfb" xvfb error "$@"
+timed build-asan build_asan
+timed test-asan test_asan "$selection" "$@"
 if [[ "${SLICECAST_HEADLESS:-1}" != 0 ]]; then
   timed osmesa-vtk osmesa_vtk
   timed configure-osmesa configure_osmesa
   timed build-osmesa build_osmesa
-  timed test-osmesa run_ctest "$(osmesa_build_dir)" "OSMesa VTK, no display" none "$@"
+  timed test-osmesa run_ctest "$(osmesa_build_dir)" "OSMesa VTK, no display" none "$selection" "$@"
   timed remote-module check_remote_module
 else
   echo "== SLICECAST_HEADLESS=0: the OSMesa build and its tests are skipped"

@@ -54,9 +54,13 @@ if (PACKAGE)
     endif ()
   endforeach ()
   execute_process(COMMAND dpkg-deb --contents "${deb}" OUTPUT_VARIABLE contents RESULT_VARIABLE rc)
-  foreach (file IN ITEMS ./usr/bin/slicecast ./usr/include/SliceCast/vtkSliceCastVolumeMapper.h
-      ./usr/lib/cmake/SliceCast/SliceCastConfig.cmake ./usr/lib/python3/dist-packages/slicecast/__init__.py
-      ./usr/lib/libvtkRenderingSliceCast.so)
+  set(packaged ./usr/bin/slicecast ./usr/include/SliceCast/vtkSliceCastVolumeMapper.h
+    ./usr/lib/cmake/SliceCast/SliceCastConfig.cmake ./usr/lib/libvtkRenderingSliceCast.so
+    ./usr/share/doc/slicecast/LICENSE)
+  if (PYTHON) # a build with the Python wrapping
+    list(APPEND packaged ./usr/lib/python3/dist-packages/slicecast/__init__.py)
+  endif ()
+  foreach (file IN LISTS packaged)
     string(FIND "${contents}" "${file}" at)
     if (at LESS 0)
       message(FATAL_ERROR "SliceCast.Downstream: the package holds no ${file}")

@@ -17,6 +17,8 @@ target_link_libraries(SliceCastReadersTest PRIVATE
   LibArchive::LibArchive
 )
 add_test(NAME SliceCastReadersTest COMMAND SliceCastReadersTest)
+# Run again under ASan and UBSan by scripts/test.sh (ctest -L sanitized).
+set_tests_properties(SliceCastReadersTest PROPERTIES LABELS sanitized)
 
 # SliceCastImageFileTest: the tool's and the image tests' image files, either back end.
 add_executable(SliceCastImageFileTest ImageFileTest.cxx)

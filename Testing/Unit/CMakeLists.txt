@@ -15,4 +15,5 @@ add_executable(SliceCastEngineTests
   ViewSetupTest.cpp)
 target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine SliceCastOracles GTest::gtest GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(SliceCastEngineTests DISCOVERY_TIMEOUT 60)
+# Labelled, for the sanitizer run of scripts/test.sh (ctest -L sanitized).
+gtest_discover_tests(SliceCastEngineTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitized)
