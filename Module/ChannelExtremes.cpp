@@ -61,8 +61,8 @@ glm::vec4 ChannelExtremes::Pixel(const RayTally* tallies) const
     const int e = this->Lookups[1].operator()<float>(tallies[1].Value);
     return glm::vec4(this->Scene.ChannelTransfer(1).Color[e] * p.a, p.a);
   }
-  const glm::vec3 rgb =
-    glm::clamp(glm::vec3(tallies[1].Value, tallies[2].Value, tallies[3].Value) * (1.0f / 255.0f), 0.0f, 1.0f);
+  const glm::vec3 rgb = glm::clamp(
+    glm::vec3(tallies[1].Value, tallies[2].Value, tallies[3].Value) * (1.0f / 255.0f), 0.0f, 1.0f);
   return glm::vec4(rgb * p.a, p.a);
 }
 

@@ -41,8 +41,9 @@ template <class T, Interpolation I, bool Perspective>
 class Compositors
 {
 public:
-  Compositors(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
-    Band& band, const SliceResampler<T, I>& resampler, const EntryLookup& lookup, bool leaping)
+  Compositors(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame,
+    RayState& rays, Band& band, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+    bool leaping)
     : Scene(scene)
     , Settings(settings)
     , F(frame)
@@ -63,8 +64,8 @@ public:
   // Classifies and composites pixels [first, first + n) of a row from their table entries;
   // Lit: with shading or gradient opacity, from the gradients of the slice at sliceOffset.
   template <bool Lit>
-  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points,
-    std::ptrdiff_t sliceOffset)
+  void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow,
+    const RowPoints& points, std::ptrdiff_t sliceOffset)
   {
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->F.Table;
@@ -72,7 +73,8 @@ public:
     const float threshold = this->Settings.TerminationOpacity;
     count.Samples += n;
     if (Perspective)
-      this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n, this->Samples.Alphas);
+      this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n,
+        this->Samples.Alphas);
     for (int i = 0; i < n; ++i)
     {
       const int e = this->Samples.Entries[i];
@@ -101,8 +103,8 @@ public:
 
   // Several components: mixes the channels' entries and values of pixels [first, first + n)
   // (MixChannels), lights (dependent components), composites.
-  void Channels(int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points,
-    std::ptrdiff_t sliceOffset)
+  void Channels(int first, int n, glm::vec4* pixels, const float* units, int bandRow,
+    const RowPoints& points, std::ptrdiff_t sliceOffset)
   {
     FrameCounters& count = this->B.Count;
     const bool terminate = this->Settings.EarlyTermination;
@@ -125,8 +127,8 @@ public:
         for (int k = 0; k < channels; ++k)
           lights[k] = this->F.ChannelLight[k].At(this->Resampler, sliceOffset, u, v);
       }
-      glm::vec4 sample = MixChannels<Perspective>(
-        this->F.Mix, entries, values, Perspective ? units[s] : 0.0f, this->F.ChannelsLit ? lights : nullptr);
+      glm::vec4 sample = MixChannels<Perspective>(this->F.Mix, entries, values,
+        Perspective ? units[s] : 0.0f, this->F.ChannelsLit ? lights : nullptr);
       if (this->F.Mix.Mode != ComponentMode::Independent && this->F.Light.IsOn() && sample.a > 0.0f)
         sample = this->LightOf(points, s, sliceOffset).Apply(sample);
       if (!(sample.a > 0.0f))
@@ -141,8 +143,8 @@ public:
   // MidSlices: before each pixel's slice sample, its ray's sample halfway back to slice
   // c - dir, the mean of the two slice samples. The ray's sample on c - dir was taken just
   // before, unless that slice's block was skipped as empty; then it is taken here.
-  void Mid(
-    int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units, int bandRow, const RowPoints& points)
+  void Mid(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
+    int bandRow, const RowPoints& points)
   {
     const SampleLight& light = this->F.Light;
     const ViewSetup& view = this->F.View;
@@ -164,15 +166,15 @@ public:
           this->Settings.Crop, previousPlane, c - dir, t, s, value);
       if (w1 < w0)
       {
-        WholeSliceInterval<Perspective>(
-          view, this->Resampler.LastOfU(), this->Resampler.LastOfV(), this->F.Planes, c - dir, t, w0, w1);
+        WholeSliceInterval<Perspective>(view, this->Resampler.LastOfU(), this->Resampler.LastOfV(),
+          this->F.Planes, c - dir, t, w0, w1);
         w1 = std::max(w1, w0); // empty, but now known
       }
       if (s < w0 || s >= w1)
         return false;
       int entry;
-      SampleRun<T, I, Perspective>(
-        this->Resampler, this->Lookup, previousPlane, RowPoints(view.Slice(c - dir), t, Perspective), s, 1, &entry, &value);
+      SampleRun<T, I, Perspective>(this->Resampler, this->Lookup, previousPlane,
+        RowPoints(view.Slice(c - dir), t, Perspective), s, 1, &entry, &value);
       return true;
     };
     // Counted here, where the counts can stay in registers, and added to the band's at the end.
@@ -182,7 +184,8 @@ public:
       const int s = first + i;
       const float value = this->Samples.Values[i];
       float previous = prevValue[s];
-      const bool hasPrevious = prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous));
+      const bool hasPrevious =
+        prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous));
       prevSlice[s] = c;
       prevValue[s] = value;
       const float u = Perspective ? units[s] : 0.0f;
@@ -209,8 +212,8 @@ public:
           table, mid, u, lit ? &between : nullptr, p, terminate, threshold, transparent);
       }
       if (!opaque)
-        opaque = AccumulateSample<Perspective>(
-          table, this->Samples.Entries[i], u, lit ? &here : nullptr, p, terminate, threshold, transparent);
+        opaque = AccumulateSample<Perspective>(table, this->Samples.Entries[i], u,
+          lit ? &here : nullptr, p, terminate, threshold, transparent);
       if (opaque)
       {
         ++terminated;
@@ -244,8 +247,8 @@ public:
       {
         const ClassificationTable& table = this->F.Table;
         if (Perspective)
-          this->CorrectOpacity(
-            table.LogTransparency.data(), this->Samples.Entries, units + first, n, this->Samples.Alphas);
+          this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first,
+            n, this->Samples.Alphas);
         for (int i = 0; i < n; ++i)
         {
           const int e = this->Samples.Entries[i];
@@ -257,7 +260,8 @@ public:
             ++count.SamplesTransparent;
             continue;
           }
-          if (projection.Add(tallies[first + i], this->Samples.Values[i], alpha) && this->Settings.EarlyTermination)
+          if (projection.Add(tallies[first + i], this->Samples.Values[i], alpha) &&
+            this->Settings.EarlyTermination)
           {
             ++count.PixelsTerminated;
             this->B.Close(first + i, bandRow);
@@ -268,7 +272,8 @@ public:
       case BlendMode::Average:
         for (int i = 0; i < n; ++i)
           if (this->Samples.Entries[i] >= 0)
-            projection.Average(tallies[first + i], this->Samples.Values[i], this->Samples.Entries[i]);
+            projection.Average(
+              tallies[first + i], this->Samples.Values[i], this->Samples.Entries[i]);
         break;
       case BlendMode::Composite: break;
     }
@@ -311,7 +316,8 @@ private:
   // Composites a visible sample into pixel s and closes the pixel once it is opaque (the
   // settings' termination and threshold, which the callers read once: stores to the image
   // could otherwise alias them).
-  void Accumulate(glm::vec4* pixels, int s, const glm::vec4& sample, int bandRow, bool terminate, float threshold)
+  void Accumulate(
+    glm::vec4* pixels, int s, const glm::vec4& sample, int bandRow, bool terminate, float threshold)
   {
     glm::vec4& p = pixels[s];
     CompositeFrontToBack(p, sample);
@@ -331,7 +337,8 @@ private:
     const OpacityRangeTable& empty = this->Scene.Emptiness();
     const bool maximum = this->Projection.Blend() == BlendMode::Maximum;
     if (this->Settings.EarlyTermination &&
-      (maximum ? empty.IsTransparent(e, this->Scene.Mapping().TableSize - 1) : empty.IsTransparent(0, e)))
+      (maximum ? empty.IsTransparent(e, this->Scene.Mapping().TableSize - 1)
+               : empty.IsTransparent(0, e)))
     {
       ++this->B.Count.PixelsTerminated;
       this->B.Close(s, bandRow);

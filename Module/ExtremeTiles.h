@@ -75,7 +75,8 @@ private:
     if (this->Dirty[i])
     {
       int least = INT_MAX;
-      const int y1 = std::min(this->Height, (ty + 1) * Tile), x1 = std::min(this->Width, (tx + 1) * Tile);
+      const int y1 = std::min(this->Height, (ty + 1) * Tile),
+                x1 = std::min(this->Width, (tx + 1) * Tile);
       for (int y = ty * Tile; y < y1; ++y)
         for (int x = tx * Tile; x < x1; ++x)
           least = std::min(least, this->Keys[std::size_t(y) * this->Width + x]);

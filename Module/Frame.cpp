@@ -14,7 +14,8 @@ namespace
 // use) and, to shade, `shades` built for the settings' lights with the channel's material
 // (channel 0's is the settings' own, the others' RenderSettings::ChannelMaterials) and the
 // scene's matrix.
-SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades)
+SampleLight PrepareLight(
+  const VolumeScene& scene, const RenderSettings& settings, int k, ShadingTable& shades)
 {
   SampleLight light;
   const TransferFunction& tf = scene.ChannelTransfer(k);
@@ -37,7 +38,8 @@ SampleLight PrepareLight(const VolumeScene& scene, const RenderSettings& setting
     if (k > 0)
     {
       const glm::dvec4& m = settings.ChannelMaterials[k - 1];
-      lighting.Ambient = m.x, lighting.Diffuse = m.y, lighting.Specular = m.z, lighting.SpecularPower = m.w;
+      lighting.Ambient = m.x, lighting.Diffuse = m.y, lighting.Specular = m.z,
+      lighting.SpecularPower = m.w;
     }
     shades.Build(lighting, scene.GetVolume().DataToWorld);
     light.Shades = &shades;
@@ -88,7 +90,8 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
 
   // 1. Classification, for the spacing a sample stands for: one number for a parallel view;
   // per ray for perspective, where the tables are per unit distance and PixelUnits scale them.
-  const double spacing = camera.Parallel ? this->View.ParallelSpacing() * this->Share : this->UnitDistance;
+  const double spacing =
+    camera.Parallel ? this->View.ParallelSpacing() * this->Share : this->UnitDistance;
   this->Table.Build(scene.Transfer(), spacing);
   this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel, spacing);
 
@@ -109,7 +112,8 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   // 3. The other blend modes.
   this->Projection = IntensityProjection(
     settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
-  this->Extremes = channels > 1 && extreme ? std::make_unique<ChannelExtremes>(scene, settings.Blend) : nullptr;
+  this->Extremes =
+    channels > 1 && extreme ? std::make_unique<ChannelExtremes>(scene, settings.Blend) : nullptr;
 
   if (!camera.Parallel)
   {

@@ -23,7 +23,8 @@ const std::array<FrameCounters::Field, 15> FrameCounters::Fields = { {
   { "pixels_at_geometry", &FrameCounters::PixelsAtGeometry },
 } };
 // A counter added to the struct but not to the list would be neither summed nor reported.
-static_assert(sizeof(FrameCounters) == 15 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
+static_assert(
+  sizeof(FrameCounters) == 15 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
 
 std::string FrameCounters::ToString() const
 {

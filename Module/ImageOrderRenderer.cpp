@@ -272,9 +272,11 @@ private:
     if (I == Interpolation::Nearest)
     {
       const glm::ivec3 v = glm::min(glm::ivec3(p + 0.5), this->Dims - 1);
-      return static_cast<float>(this->Data[v.x * this->StrideX + v.y * this->StrideY + v.z * this->StrideZ]);
+      return static_cast<float>(
+        this->Data[v.x * this->StrideX + v.y * this->StrideY + v.z * this->StrideZ]);
     }
-    const T* c = this->Data + cell.x * this->StrideX + cell.y * this->StrideY + cell.z * this->StrideZ;
+    const T* c =
+      this->Data + cell.x * this->StrideX + cell.y * this->StrideY + cell.z * this->StrideZ;
     const std::ptrdiff_t y = this->StrideY, z = this->StrideZ;
     const float fx = static_cast<float>(p.x - cell.x);
     const float fy = static_cast<float>(p.y - cell.y);

@@ -52,19 +52,25 @@ public:
     , Function(&tf)
     , Lookup(mapping)
     , Offset(static_cast<float>(mapping.Minimum))
-    , Scale(mapping.Maximum > mapping.Minimum ? static_cast<float>(1.0 / (mapping.Maximum - mapping.Minimum)) : 0.0f)
+    , Scale(mapping.Maximum > mapping.Minimum
+          ? static_cast<float>(1.0 / (mapping.Maximum - mapping.Minimum))
+          : 0.0f)
     , AverageLo(averageLo)
     , AverageHi(averageHi)
   {
   }
 
   BlendMode Blend() const { return this->Mode; }
-  bool IsExtreme() const { return this->Mode == BlendMode::Maximum || this->Mode == BlendMode::Minimum; }
+  bool IsExtreme() const
+  {
+    return this->Mode == BlendMode::Maximum || this->Mode == BlendMode::Minimum;
+  }
 
   /// Maximum and minimum: takes value v; true when it is the ray's new extreme.
   bool Extreme(RayTally& tally, float v) const
   {
-    const bool beyond = tally.Taken == 0 || (this->Mode == BlendMode::Maximum ? v > tally.Value : v < tally.Value);
+    const bool beyond =
+      tally.Taken == 0 || (this->Mode == BlendMode::Maximum ? v > tally.Value : v < tally.Value);
     ++tally.Taken;
     if (beyond)
       tally.Value = v;
@@ -103,7 +109,8 @@ public:
       }
       case BlendMode::Additive: return glm::vec4(glm::vec3(std::min(tally.Value, 1.0f)), 1.0f);
       case BlendMode::Average:
-        return glm::vec4(glm::vec3(std::clamp(tally.Value / static_cast<float>(tally.Taken), 0.0f, 1.0f)), 1.0f);
+        return glm::vec4(
+          glm::vec3(std::clamp(tally.Value / static_cast<float>(tally.Taken), 0.0f, 1.0f)), 1.0f);
       case BlendMode::Composite: break;
     }
     return glm::vec4(0.0f);

@@ -18,13 +18,16 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
   const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
   for (int c = 0; c < dims[2]; ++c)
   {
-    const int z0 = std::max(c * leaf - margin, 0), z1 = std::min(c * leaf + leaf + margin, n[2] - 1);
+    const int z0 = std::max(c * leaf - margin, 0),
+              z1 = std::min(c * leaf + leaf + margin, n[2] - 1);
     for (int b = 0; b < dims[1]; ++b)
     {
-      const int y0 = std::max(b * leaf - margin, 0), y1 = std::min(b * leaf + leaf + margin, n[1] - 1);
+      const int y0 = std::max(b * leaf - margin, 0),
+                y1 = std::min(b * leaf + leaf + margin, n[1] - 1);
       for (int a = 0; a < dims[0]; ++a)
       {
-        const int x0 = std::max(a * leaf - margin, 0), x1 = std::min(a * leaf + leaf + margin, n[0] - 1);
+        const int x0 = std::max(a * leaf - margin, 0),
+                  x1 = std::min(a * leaf + leaf + margin, n[0] - 1);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (int z = z0; z <= z1; ++z)
         {
@@ -43,8 +46,8 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
         if (lo <= hi)
         {
           r.Lo = static_cast<std::uint16_t>(std::max(mapping.IndexOf(lo) - 1, 0));
-          r.Hi = static_cast<std::uint16_t>(
-            std::min(mapping.IndexOf(hi) + 1, mapping.TableSize - 1));
+          r.Hi =
+            static_cast<std::uint16_t>(std::min(mapping.IndexOf(hi) + 1, mapping.TableSize - 1));
         }
         else // all NaN: no sample of this leaf is ever visible
         {
@@ -58,7 +61,8 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
 
 } // namespace
 
-void MinMaxOctree::Build(const Volume& volume, const ScalarMapping& mapping, int leafSize, int margin)
+void MinMaxOctree::Build(
+  const Volume& volume, const ScalarMapping& mapping, int leafSize, int margin)
 {
   this->Leaf = leafSize;
   this->Levels.clear();

@@ -33,8 +33,8 @@ const ViewSetup& ObjectOrderRenderer::View() const
   return this->Current->Prepared.View;
 }
 
-bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
-  const RenderSettings& settings, RGBAImage& image)
+bool ObjectOrderRenderer::Render(
+  const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image)
 {
   State& state = *this->Current;
   Frame& frame = state.Prepared;
@@ -108,8 +108,9 @@ bool ObjectOrderRenderer::Render(const VolumeScene& scene, const Camera& camera,
     const std::vector<RayTally>& tallies = state.Rays.Tallies;
     for (std::size_t p = 0; p < image.Pixels.size(); ++p)
     {
-      image.Pixels[p] = frame.Extremes ? frame.Extremes->Pixel(&tallies[p * frame.Extremes->Count()])
-                                       : frame.Projection.Pixel(tallies[p]);
+      image.Pixels[p] = frame.Extremes
+        ? frame.Extremes->Pixel(&tallies[p * frame.Extremes->Count()])
+        : frame.Projection.Pixel(tallies[p]);
     }
   }
   return true;

@@ -87,18 +87,30 @@ public:
     return x;
   }
 
-  bool IsOpaque(int x, int y) const { return this->Row(y)[this->Checked(x, y)] != x; }
+  bool IsOpaque(int x, int y) const
+  {
+    return this->Row(y)[this->Checked(x, y)] != x;
+  }
 
   /// Bytes held by the next-pointer array (its capacity).
-  std::size_t MemoryBytes() const { return this->Next.capacity() * sizeof(std::int32_t); }
+  std::size_t MemoryBytes() const
+  {
+    return this->Next.capacity() * sizeof(std::int32_t);
+  }
 
 private:
   std::size_t RowStart(int y) const
   {
     return static_cast<std::size_t>(y) * (static_cast<std::size_t>(this->ImageWidth) + 1);
   }
-  std::int32_t* Row(int y) { return this->Next.data() + this->RowStart(y); }
-  const std::int32_t* Row(int y) const { return this->Next.data() + this->RowStart(y); }
+  std::int32_t* Row(int y)
+  {
+    return this->Next.data() + this->RowStart(y);
+  }
+  const std::int32_t* Row(int y) const
+  {
+    return this->Next.data() + this->RowStart(y);
+  }
   int Checked(int x, int y) const
   {
     assert(x >= 0 && x < this->ImageWidth && y >= 0 && y < this->ImageHeight);

@@ -13,7 +13,8 @@ namespace
 {
 
 template <class T, Interpolation I, bool Perspective>
-void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings& settings, RGBAImage& image)
+void WalkRays(
+  const VolumeScene& scene, const Frame& frame, const RenderSettings& settings, RGBAImage& image)
 {
   const ViewSetup& view = frame.View;
   const ClassificationTable& table = frame.Table;
@@ -31,8 +32,8 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
     lookups.emplace_back(scene.ChannelMapping(k));
   const Volume& volume = scene.GetVolume();
   const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
-  const SliceResampler<T, I> resampler(
-    volume.Stride(au), volume.Stride(av), volume.Dimensions[au], volume.Dimensions[av], settings.Nearest);
+  const SliceResampler<T, I> resampler(volume.Stride(au), volume.Stride(av), volume.Dimensions[au],
+    volume.Dimensions[av], settings.Nearest);
   const EntryLookup lookup(scene.Mapping());
   const T* data = volume.First<T>();
   const int n = view.SliceCount();
@@ -61,7 +62,8 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
       auto sampleSlice = [&](int c, int dir) {
         // The same membership the object-order renderer uses: the whole slice as one segment.
         float value;
-        if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + c * volume.Stride(a), c, t, s, value))
+        if (!SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop,
+              data + c * volume.Stride(a), c, t, s, value))
           return;
         // Geometry in front of this slice point: the ray stops.
         if (settings.DepthLimits &&
@@ -78,8 +80,8 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
           values[0] = value;
           for (int k = 1; k < scene.ChannelCount(); ++k)
             SampleRun<T, I, Perspective>(resampler, lookups[k - 1],
-              data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a), points, s, 1,
-              &entries[k], &values[k]);
+              data + (scene.ChannelVolume(k).Component - volume.Component) + c * volume.Stride(a),
+              points, s, 1, &entries[k], &values[k]);
         };
         if (extremes)
         {
@@ -124,7 +126,8 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
             for (int k = 0; k < scene.ChannelCount(); ++k)
               lights[k] = channelLight[k].At(resampler, c * volume.Stride(a), u, v);
           }
-          glm::vec4 sample = MixChannels<Perspective>(mix, entries, values, units, channelsLit ? lights : nullptr);
+          glm::vec4 sample =
+            MixChannels<Perspective>(mix, entries, values, units, channelsLit ? lights : nullptr);
           if (mix.Mode != ComponentMode::Independent && light.IsOn() && sample.a > 0.0f)
             sample = here.Apply(sample);
           if (!(sample.a > 0.0f))
@@ -135,12 +138,13 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
         }
         float previous;
         if (mid && c - dir >= 0 && c - dir < n &&
-          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop, data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
+          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop,
+            data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
           const int halfway = lookup.template operator()<T>(0.5f * (previous + value));
           const LightFactors between = light.IsOn() ? lightOn(c - dir).Mean(here) : LightFactors{};
-          done = AccumulateSample<Perspective>(
-            table, halfway, units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
+          done = AccumulateSample<Perspective>(table, halfway, units,
+            light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
           if (done)
             return;
         }
@@ -165,8 +169,8 @@ void WalkRays(const VolumeScene& scene, const Frame& frame, const RenderSettings
 
 } // namespace
 
-bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
-  RGBAImage& image)
+bool RenderPerRay(
+  const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image)
 {
   image.Reset(std::max(camera.Width, 0), std::max(camera.Height, 0));
   // Every slice is sampled: RenderSettings::SliceStride is not the reference's.

@@ -14,7 +14,7 @@ namespace slicecast
 /// slice front to back, the same 2D interpolation, classification and compositing, no
 /// octree, with the same Frame. The object-order renderer must match it to floating-point
 /// round-off. RenderSettings::SliceStride is ignored (every slice is sampled); one thread.
-bool RenderPerRay(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
-  RGBAImage& image);
+bool RenderPerRay(
+  const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image);
 
 } // namespace slicecast

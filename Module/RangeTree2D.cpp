@@ -26,7 +26,7 @@ void RangeTree2D::Reset(int width, int height)
 {
   assert(width >= 0 && height >= 0);
   assert(static_cast<unsigned long long>(width) * static_cast<unsigned long long>(height) <
-         (1ull << 32));
+    (1ull << 32));
   this->ImageWidth = width;
   this->ImageHeight = height;
   this->PaddedWidth = RoundUpToPowerOfTwo(width);
@@ -67,8 +67,7 @@ bool RangeTree2D::Clip(int& x0, int& y0, int& x1, int& y1) const
 }
 
 template <class Visitor>
-bool RangeTree2D::VisitStandardRectangles(
-  int x0, int y0, int x1, int y1, Visitor&& visit) const
+bool RangeTree2D::VisitStandardRectangles(int x0, int y0, int x1, int y1, Visitor&& visit) const
 {
   // Bottom-up segment-tree decomposition, the same in both dimensions: at each level
   // the half-open leaf range [lo, hi) sheds the node on its left if lo is a right
@@ -114,8 +113,8 @@ bool RangeTree2D::IsOpaque(int x0, int y0, int x1, int y1) const
   {
     return true;
   }
-  return VisitStandardRectangles(x0, y0, x1, y1,
-    [](std::uint32_t count, unsigned long long area) { return count == area; });
+  return VisitStandardRectangles(
+    x0, y0, x1, y1, [](std::uint32_t count, unsigned long long area) { return count == area; });
 }
 
 long long RangeTree2D::CountOpaque(int x0, int y0, int x1, int y1) const

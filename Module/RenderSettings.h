@@ -48,8 +48,8 @@ struct RenderSettings
   /// frames (the mapper's InteractiveSampleDistance). 1: every slice. Ignored (taken as 1)
   /// with MidSlices, whose samples need both neighbouring slices; RenderPerRay ignores it.
   int SliceStride = 1;
-  /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly
-  /// outside one are skipped.
+  /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps
+  /// the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly outside one are skipped.
   std::vector<glm::dvec4> ClipPlanes;
   /// Cropping regions (index space); nodes wholly in regions that are not drawn are skipped.
   Cropping Crop;
@@ -61,8 +61,8 @@ struct RenderSettings
   Lighting Light;
   /// Independent components 1 .. 3: their materials (ambient, diffuse, specular, specular
   /// power); channel 0's is Light's.
-  std::array<glm::dvec4, 3> ChannelMaterials = { glm::dvec4(0.1, 0.7, 0.2, 10.0), glm::dvec4(0.1, 0.7, 0.2, 10.0),
-    glm::dvec4(0.1, 0.7, 0.2, 10.0) };
+  std::array<glm::dvec4, 3> ChannelMaterials = { glm::dvec4(0.1, 0.7, 0.2, 10.0),
+    glm::dvec4(0.1, 0.7, 0.2, 10.0), glm::dvec4(0.1, 0.7, 0.2, 10.0) };
   /// The instructions of the per-sample work: the best this CPU has by default. The image is
   /// the same, bit for bit, with any of them; tests compare them.
   InstructionSet Instructions = BestInstructionSet();

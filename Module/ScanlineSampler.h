@@ -123,8 +123,8 @@ void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& loo
 /// slice's segments, which the per-ray reference walks). False, with an empty interval, for a
 /// slice outside the volume.
 template <bool Perspective>
-bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes, int c,
-  int t, int& s0, int& s1)
+bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV,
+  const std::vector<glm::dvec4>& planes, int c, int t, int& s0, int& s1)
 {
   s0 = s1 = 0;
   if (c < 0 || c >= view.SliceCount())
@@ -140,12 +140,13 @@ bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV, const std::
 /// the intervals of the slice's drawn region rectangles (the union of the slice's segments,
 /// which the per-ray reference walks).
 template <bool Perspective>
-bool MemberOfSlice(const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes,
-  const Cropping& crop, int c, int t, int s)
+bool MemberOfSlice(const ViewSetup& view, int lastU, int lastV,
+  const std::vector<glm::dvec4>& planes, const Cropping& crop, int c, int t, int s)
 {
   int s0, s1;
   if (!crop.On)
-    return WholeSliceInterval<Perspective>(view, lastU, lastV, planes, c, t, s0, s1) && s >= s0 && s < s1;
+    return WholeSliceInterval<Perspective>(view, lastU, lastV, planes, c, t, s0, s1) && s >= s0 &&
+      s < s1;
   if (c < 0 || c >= view.SliceCount())
     return false;
   const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
@@ -176,13 +177,16 @@ bool MemberOfSlice(const ViewSetup& view, int lastU, int lastV, const std::vecto
 /// meets the slice (MemberOfSlice) and if so its interpolated value. One pixel at a time, with
 /// the scalar code.
 template <class T, Interpolation I, bool Perspective>
-bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
-  const std::vector<glm::dvec4>& planes, const Cropping& crop, const T* slice, int c, int t, int s, float& value)
+bool SampleOnSlice(const ViewSetup& view, const SliceResampler<T, I>& resampler,
+  const EntryLookup& lookup, const std::vector<glm::dvec4>& planes, const Cropping& crop,
+  const T* slice, int c, int t, int s, float& value)
 {
-  if (!MemberOfSlice<Perspective>(view, resampler.LastOfU(), resampler.LastOfV(), planes, crop, c, t, s))
+  if (!MemberOfSlice<Perspective>(
+        view, resampler.LastOfU(), resampler.LastOfV(), planes, crop, c, t, s))
     return false;
   int entry;
-  SampleRun<T, I, Perspective>(resampler, lookup, slice, RowPoints(view.Slice(c), t, Perspective), s, 1, &entry, &value);
+  SampleRun<T, I, Perspective>(
+    resampler, lookup, slice, RowPoints(view.Slice(c), t, Perspective), s, 1, &entry, &value);
   return true;
 }
 
@@ -214,7 +218,7 @@ struct LightFactors
 /// as vtkFixedPointVolumeRayCastMapper interpolates the shading of its eight voxels.
 struct SampleLight
 {
-  const ShadingTable* Shades = nullptr;  // null: unshaded
+  const ShadingTable* Shades = nullptr;   // null: unshaded
   const float* GradientOpacity = nullptr; // 256 entries per magnitude code; null: none
   const std::uint16_t* Normals = nullptr; // the field's arrays, voxel (0, 0, 0) first
   const std::uint8_t* Magnitudes = nullptr;
@@ -224,7 +228,8 @@ struct SampleLight
 
   /// At point (u, v) of the slice whose voxel (0, 0) is at `sliceOffset`.
   template <class T, Interpolation I>
-  LightFactors At(const SliceResampler<T, I>& resampler, std::ptrdiff_t sliceOffset, float u, float v) const
+  LightFactors At(
+    const SliceResampler<T, I>& resampler, std::ptrdiff_t sliceOffset, float u, float v) const
   {
     float fu, fv;
     const std::ptrdiff_t element = sliceOffset + resampler.Stencil(u, v, fu, fv);
@@ -242,7 +247,8 @@ struct SampleLight
       }
       return f;
     }
-    const std::ptrdiff_t su = resampler.StrideOfU() / this->Components, sv = resampler.StrideOfV() / this->Components;
+    const std::ptrdiff_t su = resampler.StrideOfU() / this->Components,
+                         sv = resampler.StrideOfV() / this->Components;
     const std::ptrdiff_t q[4] = { p, p + su, p + sv, p + su + sv };
     const float w[4] = { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv };
     if (this->GradientOpacity)
@@ -283,8 +289,9 @@ struct SampleLight
 /// lit by `light` unless it is null; true when that makes the pixel opaque. Counts samples that
 /// add nothing in `transparent`.
 template <bool Perspective>
-inline bool AccumulateSample(const ClassificationTable& table, int e, float units, const LightFactors* light,
-  glm::vec4& pixel, bool terminate, float threshold, std::uint64_t& transparent)
+inline bool AccumulateSample(const ClassificationTable& table, int e, float units,
+  const LightFactors* light, glm::vec4& pixel, bool terminate, float threshold,
+  std::uint64_t& transparent)
 {
   if (e < 0)
     return false;
@@ -317,8 +324,8 @@ struct ChannelTables
 /// `light[k]` is channel k's (its opacity factor, and its colour term lit as
 /// LightFactors::Apply does), as the fixed-point mapper shades each component.
 template <bool Perspective>
-inline glm::vec4 MixChannels(
-  const ChannelTables& t, const int* entries, const float* values, float units, const LightFactors* light = nullptr)
+inline glm::vec4 MixChannels(const ChannelTables& t, const int* entries, const float* values,
+  float units, const LightFactors* light = nullptr)
 {
   if (t.Mode == ComponentMode::Independent)
   {
@@ -349,7 +356,8 @@ inline glm::vec4 MixChannels(
   const float a = Classify<Perspective>(*t.Tables[0], entries[0], units).a;
   if (t.Mode == ComponentMode::ColorAndOpacity)
     return entries[1] < 0 ? glm::vec4(0.0f) : glm::vec4(t.Tables[1]->Color[entries[1]] * a, a);
-  const glm::vec3 rgb = glm::clamp(glm::vec3(values[1], values[2], values[3]) * (1.0f / 255.0f), 0.0f, 1.0f);
+  const glm::vec3 rgb =
+    glm::clamp(glm::vec3(values[1], values[2], values[3]) * (1.0f / 255.0f), 0.0f, 1.0f);
   return glm::vec4(rgb * a, a);
 }
 
@@ -373,8 +381,8 @@ inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
 }
 
 template <class T, Interpolation I, bool Perspective>
-using SampleRunFunction = void (*)(
-  const SliceResampler<T, I>&, const EntryLookup&, const T*, const RowPoints&, int, int, int*, float*);
+using SampleRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
+  const RowPoints&, int, int, int*, float*);
 
 /// The kernel for `set`, falling back to the scalar code where the AVX2 one does not exist.
 template <class T, Interpolation I, bool Perspective>

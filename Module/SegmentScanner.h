@@ -87,7 +87,8 @@ public:
     {
       const glm::dvec4& p = clipping.Planes[i];
       const double k = p.x * clipping.Slice + p.w;
-      this->Add({ k * Q.S + p.y * U.S + p.z * V.S, k * Q.T + p.y * U.T + p.z * V.T, k * Q.C + p.y * U.C + p.z * V.C },
+      this->Add({ k * Q.S + p.y * U.S + p.z * V.S, k * Q.T + p.y * U.T + p.z * V.T,
+                  k * Q.C + p.y * U.C + p.z * V.C },
         Test::AtLeastZero);
     }
     if (!depthInside)
@@ -121,8 +122,9 @@ public:
     {
       const Constant& c = this->Constants[i];
       const double alpha = c.T * tp + c.C;
-      const bool holds = c.Kind == Test::AtLeastZero ? alpha >= 0.0
-                                                     : (c.Kind == Test::BelowZero ? alpha < 0.0 : alpha > 0.0);
+      const bool holds = c.Kind == Test::AtLeastZero
+        ? alpha >= 0.0
+        : (c.Kind == Test::BelowZero ? alpha < 0.0 : alpha > 0.0);
       if (!holds)
         last = first;
     }

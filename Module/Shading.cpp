@@ -54,8 +54,8 @@ namespace
 // derivative along an axis of one voxel is 0. Row by row, the x neighbours from the row and
 // the y and z ones from the rows around it.
 template <class T>
-void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient, double magnitudeScale, int z0,
-  int z1, GradientField& field)
+void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient,
+  double magnitudeScale, int z0, int z1, GradientField& field)
 {
   // Elements of the scalars (one component of interleaved tuples) and voxels of the field.
   const T* data = volume.First<T>();
@@ -80,7 +80,8 @@ void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient
       {
         const int xlo = std::max(x - 1, 0), xhi = std::min(x + 1, d[0] - 1);
         const double wx = xhi > xlo ? 1.0 / (xhi - xlo) : 0.0;
-        const glm::dvec3 g((static_cast<double>(at[xhi * sx]) - static_cast<double>(at[xlo * sx])) * wx,
+        const glm::dvec3 g(
+          (static_cast<double>(at[xhi * sx]) - static_cast<double>(at[xlo * sx])) * wx,
           (static_cast<double>(above[x * sx]) - static_cast<double>(below[x * sx])) * wy,
           (static_cast<double>(after[x * sx]) - static_cast<double>(before[x * sx])) * wz);
         const glm::dvec3 inData = indexToDataGradient * g;
@@ -93,7 +94,8 @@ void GradientsOfSlab(const Volume& volume, const glm::dmat3& indexToDataGradient
           continue;
         }
         field.Normals[i] = NormalCode::Encode(inData);
-        field.Magnitudes[i] = static_cast<std::uint8_t>(std::min(255.0, magnitude * magnitudeScale) + 0.5);
+        field.Magnitudes[i] =
+          static_cast<std::uint8_t>(std::min(255.0, magnitude * magnitudeScale) + 0.5);
       }
     }
   }
@@ -138,7 +140,8 @@ void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld
   auto gray = [](const glm::dvec3& c) { return c.r == c.g && c.g == c.b; };
   this->Monochrome = true;
   for (const DirectionalLight& light : lighting.Lights)
-    this->Monochrome = this->Monochrome && gray(light.Ambient) && gray(light.Diffuse) && gray(light.Specular);
+    this->Monochrome =
+      this->Monochrome && gray(light.Ambient) && gray(light.Diffuse) && gray(light.Specular);
   this->Entries.resize(this->Monochrome ? 0 : NormalCode::Count);
   this->Gray.resize(this->Monochrome ? NormalCode::Count : 0);
   const glm::dmat3 normalToWorld = glm::transpose(glm::inverse(glm::dmat3(dataToWorld)));
@@ -158,14 +161,16 @@ void ShadingTable::Build(const Lighting& lighting, const glm::dmat4& dataToWorld
     const glm::dvec3 L = light.Direction / length;
     const glm::dvec3 h = L + toEye;
     const double hl = glm::length(h);
-    lights.push_back({ L, hl > 0.0 ? h / hl : glm::dvec3(0.0), light.Ambient, light.Diffuse, light.Specular });
+    lights.push_back(
+      { L, hl > 0.0 ? h / hl : glm::dvec3(0.0), light.Ambient, light.Diffuse, light.Specular });
   }
   for (int code = 0; code < NormalCode::Count; ++code)
   {
     glm::dvec3 diffuse = ambient, specular(0.0);
     if (code != NormalCode::Zero)
     {
-      glm::dvec3 n = glm::normalize(normalToWorld * glm::dvec3(NormalCode::Decode(static_cast<std::uint16_t>(code))));
+      glm::dvec3 n = glm::normalize(
+        normalToWorld * glm::dvec3(NormalCode::Decode(static_cast<std::uint16_t>(code))));
       if (lighting.TwoSided && glm::dot(n, toEye) < 0.0)
         n = -n;
       for (const Lit& light : lights)

@@ -103,8 +103,8 @@ struct ShadingTable
   };
   static constexpr float GrayScale = 4096.0f;
   bool Monochrome = false;
-  std::vector<Entry> Entries;    // when not Monochrome
-  std::vector<GrayEntry> Gray;   // when Monochrome
+  std::vector<Entry> Entries;  // when not Monochrome
+  std::vector<GrayEntry> Gray; // when Monochrome
   const Entry& operator[](std::uint16_t code) const { return this->Entries[code]; }
   /// Entry `code` as colours, whichever table holds it (for tests and the slow paths).
   Entry At(std::uint16_t code) const

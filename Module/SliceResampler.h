@@ -145,7 +145,8 @@ inline void CompositeFrontToBack(glm::vec4& pixel, const glm::vec4& premultiplie
 {
 #if defined(__SSE2__)
   const __m128 p = _mm_loadu_ps(&pixel.x);
-  const __m128 remaining = _mm_sub_ps(_mm_set1_ps(1.0f), _mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)));
+  const __m128 remaining =
+    _mm_sub_ps(_mm_set1_ps(1.0f), _mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)));
   _mm_storeu_ps(&pixel.x, _mm_add_ps(p, _mm_mul_ps(remaining, _mm_loadu_ps(&premultiplied.x))));
 #else
   const float remaining = 1.0f - pixel.a;

@@ -23,8 +23,8 @@ template <class T, Interpolation I, bool Perspective>
 class Traversal
 {
 public:
-  Traversal(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
-    Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
+  Traversal(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame,
+    RayState& rays, Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
     : F(frame)
     , B(band)
     , View(frame.View)
@@ -38,9 +38,10 @@ public:
     , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
     , Image(image)
     , Lookup(scene.Mapping())
-    , Resampler(scene.GetVolume().Stride(frame.View.AxisU()), scene.GetVolume().Stride(frame.View.AxisV()),
-        scene.GetVolume().Dimensions[frame.View.AxisU()], scene.GetVolume().Dimensions[frame.View.AxisV()],
-        settings.Nearest)
+    , Resampler(scene.GetVolume().Stride(frame.View.AxisU()),
+        scene.GetVolume().Stride(frame.View.AxisV()),
+        scene.GetVolume().Dimensions[frame.View.AxisU()],
+        scene.GetVolume().Dimensions[frame.View.AxisV()], settings.Nearest)
     , Data(scene.GetVolume().First<T>())
     , Dims(scene.GetVolume().Dimensions)
     , SliceStride(scene.GetVolume().Stride(frame.View.Axis()))
@@ -100,9 +101,11 @@ private:
     const BlendMode blend = this->Settings.Blend;
     const OpacityRangeTable& empty = this->Scene.Emptiness();
     if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
-          (this->Multi ? this->Scene.IsTransparent(level, i, j, k) : empty.IsTransparent(range.Lo, range.Hi))) ||
+          (this->Multi ? this->Scene.IsTransparent(level, i, j, k)
+                       : empty.IsTransparent(range.Lo, range.Hi))) ||
       (this->Leaping && blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
-      (this->Leaping && blend == BlendMode::Minimum && empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
+      (this->Leaping && blend == BlendMode::Minimum &&
+        empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
     {
       ++count.NodesSkippedEmpty;
       return;
@@ -142,8 +145,8 @@ private:
     }
     // Maximum and minimum: nothing in the node goes beyond what its footprint's rays have.
     if (this->Projection.IsExtreme() && this->Leaping &&
-      this->B.Extremes.CannotChange(
-        footprint.X0, footprint.Y0, footprint.X1, footprint.Y1, range.Lo, range.Hi, this->MultiExtreme))
+      this->B.Extremes.CannotChange(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1,
+        range.Lo, range.Hi, this->MultiExtreme))
     {
       ++count.NodesSkippedIntensity;
       return;
@@ -153,7 +156,8 @@ private:
     // children, took more time in transparent samples than it saved on the phantom.)
     // (Not for maximum and minimum intensity, whose skipping needs the finer nodes.)
     if (level == 0 ||
-      (!this->Projection.IsExtreme() && size <= MaxBlock && this->Scene.Solid().IsSolid(level, i, j, k)))
+      (!this->Projection.IsExtreme() && size <= MaxBlock &&
+        this->Scene.Solid().IsSolid(level, i, j, k)))
     {
       this->RenderBlock(lo, size);
       return;
@@ -248,8 +252,8 @@ private:
           const Piece* p[3] = { &pieces[0][k], &pieces[1][j], &pieces[2][i] };
           if (!crop.Drawn(p[0]->Region, p[1]->Region, p[2]->Region))
             continue;
-          this->RenderBox(static_cast<int>(p[a]->From), static_cast<int>(p[a]->To), p[au]->From, p[au]->To,
-            p[av]->From, p[av]->To);
+          this->RenderBox(static_cast<int>(p[a]->From), static_cast<int>(p[a]->To), p[au]->From,
+            p[au]->To, p[av]->From, p[av]->To);
         }
   }
 
@@ -261,7 +265,7 @@ private:
   {
     const int a = this->View.Axis();
     const int k = this->Stride;
-    auto up = [k](int c) { return (c + k - 1) / k * k; }; // c >= 0
+    auto up = [k](int c) { return (c + k - 1) / k * k; };      // c >= 0
     auto down = [k](int c) { return c < 0 ? -k : c / k * k; }; // c >= -1
     if (!Perspective)
     {
@@ -328,10 +332,12 @@ private:
   {
     if (L > 16)
       return; // a large block's lines would not all stay in the cache until it is read
-    const glm::ivec3 hi = glm::min(lo + L, glm::ivec3(this->Dims[0], this->Dims[1], this->Dims[2]) - 1);
+    const glm::ivec3 hi =
+      glm::min(lo + L, glm::ivec3(this->Dims[0], this->Dims[1], this->Dims[2]) - 1);
     const Volume& volume = this->Scene.GetVolume();
     const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
-    const std::ptrdiff_t vy = this->Dims[0], vz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1]; // voxels
+    const std::ptrdiff_t vy = this->Dims[0],
+                         vz = std::ptrdiff_t(this->Dims[0]) * this->Dims[1]; // voxels
     for (int z = lo.z; z <= hi.z; ++z)
       for (int y = lo.y; y <= hi.y; ++y)
       {
@@ -365,14 +371,16 @@ private:
     const SliceMap& slice = this->View.Slice(c);
     const T* plane = this->Data + c * this->SliceStride;
     const SampleRunFunction<T, I, Perspective> sampleRun =
-      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() + this->MaxOffset < this->VoxelCount
+      c * this->SliceStride + this->LastInSlice + VectorOverread<T>() + this->MaxOffset <
+        this->VoxelCount
       ? this->FastRun
       : &SampleRun<T, I, Perspective>;
     const int width = this->View.Width();
     // Pixels close when their rays meet opaque geometry, or can change no more (all but the
     // average: see Composite and Project).
     const bool saturate = this->Settings.Blend != BlendMode::Average;
-    const bool closing = (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
+    const bool closing =
+      (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
     RunSamples& samples = this->Compose.Samples;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->F.Planes, c));
@@ -401,23 +409,29 @@ private:
           switch (this->Path)
           {
             case SamplePath::Plain:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              sampleRun(
+                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
               this->Compose.template Composite<false>(first, n, pixels, units, bandRow, points, 0);
               break;
             case SamplePath::Lit:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
-              this->Compose.template Composite<true>(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              sampleRun(
+                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              this->Compose.template Composite<true>(
+                first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
             case SamplePath::Mid:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
+                samples.Values);
               this->Compose.Mid(c, dir, t, first, n, pixels, units, bandRow, points);
               break;
             case SamplePath::Channels:
               this->SampleChannels(sampleRun, plane, points, first, n);
-              this->Compose.Channels(first, n, pixels, units, bandRow, points, c * this->SliceStride);
+              this->Compose.Channels(
+                first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
             case SamplePath::Projection:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
+                samples.Values);
               this->Compose.Project(first, n, t, units, bandRow);
               break;
             case SamplePath::ChannelExtremes:
@@ -436,7 +450,8 @@ private:
   void StopAtGeometry(const ScanlineForm& z, int t, int s0, int s1, int bandRow)
   {
     const float* limits = this->Settings.DepthLimits + std::size_t(t) * this->View.Width();
-    for (int s = this->B.Runs.NextOpen(s0, bandRow); s < s1; s = this->B.Runs.NextOpen(s + 1, bandRow))
+    for (int s = this->B.Runs.NextOpen(s0, bandRow); s < s1;
+         s = this->B.Runs.NextOpen(s + 1, bandRow))
     {
       if (z.At(s) > limits[s])
       {
@@ -447,11 +462,12 @@ private:
   }
 
   // Every channel's entries and values of pixels [first, first + n) of a row.
-  void SampleChannels(SampleRunFunction<T, I, Perspective> sampleRun, const T* plane, const RowPoints& points,
-    int first, int n)
+  void SampleChannels(SampleRunFunction<T, I, Perspective> sampleRun, const T* plane,
+    const RowPoints& points, int first, int n)
   {
     RunSamples& samples = this->Compose.Samples;
-    sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
+    sampleRun(
+      this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, samples.Values);
     for (int k = 1; k < this->Scene.ChannelCount(); ++k)
       sampleRun(this->Resampler, this->Lookups[k - 1], plane + this->Offsets[k], points, first, n,
         samples.ChannelEntries[k - 1], samples.ChannelValues[k - 1]);
@@ -483,12 +499,12 @@ private:
     Projection,     // one component, the other blend modes
     ChannelExtremes // several components, maximum or minimum
   };
-  const bool Multi; // several components, composited
+  const bool Multi;        // several components, composited
   const bool MultiExtreme; // several components, maximum or minimum intensity (ChannelExtremes)
   // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
   // independent components, each of which has its own extreme).
   const bool Leaping;
-  const bool Mid;   // MidSlices, which only compositing of one component samples
+  const bool Mid; // MidSlices, which only compositing of one component samples
   const MinMaxOctree& Tree;
   RGBAImage& Image;
   const EntryLookup Lookup;
@@ -582,8 +598,8 @@ bool FrameProgress::Finish()
   return !this->Stop.load();
 }
 
-void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
-  Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
+void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame,
+  RayState& rays, Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
 {
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
     using T = decltype(tag);
@@ -591,16 +607,24 @@ void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Fr
     if (frame.View.IsParallel())
     {
       if (linear)
-        Traversal<T, Interpolation::Linear, false>(scene, settings, frame, rays, band, progress, caller, image).Run();
+        Traversal<T, Interpolation::Linear, false>(
+          scene, settings, frame, rays, band, progress, caller, image)
+          .Run();
       else
-        Traversal<T, Interpolation::Nearest, false>(scene, settings, frame, rays, band, progress, caller, image).Run();
+        Traversal<T, Interpolation::Nearest, false>(
+          scene, settings, frame, rays, band, progress, caller, image)
+          .Run();
     }
     else
     {
       if (linear)
-        Traversal<T, Interpolation::Linear, true>(scene, settings, frame, rays, band, progress, caller, image).Run();
+        Traversal<T, Interpolation::Linear, true>(
+          scene, settings, frame, rays, band, progress, caller, image)
+          .Run();
       else
-        Traversal<T, Interpolation::Nearest, true>(scene, settings, frame, rays, band, progress, caller, image).Run();
+        Traversal<T, Interpolation::Nearest, true>(
+          scene, settings, frame, rays, band, progress, caller, image)
+          .Run();
     }
   });
 }

@@ -80,7 +80,7 @@ private:
 /// back, skipping empty, clipped, culled and opaque ones, rendering leaves slice segment by
 /// slice segment into `image`. `caller`: the band runs on the thread that called Render, the
 /// one that reports progress.
-void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame, RayState& rays,
-  Band& band, FrameProgress& progress, bool caller, RGBAImage& image);
+void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame,
+  RayState& rays, Band& band, FrameProgress& progress, bool caller, RGBAImage& image);
 
 } // namespace slicecast

@@ -18,8 +18,8 @@ glm::dvec4 Row(const glm::dmat4& m, int r)
 glm::dvec4 NullVector(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c)
 {
   auto minor = [&](int i, int j, int k) {
-    return glm::determinant(
-      glm::dmat3(glm::dvec3(a[i], b[i], c[i]), glm::dvec3(a[j], b[j], c[j]), glm::dvec3(a[k], b[k], c[k])));
+    return glm::determinant(glm::dmat3(
+      glm::dvec3(a[i], b[i], c[i]), glm::dvec3(a[j], b[j], c[j]), glm::dvec3(a[k], b[k], c[k])));
   };
   return { minor(1, 2, 3), -minor(0, 2, 3), minor(0, 1, 3), -minor(0, 1, 2) };
 }
@@ -50,7 +50,8 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
   this->P = viewport * camera.WorldToClip * indexToWorld;
   this->IndexToDataLinear = glm::dmat3(volume.IndexToData);
 
-  const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rz = Row(this->P, 2), rw = Row(this->P, 3);
+  const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rz = Row(this->P, 2),
+                   rw = Row(this->P, 3);
   const glm::dvec4 e = NullVector(rx, ry, rw); // the eye, a point at infinity when parallel
   if (this->Parallel)
   {
@@ -69,7 +70,8 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
     this->EyeIndex = glm::dvec3(e) / e.w;
     // The ray through the image centre: the intersection of the planes X = W/2 w and
     // Y = H/2 w, pointing away from the eye (clip w grows along it).
-    this->Dir = glm::cross(glm::dvec3(rx - 0.5 * this->W * rw), glm::dvec3(ry - 0.5 * this->H * rw));
+    this->Dir =
+      glm::cross(glm::dvec3(rx - 0.5 * this->W * rw), glm::dvec3(ry - 0.5 * this->H * rw));
     if (glm::dot(glm::dvec3(rw), this->Dir) < 0.0)
     {
       this->Dir = -this->Dir;
@@ -113,7 +115,8 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
     m.Q = { g[0][2], g[1][2], g[2][2] };
     // Depth: z_ndc = Zrow . (U, V, Q), since Wrow . (U, V, Q) = 1 by construction.
     const glm::dvec3 zr(this->P[u][2], this->P[v][2], this->P[a][2] * c + this->P[3][2]);
-    m.Z = { glm::dot(zr, glm::dvec3(m.U.S, m.V.S, m.Q.S)), glm::dot(zr, glm::dvec3(m.U.T, m.V.T, m.Q.T)),
+    m.Z = { glm::dot(zr, glm::dvec3(m.U.S, m.V.S, m.Q.S)),
+      glm::dot(zr, glm::dvec3(m.U.T, m.V.T, m.Q.T)),
       glm::dot(zr, glm::dvec3(m.U.C, m.V.C, m.Q.C)) };
   }
   this->Spacing = this->SampleSpacing(0, 0);
@@ -154,7 +157,8 @@ PixelRect ViewSetup::Footprint(const IndexBox& box) const
     Floor(y1 + 1.5, 0, this->H) };
 }
 
-bool ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
+bool ViewSetup::SegmentRows(
+  int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
 {
   // The segment is flat: its four corners bound its projection, and its depth, a
   // linear-fractional function of the point, takes its extremes there too.
@@ -184,7 +188,8 @@ bool ViewSetup::SegmentRows(int c, double u0, double u1, double v0, double v1, i
   return depthInside;
 }
 
-std::vector<glm::dvec4> ViewSetup::SlicePlanes(const Volume& volume, const std::vector<glm::dvec4>& world) const
+std::vector<glm::dvec4> ViewSetup::SlicePlanes(
+  const Volume& volume, const std::vector<glm::dvec4>& world) const
 {
   // A plane is a row vector: P (M q) = (M^T P) q for q in index space.
   const glm::dmat4 indexToWorld = volume.DataToWorld * volume.IndexToData;

@@ -69,11 +69,17 @@ struct SliceMap
   struct Form
   {
     double S = 0.0, T = 0.0, C = 0.0;
-    ScanlineForm Row(int t) const { return { this->T * (t + 0.5) + this->S * 0.5 + this->C, this->S }; }
+    ScanlineForm Row(int t) const
+    {
+      return { this->T * (t + 0.5) + this->S * 0.5 + this->C, this->S };
+    }
   };
   Form U, V, Q, Z;
 
-  ScanlineMap Row(int t) const { return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) }; }
+  ScanlineMap Row(int t) const
+  {
+    return { this->U.Row(t), this->V.Row(t), this->Q.Row(t), this->Z.Row(t) };
+  }
 };
 
 /// Everything about a view that does not change from node to node: computed once a frame.
@@ -133,7 +139,8 @@ public:
   /// P.w >= 0), in this view's slice terms: for each, (a, b, c, d) such that the point (u, v)
   /// of slice k is kept when a k + b u + c v + d >= 0 (index space, principal axis first).
   /// The first MaximumClipPlanes only.
-  std::vector<glm::dvec4> SlicePlanes(const Volume& volume, const std::vector<glm::dvec4>& world) const;
+  std::vector<glm::dvec4> SlicePlanes(
+    const Volume& volume, const std::vector<glm::dvec4>& world) const;
 
 private:
   int W = 0, H = 0;

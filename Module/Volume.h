@@ -46,7 +46,10 @@ struct Volume
     return static_cast<const T*>(this->Scalars) + this->Component;
   }
   /// Elements of the array from First() to its end: what a reader past the last voxel may touch.
-  std::size_t ElementsFromFirst() const { return this->VoxelCount() * this->Components - this->Component; }
+  std::size_t ElementsFromFirst() const
+  {
+    return this->VoxelCount() * this->Components - this->Component;
+  }
   /// The same grid reading component k.
   Volume OfComponent(int k) const
   {

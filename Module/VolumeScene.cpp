@@ -5,7 +5,8 @@
 namespace slicecast
 {
 
-bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why, ComponentMode mode)
+bool VolumeScene::SetVolume(
+  const Volume& volume, int leafSize, std::string* why, ComponentMode mode)
 {
   this->Extra.clear();
   this->Weights.clear();
@@ -53,7 +54,8 @@ bool VolumeScene::SetVolume(const Volume& volume, int leafSize, std::string* why
     return fail("RGBA needs a volume of four unsigned 8-bit components");
   }
   // Channel 0 (the component whose opacity decides), then the others.
-  const int first = mode == ComponentMode::ColorAndOpacity ? 1 : (mode == ComponentMode::RGBA ? 3 : 0);
+  const int first =
+    mode == ComponentMode::ColorAndOpacity ? 1 : (mode == ComponentMode::RGBA ? 3 : 0);
   this->Data = volume.OfComponent(first);
   const std::array<double, 2> range = ScalarRange(this->Data);
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
@@ -199,7 +201,8 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
 
 bool VolumeScene::IsReady() const
 {
-  if (!(this->Data.IsRenderable() && this->Function.Size() == this->Map.TableSize && this->Function.Size() > 0))
+  if (!(this->Data.IsRenderable() && this->Function.Size() == this->Map.TableSize &&
+        this->Function.Size() > 0))
     return false;
   if (this->Mode == ComponentMode::RGBA)
     return true;

@@ -47,14 +47,17 @@ public:
   bool SetTransferFunction(const TransferFunction& tf, std::string* why = nullptr);
   /// One transfer function per channel, each sampled at its channel's mapping (RGBA: one),
   /// with its component weight (Independent).
-  bool SetTransferFunctions(
-    const std::vector<TransferFunction>& tfs, const std::vector<float>& weights, std::string* why = nullptr);
+  bool SetTransferFunctions(const std::vector<TransferFunction>& tfs,
+    const std::vector<float>& weights, std::string* why = nullptr);
 
   ComponentMode Components() const { return this->Mode; }
   /// Channel 0, and the others: 1 .. ChannelCount() - 1.
   int ChannelCount() const { return 1 + static_cast<int>(this->Extra.size()); }
   const Volume& ChannelVolume(int k) const { return k == 0 ? this->Data : this->Extra[k - 1].View; }
-  const ScalarMapping& ChannelMapping(int k) const { return k == 0 ? this->Map : this->Extra[k - 1].Map; }
+  const ScalarMapping& ChannelMapping(int k) const
+  {
+    return k == 0 ? this->Map : this->Extra[k - 1].Map;
+  }
   /// Channel k's transfer function and weight (independent components).
   const TransferFunction& ChannelTransfer(int k) const
   {

@@ -8,7 +8,8 @@ namespace slicecast
 
 int ResolveThreadCount(int requested)
 {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return requested > 0 ? requested
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 WorkerPool::~WorkerPool()
@@ -41,7 +42,8 @@ void WorkerPool::SetThreadCount(int threads)
   }
 }
 
-void WorkerPool::Run(int tasks, const std::function<void(int, int)>& task, const std::function<void()>& waiting)
+void WorkerPool::Run(
+  int tasks, const std::function<void(int, int)>& task, const std::function<void()>& waiting)
 {
   {
     std::lock_guard<std::mutex> guard(this->Lock);

@@ -33,7 +33,8 @@ public:
   /// task(index, thread): thread is 0 for the caller, 1 .. ThreadCount() - 1 for workers.
   /// `waiting`, when given, is called on the calling thread about every two milliseconds
   /// once no task is left for it while workers still run theirs.
-  void Run(int tasks, const std::function<void(int, int)>& task, const std::function<void()>& waiting = nullptr);
+  void Run(int tasks, const std::function<void(int, int)>& task,
+    const std::function<void()>& waiting = nullptr);
 
 private:
   void Work(int thread, unsigned seen);

@@ -30,7 +30,8 @@ public:
    * mapper's error when the input or property cannot be rendered. The scene stays valid
    * until the mapper's input, settings or `volume` change.
    */
-  static const slicecast::VolumeScene* PrepareScene(vtkSliceCastVolumeMapper* mapper, vtkVolume* volume);
+  static const slicecast::VolumeScene* PrepareScene(
+    vtkSliceCastVolumeMapper* mapper, vtkVolume* volume);
   /**
    * A VTK camera and image size (aspect: width / height of the viewport) in the engine's
    * terms, as the mapper translates them.

@@ -46,9 +46,7 @@ bool ToScalarType(int vtkType, slicecast::ScalarType& type)
     case VTK_UNSIGNED_SHORT: type = ScalarType::UInt16; return true;
     case VTK_INT: type = ScalarType::Int32; return true;
     case VTK_UNSIGNED_INT: type = ScalarType::UInt32; return true;
-    case VTK_LONG:
-      type = sizeof(long) == 8 ? ScalarType::Int64 : ScalarType::Int32;
-      return true;
+    case VTK_LONG: type = sizeof(long) == 8 ? ScalarType::Int64 : ScalarType::Int32; return true;
     case VTK_UNSIGNED_LONG:
       type = sizeof(unsigned long) == 8 ? ScalarType::UInt64 : ScalarType::UInt32;
       return true;
@@ -139,7 +137,8 @@ slicecast::TransferFunction SampleTransferFunction(vtkVolumeProperty* property, 
     if (top > 0.0)
       go->GetTable(0.0, top, 256, tf.GradientOpacity.data());
     else
-      std::fill(tf.GradientOpacity.begin(), tf.GradientOpacity.end(), static_cast<float>(go->GetValue(0.0)));
+      std::fill(tf.GradientOpacity.begin(), tf.GradientOpacity.end(),
+        static_cast<float>(go->GetValue(0.0)));
   }
   return tf;
 }
@@ -149,10 +148,16 @@ bool ToBlendMode(int vtkMode, slicecast::BlendMode& mode)
   switch (vtkMode)
   {
     case vtkVolumeMapper::COMPOSITE_BLEND: mode = slicecast::BlendMode::Composite; return true;
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND: mode = slicecast::BlendMode::Maximum; return true;
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND: mode = slicecast::BlendMode::Minimum; return true;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      mode = slicecast::BlendMode::Maximum;
+      return true;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      mode = slicecast::BlendMode::Minimum;
+      return true;
     case vtkVolumeMapper::ADDITIVE_BLEND: mode = slicecast::BlendMode::Additive; return true;
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND: mode = slicecast::BlendMode::Average; return true;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      mode = slicecast::BlendMode::Average;
+      return true;
     default: return false;
   }
 }
@@ -175,9 +180,12 @@ slicecast::Lighting ToLighting(vtkRenderer* ren, vtkCamera* cam, vtkVolumeProper
   double position[3], focal[3];
   cam->GetPosition(position);
   cam->GetFocalPoint(focal);
-  lighting.ToEye = glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+  lighting.ToEye =
+    glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
   lighting.TwoSided = ren ? ren->GetTwoSidedLighting() != 0 : true;
-  auto color = [](const double* c, double intensity) { return glm::dvec3(c[0], c[1], c[2]) * intensity; };
+  auto color = [](const double* c, double intensity) {
+    return glm::dvec3(c[0], c[1], c[2]) * intensity;
+  };
   if (!ren)
   {
     slicecast::DirectionalLight head;
@@ -195,7 +203,8 @@ slicecast::Lighting ToLighting(vtkRenderer* ren, vtkCamera* cam, vtkVolumeProper
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focal);
     slicecast::DirectionalLight d;
-    d.Direction = glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+    d.Direction =
+      glm::dvec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
     d.Ambient = color(light->GetAmbientColor(), light->GetIntensity());
     d.Diffuse = color(light->GetDiffuseColor(), light->GetIntensity());
     d.Specular = color(light->GetSpecularColor(), light->GetIntensity());
@@ -210,13 +219,14 @@ slicecast::Lighting ToLighting(vtkRenderer* ren, vtkCamera* cam, vtkVolumeProper
 // volume) and sits in front of everything behind the volume.
 float ImageDepth(vtkRenderer* ren, vtkVolume* vol)
 {
-  vtkMatrix4x4* m =
-    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  vtkMatrix4x4* m = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    ren->GetTiledAspectRatio(), -1.0, 1.0);
   const double* b = vol->GetBounds();
   double nearest = 1.0;
   for (int corner = 0; corner < 8; ++corner)
   {
-    const double p[4] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)], 1.0 };
+    const double p[4] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)],
+      1.0 };
     double q[4];
     m->MultiplyPoint(p, q);
     const double depth = q[3] > 0.0 ? 0.5 * (q[2] / q[3] + 1.0) : 0.0;
@@ -302,12 +312,14 @@ const slicecast::VolumeScene* vtkSliceCastEngineAccess::PrepareScene(
   return &mapper->Internal->Scene;
 }
 
-slicecast::Camera vtkSliceCastEngineAccess::ToEngineCamera(vtkCamera* cam, int width, int height, double aspect)
+slicecast::Camera vtkSliceCastEngineAccess::ToEngineCamera(
+  vtkCamera* cam, int width, int height, double aspect)
 {
   return EngineCamera(cam, width, height, aspect);
 }
 
-const slicecast::FrameCounters& vtkSliceCastEngineAccess::LastCounters(vtkSliceCastVolumeMapper* mapper)
+const slicecast::FrameCounters& vtkSliceCastEngineAccess::LastCounters(
+  vtkSliceCastVolumeMapper* mapper)
 {
   return mapper->Internal->Renderer.Counters();
 }
@@ -347,8 +359,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     return false;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
     vtkErrorMacro("The input has no scalars to render.");
@@ -361,7 +373,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   slicecast::ComponentMode mode = slicecast::ComponentMode::Independent;
   if (components < 1 || components > 4)
   {
-    vtkErrorMacro("Scalars of 1 to 4 components are supported; the input has " << components << " components.");
+    vtkErrorMacro(
+      "Scalars of 1 to 4 components are supported; the input has " << components << " components.");
     return false;
   }
   if (components > 1 && !property->GetIndependentComponents())
@@ -372,7 +385,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
       mode = slicecast::ComponentMode::RGBA;
     else
     {
-      vtkErrorMacro("Dependent components must be two (colour and opacity) or four unsigned char (RGBA); the input has "
+      vtkErrorMacro("Dependent components must be two (colour and opacity) or four unsigned char "
+                    "(RGBA); the input has "
         << components << " of type " << scalars->GetDataTypeAsString() << ".");
       return false;
     }
@@ -380,13 +394,16 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   slicecast::BlendMode blend;
   if (!ToBlendMode(this->BlendMode, blend))
   {
-    vtkErrorMacro("Blend mode " << this->BlendMode
-                                << " is not supported: composite, maximum, minimum, additive and average intensity are.");
+    vtkErrorMacro("Blend mode "
+      << this->BlendMode
+      << " is not supported: composite, maximum, minimum, additive and average intensity are.");
     return false;
   }
-  if (components > 1 && (blend == slicecast::BlendMode::Additive || blend == slicecast::BlendMode::Average))
+  if (components > 1 &&
+    (blend == slicecast::BlendMode::Additive || blend == slicecast::BlendMode::Average))
   {
-    vtkErrorMacro("The additive and average blend modes are not supported for scalars of several components.");
+    vtkErrorMacro(
+      "The additive and average blend modes are not supported for scalars of several components.");
     return false;
   }
   slicecast::ScalarType type;
@@ -418,7 +435,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   // 2. Caches: the octree on the data, the transfer function on the property.
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
   if (!in.VolumeValid || dataTime != in.VolumeTime || scalars != in.VolumeArray ||
-    this->LeafSize != in.VolumeLeafSize || (cellFlag != 0) != in.VolumeCells || mode != in.VolumeMode)
+    this->LeafSize != in.VolumeLeafSize || (cellFlag != 0) != in.VolumeCells ||
+    mode != in.VolumeMode)
   {
     // The array's memory, borrowed (point and cell scalars alike: nothing is copied). Voxel
     // (0, 0, 0) sits at the extent's first point, or at the centre of its first cell.
@@ -460,7 +478,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   if (settingsTime != in.WarnedPropertyTime)
   {
     in.WarnedPropertyTime = settingsTime;
-    if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
+    if (this->ClippingPlanes &&
+      this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
     {
       vtkWarningMacro("Only the first " << slicecast::MaximumClipPlanes << " of the "
                                         << this->ClippingPlanes->GetNumberOfItems()
@@ -484,9 +503,11 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
       }
     else
     {
-      functions.push_back(SampleTransferFunction(property, 0, scene.ChannelMapping(0), false, true));
+      functions.push_back(
+        SampleTransferFunction(property, 0, scene.ChannelMapping(0), false, true));
       if (mode == slicecast::ComponentMode::ColorAndOpacity)
-        functions.push_back(SampleTransferFunction(property, 0, scene.ChannelMapping(1), true, false));
+        functions.push_back(
+          SampleTransferFunction(property, 0, scene.ChannelMapping(1), true, false));
     }
     if (components == 1)
       weights.clear(); // as the fixed-point mapper, which weighs one component by 1
@@ -503,8 +524,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   return true;
 }
 
-bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* cam, int width,
-  int height, double aspect, int sliceStride, vtkRenderWindow* abortWindow)
+bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* cam,
+  int width, int height, double aspect, int sliceStride, vtkRenderWindow* abortWindow)
 {
   Internals& in = *this->Internal;
   in.Aborted = false;
@@ -536,8 +557,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.SliceStride = sliceStride;
   settings.Light = ToLighting(ren, cam, property);
   for (int k = 1; k < 4; ++k) // independent components' own materials
-    settings.ChannelMaterials[k - 1] = glm::dvec4(
-      property->GetAmbient(k), property->GetDiffuse(k), property->GetSpecular(k), property->GetSpecularPower(k));
+    settings.ChannelMaterials[k - 1] = glm::dvec4(property->GetAmbient(k), property->GetDiffuse(k),
+      property->GetSpecular(k), property->GetSpecularPower(k));
   ToBlendMode(this->BlendMode, settings.Blend); // UpdateScene has checked it
   settings.AverageLo = std::min(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   settings.AverageHi = std::max(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
@@ -558,8 +579,10 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     const double half = in.VolumeCells ? 0.5 : 0.0;
     for (int a = 0; a < 3; ++a)
     {
-      double p0 = (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a] - extent[2 * a] - half;
-      double p1 = (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a] - half;
+      double p0 =
+        (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a] - extent[2 * a] - half;
+      double p1 =
+        (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a] - half;
       if (p0 > p1)
         std::swap(p0, p1);
       settings.Crop.Planes[2 * a] = p0;
@@ -577,7 +600,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
       double n[3], o[3];
       plane->GetNormal(n);
       plane->GetOrigin(o);
-      settings.ClipPlanes.push_back(glm::dvec4(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2])));
+      settings.ClipPlanes.push_back(
+        glm::dvec4(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2])));
     }
   }
   // 5. Render, between the start and end events, with progress events from the engine's
@@ -608,8 +632,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     }
     return false;
   }
-  slicecast::ApplyColorWindowLevel(
-    in.Image, static_cast<float>(this->FinalColorWindow), static_cast<float>(this->FinalColorLevel));
+  slicecast::ApplyColorWindowLevel(in.Image, static_cast<float>(this->FinalColorWindow),
+    static_cast<float>(this->FinalColorLevel));
   in.Image.ToBytes(in.Bytes);
   return true;
 }
@@ -653,8 +677,8 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
-  const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio(),
-    this->LastSliceStride, ren->GetRenderWindow());
+  const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h,
+    ren->GetTiledAspectRatio(), this->LastSliceStride, ren->GetRenderWindow());
   limits.clear();
   if (!rendered)
   {
@@ -720,12 +744,14 @@ bool vtkSliceCastVolumeMapper::RenderImage(
 {
   if (!vol || !camera || !output || width < 1 || height < 1)
   {
-    vtkErrorMacro("RenderImage needs a volume, a camera, an output image and a size of at least 1x1.");
+    vtkErrorMacro(
+      "RenderImage needs a volume, a camera, an output image and a size of at least 1x1.");
     return false;
   }
   this->Timer->StartTimer();
   this->LastSliceStride = 1;
-  if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height, 1, nullptr))
+  if (!this->RenderFrame(
+        nullptr, vol, camera, width, height, static_cast<double>(width) / height, 1, nullptr))
   {
     return false;
   }
@@ -748,8 +774,11 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
-  os << indent << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off") << "\n";
-  os << indent << "AutoAdjustSampleDistances: " << (this->AutoAdjustSampleDistances ? "On" : "Off") << "\n";
+  os << indent
+     << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off")
+     << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << (this->AutoAdjustSampleDistances ? "On" : "Off")
+     << "\n";
   os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";

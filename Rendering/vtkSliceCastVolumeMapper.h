@@ -9,8 +9,8 @@
  * planes perpendicular to the principal axis) with 2D interpolation, and early ray
  * termination kept in object order by a 2D range tree over the image's opaque pixels.
  *
- * What it honours: point or cell scalars of 1 to 4 components of every VTK type from char to double;
- * the property's colour transfer function (RGB, or gray when the property has one colour
+ * What it honours: point or cell scalars of 1 to 4 components of every VTK type from char to
+ * double; the property's colour transfer function (RGB, or gray when the property has one colour
  * channel), scalar opacity, ScalarOpacityUnitDistance and interpolation type (nearest or
  * linear: linear is bilinear on the slice); parallel and perspective cameras; the
  * vtkVolume's matrix; the image's origin, spacing and direction matrix (the fixed-point
@@ -350,8 +350,8 @@ private:
   // slice; `ren` gives the lights (null for RenderImage, which lights with a headlight); with
   // a window, its abort flag is checked before and during the frame (an aborted frame
   // returns false with Internal's Aborted set, and no error).
-  bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* camera, int width, int height, double aspect,
-    int sliceStride, vtkRenderWindow* abortWindow);
+  bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* camera, int width, int height,
+    double aspect, int sliceStride, vtkRenderWindow* abortWindow);
   // Whether the next window frame is interactive: AutoAdjustSampleDistances on and the
   // volume's allocated render time below one second.
   bool IsInteractive(vtkVolume* vol);

@@ -5,6 +5,12 @@ if (NOT SLICECAST_STANDALONE)
   return ()
 endif ()
 find_package(GTest REQUIRED)
+
+# The tree's format (Format.cmake), which .clang-format states and this checks.
+find_program(SLICECAST_CLANG_FORMAT NAMES clang-format-14 DOC "clang-format 14, Debian 12's")
+add_test(NAME SliceCast.Format
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DCLANG_FORMAT=${SLICECAST_CLANG_FORMAT}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/Format.cmake)
 add_subdirectory(Unit)
 add_subdirectory(Rendering)
 add_subdirectory(IO)

@@ -52,7 +52,8 @@ struct DenHeader
 };
 } // namespace
 
-vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error, const ReadProgress&)
+vtkSmartPointer<vtkImageData> ReadDen(
+  const std::string& path, std::string& error, const ReadProgress&)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -94,8 +95,8 @@ vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& erro
   if (header.Int32At(MapLengthOffset) != count)
   {
     error = path + ": corrupt .den header (map_length " +
-      std::to_string(header.Int32At(MapLengthOffset)) + " is not " + std::to_string(dims[0]) +
-      "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + ")";
+      std::to_string(header.Int32At(MapLengthOffset)) + " is not " + std::to_string(dims[0]) + "x" +
+      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + ")";
     return nullptr;
   }
 

@@ -63,8 +63,8 @@ std::string ArchiveReason(archive* a)
 
 // Reads the current member's data into `out` (nullptr: skips it). With `progress`, tells it
 // the fraction of the file's `fileBytes` consumed (compressed bytes) after each block.
-bool ReadMember(archive* a, std::vector<char>* out, std::uint64_t expected, const ReadProgress& progress,
-  std::uint64_t fileBytes)
+bool ReadMember(archive* a, std::vector<char>* out, std::uint64_t expected,
+  const ReadProgress& progress, std::uint64_t fileBytes)
 {
   if (!out)
   {
@@ -161,9 +161,9 @@ int VTKTypeOf(const std::string& dtype)
   {
     const char* Name;
     int Type;
-  } types[] = { { "int8", VTK_SIGNED_CHAR }, { "uint8", VTK_UNSIGNED_CHAR },
-    { "int16", VTK_SHORT }, { "uint16", VTK_UNSIGNED_SHORT }, { "int32", VTK_INT },
-    { "uint32", VTK_UNSIGNED_INT }, { "float32", VTK_FLOAT }, { "float64", VTK_DOUBLE } };
+  } types[] = { { "int8", VTK_SIGNED_CHAR }, { "uint8", VTK_UNSIGNED_CHAR }, { "int16", VTK_SHORT },
+    { "uint16", VTK_UNSIGNED_SHORT }, { "int32", VTK_INT }, { "uint32", VTK_UNSIGNED_INT },
+    { "float32", VTK_FLOAT }, { "float64", VTK_DOUBLE } };
   for (const auto& type : types)
   {
     if (dtype == type.Name)
@@ -183,7 +183,8 @@ void AddFieldValue(vtkImageData* image, const char* name, double value)
 }
 } // namespace
 
-vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error, const ReadProgress& progress)
+vtkSmartPointer<vtkImageData> ReadInVesalius(
+  const std::string& path, std::string& error, const ReadProgress& progress)
 {
   std::error_code sizeStatus;
   const std::uint64_t fileBytes = std::filesystem::file_size(path, sizeStatus);
@@ -199,7 +200,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
   // fails here is no gzipped tar, or a damaged one.
   if (archive_read_open_filename(reader.get(), path.c_str(), 1 << 17) != ARCHIVE_OK)
   {
-    error = path + ": not an InVesalius project, or a damaged one (" + ArchiveReason(reader.get()) + ")";
+    error =
+      path + ": not an InVesalius project, or a damaged one (" + ArchiveReason(reader.get()) + ")";
     return nullptr;
   }
 
@@ -219,7 +221,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
       if (status != ARCHIVE_OK)
       {
         error = path + ": " +
-          (anyMember ? "corrupt or truncated project after its first members (" : "not an InVesalius project (") +
+          (anyMember ? "corrupt or truncated project after its first members ("
+                     : "not an InVesalius project (") +
           ArchiveReason(reader.get()) + ")";
         return nullptr;
       }
@@ -227,7 +230,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
       const std::string name = archive_entry_pathname(entry) ? archive_entry_pathname(entry) : "";
       const std::string base = name.substr(name.rfind('/') + 1);
       const bool regular = archive_entry_filetype(entry) == AE_IFREG;
-      const std::uint64_t size = archive_entry_size_is_set(entry) ? std::uint64_t(archive_entry_size(entry)) : 0;
+      const std::uint64_t size =
+        archive_entry_size_is_set(entry) ? std::uint64_t(archive_entry_size(entry)) : 0;
       std::vector<char>* target = nullptr;
       if (regular && base == "main.plist" && !havePlist && size <= MaxPlistBytes)
       {
@@ -243,7 +247,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
             sizeStatus ? 0 : fileBytes) ||
         (target && target->size() != size))
       {
-        error = path + ": corrupt or truncated project at " + name + " (" + ArchiveReason(reader.get()) + ")";
+        error = path + ": corrupt or truncated project at " + name + " (" +
+          ArchiveReason(reader.get()) + ")";
         return nullptr;
       }
     }
@@ -255,8 +260,8 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
   }
   if (!havePlist || !haveMatrix)
   {
-    error = path + ": not an InVesalius project (no " +
-      (havePlist ? "matrix.dat" : "main.plist") + " in the archive)";
+    error = path + ": not an InVesalius project (no " + (havePlist ? "matrix.dat" : "main.plist") +
+      " in the archive)";
     return nullptr;
   }
   const std::string plist(plistBytes.begin(), plistBytes.end());
@@ -278,8 +283,7 @@ vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::strin
     root->GetNumberOfNestedElements() > 0 ? root->GetNestedElement(0) : nullptr;
   vtkXMLDataElement* matrixInfo = DictValue(top, "matrix");
   double shape[3], spacing[3];
-  if (!Triple(DictValue(matrixInfo, "shape"), shape) ||
-    !Triple(DictValue(top, "spacing"), spacing))
+  if (!Triple(DictValue(matrixInfo, "shape"), shape) || !Triple(DictValue(top, "spacing"), spacing))
   {
     error = path + ": corrupt main.plist (no matrix shape or spacing)";
     return nullptr;

@@ -137,8 +137,7 @@ bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, 
       dataFile = value;
     }
   }
-  if (encoding != "raw" || dataFile.find(' ') != std::string::npos ||
-    dataFile.find("LIST") == 0)
+  if (encoding != "raw" || dataFile.find(' ') != std::string::npos || dataFile.find("LIST") == 0)
   {
     return true; // compressed data (VTK checks it), slice lists, file patterns
   }

@@ -120,7 +120,8 @@ vtkSmartPointer<vtkImageData> RunReader(
 }
 
 template <class Reader>
-vtkSmartPointer<vtkImageData> ReadFile(const std::string& path, std::string& error, const ReadProgress& progress)
+vtkSmartPointer<vtkImageData> ReadFile(
+  const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
@@ -131,7 +132,8 @@ using PayloadCheck = bool (*)(const std::string&, std::uint64_t, std::string&);
 
 // For the readers that do not report short data themselves (PayloadCheck.cxx).
 template <class Reader, PayloadCheck IsComplete>
-vtkSmartPointer<vtkImageData> ReadCheckedFile(const std::string& path, std::string& error, const ReadProgress& progress)
+vtkSmartPointer<vtkImageData> ReadCheckedFile(
+  const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkSmartPointer<vtkImageData> volume = ReadFile<Reader>(path, error, progress);
   if (!volume)
@@ -148,15 +150,15 @@ vtkSmartPointer<vtkImageData> ReadCheckedFile(const std::string& path, std::stri
 // slices stacked from the highest position down, origin 0), except for the
 // in-plane spacing: the reader puts Pixel Spacing's first value on x, but
 // DICOM stores it as (row spacing, column spacing), so y first.
-vtkSmartPointer<vtkImageData> ReadDICOMFolder(const std::string& path, std::string& error, const ReadProgress& progress)
+vtkSmartPointer<vtkImageData> ReadDICOMFolder(
+  const std::string& path, std::string& error, const ReadProgress& progress)
 {
   vtkNew<vtkDICOMImageReader> reader;
   reader->SetDirectoryName(path.c_str());
   vtkSmartPointer<vtkImageData> volume = RunReader(reader, path, error, progress);
   if (!volume)
   {
-    error = path + ": no DICOM series read from the folder (" + error.substr(path.size() + 2) +
-      ")";
+    error = path + ": no DICOM series read from the folder (" + error.substr(path.size() + 2) + ")";
     return nullptr;
   }
   const double* spacing = volume->GetSpacing();
@@ -182,8 +184,7 @@ const Format Formats[] = {
   { { ".nrrd", ".nhdr" }, "NRRD (raw, ascii or gzip encoding)",
     ReadCheckedFile<vtkNrrdReader, NrrdPayloadIsComplete> },
   { { ".den", nullptr }, "VolPack density file (uint8, voxel units)", ReadDen },
-  { { ".inv3", nullptr }, "InVesalius 3 project (matrix.dat of the gzipped tar)",
-    ReadInVesalius },
+  { { ".inv3", nullptr }, "InVesalius 3 project (matrix.dat of the gzipped tar)", ReadInVesalius },
 };
 
 bool EndsWith(const std::string& text, const char* suffix)
@@ -195,7 +196,8 @@ bool EndsWith(const std::string& text, const char* suffix)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error, const ReadProgress& progress)
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const std::string& path, std::string& error, const ReadProgress& progress)
 {
   error.clear();
   std::error_code status;

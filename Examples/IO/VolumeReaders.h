@@ -55,8 +55,8 @@ using ReadProgress = std::function<void(double)>;
 // array. Returns nullptr and sets `error` to a one-line reason on failure
 // (missing file, unknown format, corrupt header, truncated data). `progress`,
 // where given, hears how far the read is.
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error,
-  const ReadProgress& progress = {});
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const std::string& path, std::string& error, const ReadProgress& progress = {});
 
 // Lists the formats for --help text.
 std::string SupportedVolumeFormats();

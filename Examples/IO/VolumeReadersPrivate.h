@@ -36,10 +36,12 @@ protected:
 };
 
 // VolPack .den density file (DenReader.cxx).
-vtkSmartPointer<vtkImageData> ReadDen(const std::string& path, std::string& error, const ReadProgress& progress);
+vtkSmartPointer<vtkImageData> ReadDen(
+  const std::string& path, std::string& error, const ReadProgress& progress);
 
 // InVesalius 3 .inv3 project (InVesaliusReader.cxx).
-vtkSmartPointer<vtkImageData> ReadInVesalius(const std::string& path, std::string& error, const ReadProgress& progress);
+vtkSmartPointer<vtkImageData> ReadInVesalius(
+  const std::string& path, std::string& error, const ReadProgress& progress);
 
 // Whether the data behind a MetaImage or NRRD header (raw encoding) holds the
 // `imageBytes` its reader needed; VTK 9.1 does not report short data for

@@ -75,8 +75,8 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
   }
   // Bottom row last: start at our last row and walk upward.
   const OIIO::stride_t row = OIIO::stride_t(width) * 3;
-  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgb.data() + row * (height - 1),
-    OIIO::AutoStride, -row);
+  const bool ok = out->write_image(
+    OIIO::TypeDesc::UINT8, rgb.data() + row * (height - 1), OIIO::AutoStride, -row);
   if (!out->close() || !ok)
   {
     error = out->geterror();
@@ -87,8 +87,8 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
   return true;
 }
 
-bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height,
-  std::string& error)
+bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width,
+  int& height, std::string& error)
 {
   OIIO::ImageBuf in(path);
   if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8))
@@ -171,8 +171,8 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
   return true;
 }
 
-bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height,
-  std::string& error)
+bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width,
+  int& height, std::string& error)
 {
   vtkNew<ErrorKeeper> errors;
   vtkNew<vtkPNGReader> reader;
@@ -202,7 +202,8 @@ bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int
   width = dims[0];
   height = dims[1];
   // vtkPNGReader's rows already run bottom to top.
-  rgb = FirstThree(bytes->GetPointer(0), std::size_t(width) * height, bytes->GetNumberOfComponents());
+  rgb =
+    FirstThree(bytes->GetPointer(0), std::size_t(width) * height, bytes->GetNumberOfComponents());
   return true;
 }
 

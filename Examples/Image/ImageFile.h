@@ -23,8 +23,8 @@ bool WriteImageFile(const std::string& path, const unsigned char* pixels, int wi
 
 /// Reads an image of three or more channels into RGB bytes, rows bottom to top. False, with
 /// `error` set, when it cannot.
-bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height,
-  std::string& error);
+bool ReadImageFile(const std::string& path, std::vector<unsigned char>& rgb, int& width,
+  int& height, std::string& error);
 
 /// Whether this build can write the format that `path`'s extension names; false, with
 /// `error` set, when it cannot (so that a tool can say so before a long render).

@@ -20,9 +20,11 @@ double ImagePSNR(const std::vector<unsigned char>& a, const std::vector<unsigned
   return mse == 0.0 ? std::numeric_limits<double>::infinity() : -10.0 * std::log10(mse);
 }
 
-double ImageSSIM(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height)
+double ImageSSIM(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height)
 {
-  if (a.size() != b.size() || a.size() != std::size_t(width) * height * 3 || width < 8 || height < 8)
+  if (a.size() != b.size() || a.size() != std::size_t(width) * height * 3 || width < 8 ||
+    height < 8)
     return 0.0;
   std::vector<double> la(std::size_t(width) * height), lb(la.size());
   for (std::size_t i = 0; i < la.size(); ++i)

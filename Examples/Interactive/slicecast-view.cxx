@@ -26,8 +26,8 @@
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
-#include <vtkNew.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -95,7 +95,8 @@ bool Parse(int argc, char* argv[], Options& o, std::string& error)
     if (arg == "--size" && hasValue)
     {
       char x = 0;
-      if (std::sscanf(v.c_str(), "%d%c%d", &o.Width, &x, &o.Height) != 3 || x != 'x' || o.Width < 1 || o.Height < 1)
+      if (std::sscanf(v.c_str(), "%d%c%d", &o.Width, &x, &o.Height) != 3 || x != 'x' ||
+        o.Width < 1 || o.Height < 1)
         return fail("bad size '" + v + "' (WxH)");
       ++i;
     }
@@ -176,22 +177,53 @@ public:
     this->Renderer->AddObserver(vtkCommand::EndEvent, this->EndObserver);
   }
 
-  vtkRenderWindow* GetWindow() { return this->Window; }
-  vtkRenderer* GetRenderer() { return this->Renderer; }
-  vtkSliceCastVolumeMapper* GetOurs() { return this->Ours; }
-  bool UsesOurs() const { return this->Volume->GetMapper() == this->Ours.GetPointer(); }
-  bool Shaded() const { return this->Volume->GetProperty()->GetShade() != 0; }
-  slicecast::Preset GetPreset() const { return this->CurrentPreset; }
-  int FramesRendered() const { return this->Frames; }
-  const std::string& StatusLine() const { return this->Status; }
+  vtkRenderWindow* GetWindow()
+  {
+    return this->Window;
+  }
+  vtkRenderer* GetRenderer()
+  {
+    return this->Renderer;
+  }
+  vtkSliceCastVolumeMapper* GetOurs()
+  {
+    return this->Ours;
+  }
+  bool UsesOurs() const
+  {
+    return this->Volume->GetMapper() == this->Ours.GetPointer();
+  }
+  bool Shaded() const
+  {
+    return this->Volume->GetProperty()->GetShade() != 0;
+  }
+  slicecast::Preset GetPreset() const
+  {
+    return this->CurrentPreset;
+  }
+  int FramesRendered() const
+  {
+    return this->Frames;
+  }
+  const std::string& StatusLine() const
+  {
+    return this->Status;
+  }
   /// The image sample distance of the last frame, whichever mapper drew it.
   double LastImageSampleDistance() const
   {
-    return this->UsesOurs() ? this->Ours->GetLastImageSampleDistance() : this->Theirs->GetImageSampleDistance();
+    return this->UsesOurs() ? this->Ours->GetLastImageSampleDistance()
+                            : this->Theirs->GetImageSampleDistance();
   }
-  double StillImageSampleDistance() const { return this->Ours->GetImageSampleDistance(); }
+  double StillImageSampleDistance() const
+  {
+    return this->Ours->GetImageSampleDistance();
+  }
 #ifdef SLICECAST_VIEW_TEXT
-  void SetTextVisible(bool visible) { this->Text->SetVisibility(visible ? 1 : 0); }
+  void SetTextVisible(bool visible)
+  {
+    this->Text->SetVisibility(visible ? 1 : 0);
+  }
 #endif
 
   /// A key of the viewer's (true), then the frame that shows it; false for others.
@@ -225,9 +257,11 @@ private:
     ++this->Frames;
     const double seconds = this->Renderer->GetLastRenderTimeInSeconds();
     char line[256];
-    std::snprintf(line, sizeof line, "%s  %.1f fps (%.0f ms)  image sample distance %.2f  %s  shading %s",
-      this->UsesOurs() ? "SliceCast" : "fixed point", seconds > 0.0 ? 1.0 / seconds : 0.0, seconds * 1000.0,
-      this->LastImageSampleDistance(), slicecast::PresetName(this->CurrentPreset), this->Shaded() ? "on" : "off");
+    std::snprintf(line, sizeof line,
+      "%s  %.1f fps (%.0f ms)  image sample distance %.2f  %s  shading %s",
+      this->UsesOurs() ? "SliceCast" : "fixed point", seconds > 0.0 ? 1.0 / seconds : 0.0,
+      seconds * 1000.0, this->LastImageSampleDistance(), slicecast::PresetName(this->CurrentPreset),
+      this->Shaded() ? "on" : "off");
     this->Status = line;
 #ifdef SLICECAST_VIEW_TEXT
     this->Text->SetInput(line); // shown from the next frame on
@@ -280,10 +314,11 @@ int RunFrames(Viewer& viewer, const Options& o, double stillRate)
     viewer.GetRenderer()->GetActiveCamera()->Azimuth(3.0);
     const auto start = std::chrono::steady_clock::now();
     window->Render();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const double distance = mapper->GetLastImageSampleDistance();
-    std::printf("interactive frame %d: image sample distance %.2f, slice stride %d, %.1f ms\n", f, distance,
-      mapper->GetLastSliceStride(), ms);
+    std::printf("interactive frame %d: image sample distance %.2f, slice stride %d, %.1f ms\n", f,
+      distance, mapper->GetLastSliceStride(), ms);
     smooth = smooth && (f == 0 || (distance <= last * 1.5 + 1e-9 && distance >= last / 1.5 - 1e-9));
     first = f == 0 ? distance : first;
     last = distance;
@@ -291,13 +326,15 @@ int RunFrames(Viewer& viewer, const Options& o, double stillRate)
   window->SetDesiredUpdateRate(stillRate);
   const auto start = std::chrono::steady_clock::now();
   window->Render();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const double still = mapper->GetLastImageSampleDistance();
   const int stride = mapper->GetLastSliceStride();
-  std::printf("still frame: image sample distance %.2f, slice stride %d, %.1f ms\n", still, stride, ms);
+  std::printf(
+    "still frame: image sample distance %.2f, slice stride %d, %.1f ms\n", still, stride, ms);
   const bool full = still == mapper->GetImageSampleDistance() && stride == 1;
-  std::printf("interactive frames from %.2f to %.2f, %s; still frame at full quality: %s\n", first, last,
-    smooth ? "smoothly" : "in jumps", full ? "yes" : "no");
+  std::printf("interactive frames from %.2f to %.2f, %s; still frame at full quality: %s\n", first,
+    last, smooth ? "smoothly" : "in jumps", full ? "yes" : "no");
   return smooth && full ? 0 : 1;
 }
 
@@ -335,7 +372,8 @@ int RunScript(Viewer& viewer, vtkRenderWindowInteractor* interactor)
     coarsest = std::max(coarsest, d);
   }
   std::printf("drag: image sample distances%s; still frame %.2f\n", distances.c_str(), still);
-  check(viewer.FramesRendered() - before == 13, "drag: 12 interactive frames and a still one rendered (" +
+  check(viewer.FramesRendered() - before == 13,
+    "drag: 12 interactive frames and a still one rendered (" +
       std::to_string(viewer.FramesRendered() - before) + ")");
   check(coarsest > firstStill, "drag: coarser than the still frame while dragging");
   check(still == viewer.StillImageSampleDistance() && viewer.GetOurs()->GetLastSliceStride() == 1,
@@ -351,7 +389,8 @@ int RunScript(Viewer& viewer, vtkRenderWindowInteractor* interactor)
     interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
     return viewer.FramesRendered() == frames + 1;
   };
-  check(press('2') && viewer.GetPreset() == slicecast::Preset::CTSkin, "key 2: preset ct-skin, one frame");
+  check(press('2') && viewer.GetPreset() == slicecast::Preset::CTSkin,
+    "key 2: preset ct-skin, one frame");
   check(press('m') && !viewer.UsesOurs(), "key m: the fixed-point mapper, one frame");
   check(press('s') && viewer.Shaded(), "key s: shading on, one frame");
   check(press('1') && viewer.GetPreset() == slicecast::Preset::MRISkin && viewer.Shaded(),
@@ -361,13 +400,15 @@ int RunScript(Viewer& viewer, vtkRenderWindowInteractor* interactor)
   const std::string& status = viewer.StatusLine();
   std::printf("on screen: %s\n", status.c_str());
   check(status.find("SliceCast") == 0 && status.find(" fps (") != std::string::npos &&
-      status.find("mri-skin") != std::string::npos && status.find("shading on") != std::string::npos,
+      status.find("mri-skin") != std::string::npos &&
+      status.find("shading on") != std::string::npos,
     "frame rate, mapper, preset and shading on screen");
 #ifdef SLICECAST_VIEW_TEXT
   // The line is drawn: the strip along the bottom changes when the text is hidden.
   auto strip = [&]() {
     viewer.GetWindow()->Render();
-    std::vector<unsigned char> pixels = slicecast::ReadPixels(viewer.GetWindow()); // bottom row first
+    std::vector<unsigned char> pixels =
+      slicecast::ReadPixels(viewer.GetWindow()); // bottom row first
     pixels.resize(std::min(pixels.size(), std::size_t(size[0]) * 24 * 3));
     return pixels;
   };
@@ -378,7 +419,8 @@ int RunScript(Viewer& viewer, vtkRenderWindowInteractor* interactor)
   long changed = 0;
   for (std::size_t i = 0; i < shown.size(); ++i)
     changed += shown[i] != hidden[i];
-  check(changed > 100, "the line is drawn in the window (" + std::to_string(changed) +
+  check(changed > 100,
+    "the line is drawn in the window (" + std::to_string(changed) +
       " channels of the bottom strip change without it)");
 #endif
   std::printf("scripted interaction: %d frames rendered, %s\n", viewer.FramesRendered(),

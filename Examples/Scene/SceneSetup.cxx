@@ -211,7 +211,8 @@ vtkSmartPointer<vtkImageData> MakePhantom(int shrink)
     const double z = k * shrink;
     // Body cross-section: head, trunk, two legs.
     const bool head = z > 1600.0, legs = z < 900.0;
-    const double hx = head ? 85.0 : (legs ? 70.0 : 250.0), hy = head ? 105.0 : (legs ? 75.0 : 150.0);
+    const double hx = head ? 85.0 : (legs ? 70.0 : 250.0),
+                 hy = head ? 105.0 : (legs ? 75.0 : 150.0);
     for (int j = 0; j < ny; ++j)
     {
       const double y = j * shrink - cy;
@@ -238,21 +239,24 @@ vtkSmartPointer<vtkImageData> MakePhantom(int shrink)
           const double spine = std::sqrt(x * x + (y - 90.0) * (y - 90.0));
           const bool skull = head && r > 0.75 && r < 0.88;
           const bool column = !legs && !head && spine < 22.0;
-          const bool rib = !legs && !head && z > 1150.0 && z < 1500.0 && std::fmod(z, 40.0) < 12.0 && r > 0.7 && r < 0.8;
+          const bool rib = !legs && !head && z > 1150.0 && z < 1500.0 &&
+            std::fmod(z, 40.0) < 12.0 && r > 0.7 && r < 0.8;
           const double lx = std::abs(x) - 110.0;
           const bool femur = legs && std::sqrt(lx * lx + y * y) < 18.0;
           if (skull || column || rib || femur)
             value = 1500.0 + 800.0 * (1.0 - r);
           value += jitter;
         }
-        v[(std::size_t(k) * ny + j) * nx + i] = static_cast<unsigned short>(std::clamp(value, 0.0, 65535.0));
+        v[(std::size_t(k) * ny + j) * nx + i] =
+          static_cast<unsigned short>(std::clamp(value, 0.0, 65535.0));
       }
     }
   }
   return image;
 }
 
-vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkVolume* volume, int width, int height, bool offscreen)
+vtkSmartPointer<vtkRenderWindow> MakeWindow(
+  vtkVolume* volume, int width, int height, bool offscreen)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(0.0, 0.0, 0.0);

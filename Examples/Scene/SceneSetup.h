@@ -26,7 +26,7 @@ enum class Preset
   MRISkin,
   CTSkin,
   CTBone,
-  CTBoneSkin, // opaque bone under translucent skin (the paper's BONESKIN)
+  CTBoneSkin,  // opaque bone under translucent skin (the paper's BONESKIN)
   PhantomBone, // the Visible-Human-sized phantom's bone (VHBONE)
   PhantomSkin  // the phantom's skin (VHSKIN)
 };
@@ -50,8 +50,9 @@ const char* MapperName(MapperKind kind);
 /// and AutoAdjustSampleDistances off, as the comparisons need.
 vtkSmartPointer<vtkVolumeMapper> MakeMapper(MapperKind kind);
 
-/// The camera: reset to frame the volume (from +y, looking along -y at the face of a head in RAS order, z up), then
-/// turned by azimuth and elevation in degrees, parallel or perspective, zoomed by `zoom`.
+/// The camera: reset to frame the volume (from +y, looking along -y at the face of a head in RAS
+/// order, z up), then turned by azimuth and elevation in degrees, parallel or perspective, zoomed
+/// by `zoom`.
 void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, double elevation,
   bool parallel, double zoom = 1.0);
 
@@ -63,7 +64,8 @@ vtkSmartPointer<vtkImageData> MakePhantom(int shrink = 1);
 
 /// A render window of the given size (offscreen when asked) with one renderer, black
 /// background, holding `volume`.
-vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkVolume* volume, int width, int height, bool offscreen);
+vtkSmartPointer<vtkRenderWindow> MakeWindow(
+  vtkVolume* volume, int width, int height, bool offscreen);
 
 /// Reads the window's colour buffer: RGB bytes, rows bottom to top.
 std::vector<unsigned char> ReadPixels(vtkRenderWindow* window);

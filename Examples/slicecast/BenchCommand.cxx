@@ -106,7 +106,8 @@ EightBitVolume ToEightBits(vtkImageData* image, vtkVolumeProperty* property)
   const double scale = range[1] > range[0] ? 255.0 / (range[1] - range[0]) : 0.0;
   v.Bytes.resize(s->GetNumberOfTuples());
   for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
-    v.Bytes[i] = static_cast<unsigned char>(std::lround(std::clamp((s->GetTuple1(i) - range[0]) * scale, 0.0, 255.0)));
+    v.Bytes[i] = static_cast<unsigned char>(
+      std::lround(std::clamp((s->GetTuple1(i) - range[0]) * scale, 0.0, 255.0)));
   v.Scene.Scalars = v.Bytes.data();
   image->GetDimensions(v.Scene.Dims);
   image->GetSpacing(v.Scene.Spacing);
@@ -130,12 +131,13 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
     std::fprintf(stderr, "slicecast bench: cannot write %s: %s\n", path.c_str(), error.c_str());
 }
 
-const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid", "fixedpoint", "octree3d",
-  "volpack-dynamic", "volpack-classified" };
+const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid",
+  "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 // A case's data and every renderer of it, set up once per case.
@@ -162,20 +164,22 @@ bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height,
 {
   std::string error;
   ProgressBar loading("loading " + bc.Name);
-  c.Image = bc.Data == "phantom" ? MakePhantom(o.PhantomShrink)
-                                 : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
+  c.Image = bc.Data == "phantom"
+    ? MakePhantom(o.PhantomShrink)
+    : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
   loading.Clear();
   if (!c.Image)
   {
-    std::fprintf(stderr, "bench: %s: cannot read %s: %s\n", bc.Name.c_str(), bc.Data.c_str(), error.c_str());
+    std::fprintf(
+      stderr, "bench: %s: cannot read %s: %s\n", bc.Name.c_str(), bc.Data.c_str(), error.c_str());
     return false;
   }
   int dims[3];
   c.Image->GetDimensions(dims);
-  c.VolumeText = std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " +
-    c.Image->GetScalarTypeAsString();
-  std::printf("== %s: %s, %s, preset %s\n", bc.Name.c_str(), bc.Description.c_str(), c.VolumeText.c_str(),
-    PresetName(bc.TransferFunction));
+  c.VolumeText = std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+    std::to_string(dims[2]) + " " + c.Image->GetScalarTypeAsString();
+  std::printf("== %s: %s, %s, preset %s\n", bc.Name.c_str(), bc.Description.c_str(),
+    c.VolumeText.c_str(), PresetName(bc.TransferFunction));
   std::fflush(stdout);
 
   c.Volume = vtkSmartPointer<vtkVolume>::New();
@@ -222,7 +226,8 @@ void RenderReferences(const CaseSetup& c, const BenchOptions& o, SizeSetup& size
     const auto start = std::chrono::steady_clock::now();
     RenderReference(*size.Scene, camera, reference, 0.1, 0);
     size.References.push_back(ToRGB(reference));
-    std::printf("   reference %s view %d: %.1f s\n", size.Text.c_str(), view, MillisecondsSince(start) / 1000.0);
+    std::printf("   reference %s view %d: %.1f s\n", size.Text.c_str(), view,
+      MillisecondsSince(start) / 1000.0);
     std::fflush(stdout);
   }
 }
@@ -234,8 +239,8 @@ struct TimedView
   std::vector<unsigned char> RGB;
 };
 
-TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& name, int threads, vtkCamera* cam,
-  bool keepImage, ImageOrderRenderer& octree3d)
+TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& name, int threads,
+  vtkCamera* cam, bool keepImage, ImageOrderRenderer& octree3d)
 {
   const int w = size.Width, h = size.Height;
   TimedView result;
@@ -279,13 +284,16 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
   {
     VolPackView v;
     vtkSmartPointer<vtkMatrix4x4> indexToWorld = vtkSmartPointer<vtkMatrix4x4>::New();
-    vtkMatrix4x4::Multiply4x4(c.Volume->GetMatrix(), c.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    vtkMatrix4x4::Multiply4x4(
+      c.Volume->GetMatrix(), c.Image->GetIndexToPhysicalMatrix(), indexToWorld);
     RowMajor(indexToWorld, v.IndexToWorld);
     RowMajor(cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1.0, 1.0), v.WorldToClip);
     v.Width = w;
     v.Height = h;
     std::string error;
-    c.VolPack.Render(v, name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb, &error);
+    c.VolPack.Render(v,
+      name == "volpack-dynamic" ? VolPackMode::DynamicOctree : VolPackMode::PreClassified, rgb,
+      &error);
     result.Milliseconds = c.VolPack.LastRenderMilliseconds();
   }
   return result;
@@ -302,8 +310,8 @@ struct Measurement
 // the renderers taking turns within a round so that the machine's noise falls on all of them
 // alike; the row gets the median of the round medians. Quality and counters come from the
 // first round.
-std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const BenchCase& bc, const BenchOptions& o,
-  const std::vector<std::string>& renderers)
+std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const BenchCase& bc,
+  const BenchOptions& o, const std::vector<std::string>& renderers)
 {
   std::map<std::pair<std::string, int>, Measurement> results;
   std::vector<std::pair<std::string, int>> order;
@@ -334,8 +342,8 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
         for (int view = -1; view < o.Views; ++view) // view -1 warms the caches up
         {
           const bool referenced = view >= 0 && view < int(size.References.size());
-          const TimedView frame =
-            RenderView(c, size, name, threads, OrbitCamera(c, o, std::max(view, 0)), referenced, octree3d);
+          const TimedView frame = RenderView(
+            c, size, name, threads, OrbitCamera(c, o, std::max(view, 0)), referenced, octree3d);
           bar.Update(double(++framesDone) / frames,
             name + ", round " + std::to_string(round + 1) + "/" + std::to_string(o.Rounds));
           if (view < 0)
@@ -346,25 +354,28 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
           {
             // Optional: every compared image as PNG, for a look.
             const std::string stem = o.Output + "/" + bc.Name + "_" + size.Text + "_";
-            WriteRGB(stem + name + "_" + std::to_string(view) + ".png", frame.RGB, size.Width, size.Height);
-            WriteRGB(stem + "reference_" + std::to_string(view) + ".png", size.References[view], size.Width,
+            WriteRGB(stem + name + "_" + std::to_string(view) + ".png", frame.RGB, size.Width,
               size.Height);
+            WriteRGB(stem + "reference_" + std::to_string(view) + ".png", size.References[view],
+              size.Width, size.Height);
           }
           if (compared)
           {
             result.PSNR.push_back(ImagePSNR(size.References[view], frame.RGB));
-            result.SSIM.push_back(ImageSSIM(size.References[view], frame.RGB, size.Width, size.Height));
+            result.SSIM.push_back(
+              ImageSSIM(size.References[view], frame.RGB, size.Width, size.Height));
           }
           if (first && view == 0 && name == "slicecast-nogl")
             result.Counters = CountersJson(vtkSliceCastEngineAccess::LastCounters(c.Ours));
-          if (first && view == 0 && name == "octree3d") // the counters it keeps (ImageOrderRenderer)
-            result.Counters =
-              CountersJson(octree3d.Counters(), { "nodes_visited", "skipped_empty", "samples", "pixels_terminated" });
+          if (first && view == 0 &&
+            name == "octree3d") // the counters it keeps (ImageOrderRenderer)
+            result.Counters = CountersJson(octree3d.Counters(),
+              { "nodes_visited", "skipped_empty", "samples", "pixels_terminated" });
         }
         result.RoundMedians.push_back(Median(ms));
         bar.Clear();
-        std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(), size.Text.c_str(),
-          name.c_str(), threads, round + 1, result.RoundMedians.back());
+        std::printf("   %-9s %-8s %-19s %d thread(s), round %d: %9.2f ms\n", bc.Name.c_str(),
+          size.Text.c_str(), name.c_str(), threads, round + 1, result.RoundMedians.back());
         std::fflush(stdout);
       }
     }
@@ -375,8 +386,9 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
     const Measurement& result = results[key];
     // Quality is NaN where no view had a reference (--reference-views 0).
     const double none = std::numeric_limits<double>::quiet_NaN();
-    BenchRow r{ bc.Name, c.VolumeText, size.Text, key.first, key.second, Median(result.RoundMedians),
-      result.PSNR.empty() ? none : 0.0, result.SSIM.empty() ? none : 0.0, result.Counters };
+    BenchRow r{ bc.Name, c.VolumeText, size.Text, key.first, key.second,
+      Median(result.RoundMedians), result.PSNR.empty() ? none : 0.0,
+      result.SSIM.empty() ? none : 0.0, result.Counters };
     for (double p : result.PSNR)
       r.PSNR += p / result.PSNR.size();
     for (double s : result.SSIM)
@@ -390,37 +402,47 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
 
 void AddBenchOptions(CLI::App& c, BenchOptions& o)
 {
-  c.add_option("-o,--output", o.Output, "folder for bench.jsonl, bench.md and bench.svg")->capture_default_str();
+  c.add_option("-o,--output", o.Output, "folder for bench.jsonl, bench.md and bench.svg")
+    ->capture_default_str();
   c.add_option("--sizes", o.Sizes, "square image sizes")
     ->delimiter(',')
     ->check(CLI::Range(1, 8192))
     ->capture_default_str();
-  c.add_option("--threads", o.Threads, "thread counts")->delimiter(',')->check(CLI::Range(1, 8192))->capture_default_str();
+  c.add_option("--threads", o.Threads, "thread counts")
+    ->delimiter(',')
+    ->check(CLI::Range(1, 8192))
+    ->capture_default_str();
   c.add_option("--views", o.Views, "orbit views per case (azimuth steps of 360 / N)")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
-  c.add_option("--reference-views", o.ReferenceViews, "views compared with a reference (PSNR, SSIM)")
+  c.add_option(
+     "--reference-views", o.ReferenceViews, "views compared with a reference (PSNR, SSIM)")
     ->check(CLI::Range(0, 360))
     ->capture_default_str();
-  c.add_option("--rounds", o.Rounds, "timing rounds; each time is the median of the rounds' medians")
+  c.add_option(
+     "--rounds", o.Rounds, "timing rounds; each time is the median of the rounds' medians")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
   std::vector<std::string> cases;
   for (const BenchCase& bc : AllCases(o))
     cases.push_back(bc.Name);
-  c.add_option("--cases", o.Cases, "cases (default all: " + CLI::detail::join(cases, " ") + ")")->delimiter(',');
-  c.add_option("--renderers", o.Renderers, "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
+  c.add_option("--cases", o.Cases, "cases (default all: " + CLI::detail::join(cases, " ") + ")")
+    ->delimiter(',');
+  c.add_option("--renderers", o.Renderers,
+     "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
     ->delimiter(',')
     ->check(CLI::IsMember(AllRenderers));
   c.add_option("--phantom-shrink", o.PhantomShrink, "the Visible-Human-sized phantom divided by N")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
-  c.footer("renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-mid (RenderImage, MidSlices on),\n"
-           "fixedpoint, octree3d, volpack-dynamic, volpack-classified.\n"
-           "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
-           "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
-           "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
-           "renderers taking turns; the figure is the median of the rounds.");
+  c.footer(
+    "renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-mid (RenderImage, "
+    "MidSlices on),\n"
+    "fixedpoint, octree3d, volpack-dynamic, volpack-classified.\n"
+    "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
+    "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
+    "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
+    "renderers taking turns; the figure is the median of the rounds.");
 }
 
 int RunBench(const BenchOptions& o)
@@ -457,8 +479,9 @@ int RunBench(const BenchOptions& o)
         rows.push_back(r);
         jsonl << RowJson(r, o.Views, o.Rounds).dump() << "\n";
         jsonl.flush();
-        std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n", bc.Name.c_str(),
-          size.Text.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR, r.SSIM);
+        std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n",
+          bc.Name.c_str(), size.Text.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR,
+          r.SSIM);
         std::fflush(stdout);
       }
       c.Volume->SetMapper(c.Ours);

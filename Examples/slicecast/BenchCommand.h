@@ -18,12 +18,12 @@ struct BenchOptions
   std::string Output = "bench-results"; // folder for bench.jsonl, bench.md, bench.svg
   std::vector<int> Sizes = { 256, 512 };
   std::vector<int> Threads = { 1, 2 };
-  int Views = 12;          // orbit views per case, azimuth steps of 360 / Views
-  int ReferenceViews = 2;  // views that get a reference image and PSNR / SSIM
-  int Rounds = 3;          // timing rounds, the renderers taking turns; rows give their median
-  std::vector<std::string> Cases; // empty: all
+  int Views = 12;         // orbit views per case, azimuth steps of 360 / Views
+  int ReferenceViews = 2; // views that get a reference image and PSNR / SSIM
+  int Rounds = 3;         // timing rounds, the renderers taking turns; rows give their median
+  std::vector<std::string> Cases;     // empty: all
   std::vector<std::string> Renderers; // empty: all
-  int PhantomShrink = 1;   // the Visible-Human-sized phantom divided by this
+  int PhantomShrink = 1;              // the Visible-Human-sized phantom divided by this
 };
 
 /// Declares the command's options on `command` (CLI11), each with its help text and its

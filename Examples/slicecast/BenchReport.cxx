@@ -9,7 +9,8 @@
 namespace slicecast
 {
 
-nlohmann::ordered_json CountersJson(const FrameCounters& counters, const std::vector<std::string>& fields)
+nlohmann::ordered_json CountersJson(
+  const FrameCounters& counters, const std::vector<std::string>& fields)
 {
   nlohmann::ordered_json json = nlohmann::ordered_json::object();
   for (const FrameCounters::Field& f : FrameCounters::Fields)
@@ -21,16 +22,19 @@ nlohmann::ordered_json CountersJson(const FrameCounters& counters, const std::ve
 nlohmann::ordered_json RowJson(const BenchRow& r, int views, int rounds)
 {
   // NaN quality (no compared view) is written as null, as nlohmann writes any NaN.
-  return { { "case", r.Case }, { "volume", r.Volume }, { "image", r.Image }, { "renderer", r.Renderer },
-    { "threads", r.Threads }, { "median_ms", r.MedianMs }, { "views", views }, { "rounds", rounds },
-    { "psnr", r.PSNR }, { "ssim", r.SSIM }, { "counters", r.Counters } };
+  return { { "case", r.Case }, { "volume", r.Volume }, { "image", r.Image },
+    { "renderer", r.Renderer }, { "threads", r.Threads }, { "median_ms", r.MedianMs },
+    { "views", views }, { "rounds", rounds }, { "psnr", r.PSNR }, { "ssim", r.SSIM },
+    { "counters", r.Counters } };
 }
 
-void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<int>& threads, int views)
+void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
+  const std::vector<int>& threads, int views)
 {
   // The paper's layout: one row per case and image size, per thread count.
   std::ofstream md(path);
-  auto find = [&](const std::string& c, const std::string& img, const std::string& r, int t) -> const BenchRow* {
+  auto find = [&](const std::string& c, const std::string& img, const std::string& r,
+                int t) -> const BenchRow* {
     for (const BenchRow& row : rows)
       if (row.Case == c && row.Image == img && row.Renderer == r && row.Threads == t)
         return &row;
@@ -40,8 +44,10 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
   {
     md << "\n### " << t << " thread" << (t > 1 ? "s" : "") << " (median ms per frame over " << views
        << " views; PSNR in dB against the reference)\n\n";
-    md << "| data | volume | image | octree-3D | SliceCast | speed-up | SliceCast no GL | fixed point | speed-up "
-          "| SliceCast mid-slices | speed-up | VolPack dynamic | VolPack classified | PSNR SliceCast | PSNR no GL "
+    md << "| data | volume | image | octree-3D | SliceCast | speed-up | SliceCast no GL | fixed "
+          "point | speed-up "
+          "| SliceCast mid-slices | speed-up | VolPack dynamic | VolPack classified | PSNR "
+          "SliceCast | PSNR no GL "
           "| PSNR mid-slices | PSNR fixed point | PSNR octree-3D | PSNR VolPack |\n";
     md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, bool> seen;
@@ -51,10 +57,13 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
       if (seen[key])
         continue;
       seen[key] = true;
-      const BenchRow *ours = find(row.Case, row.Image, "slicecast", t), *nogl = find(row.Case, row.Image, "slicecast-nogl", t),
-                *mid = find(row.Case, row.Image, "slicecast-mid", t),
-                *fixed = find(row.Case, row.Image, "fixedpoint", t), *oct = find(row.Case, row.Image, "octree3d", t),
-                *vd = find(row.Case, row.Image, "volpack-dynamic", 1), *vc = find(row.Case, row.Image, "volpack-classified", 1);
+      const BenchRow *ours = find(row.Case, row.Image, "slicecast", t),
+                     *nogl = find(row.Case, row.Image, "slicecast-nogl", t),
+                     *mid = find(row.Case, row.Image, "slicecast-mid", t),
+                     *fixed = find(row.Case, row.Image, "fixedpoint", t),
+                     *oct = find(row.Case, row.Image, "octree3d", t),
+                     *vd = find(row.Case, row.Image, "volpack-dynamic", 1),
+                     *vc = find(row.Case, row.Image, "volpack-classified", 1);
       auto number = [](bool known, const char* format, double value) {
         char text[32] = "-";
         if (known)
@@ -63,20 +72,27 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
       };
       auto ms = [&](const BenchRow* r) { return number(r, "%.1f", r ? r->MedianMs : 0.0); };
       auto ratio = [&](const BenchRow* a, const BenchRow* b) {
-        return number(a && b && b->MedianMs > 0.0, "%.2f", a && b && b->MedianMs > 0.0 ? a->MedianMs / b->MedianMs : 0.0);
+        return number(a && b && b->MedianMs > 0.0, "%.2f",
+          a && b && b->MedianMs > 0.0 ? a->MedianMs / b->MedianMs : 0.0);
       };
-      auto db = [&](const BenchRow* r) { return number(r && !std::isnan(r->PSNR), "%.1f", r ? r->PSNR : 0.0); };
-      md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct) << " | " << ms(ours) << " | "
-         << ratio(oct, ours) << " | " << ms(nogl) << " | " << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(mid)
-         << " | " << ratio(fixed, mid) << " | " << ms(vd) << " | " << ms(vc) << " | " << db(ours) << " | " << db(nogl)
-         << " | " << db(mid) << " | " << db(fixed) << " | " << db(oct) << " | " << db(vd) << " |\n";
+      auto db = [&](const BenchRow* r) {
+        return number(r && !std::isnan(r->PSNR), "%.1f", r ? r->PSNR : 0.0);
+      };
+      md << "| " << row.Case << " | " << row.Volume << " | " << row.Image << " | " << ms(oct)
+         << " | " << ms(ours) << " | " << ratio(oct, ours) << " | " << ms(nogl) << " | "
+         << ms(fixed) << " | " << ratio(fixed, ours) << " | " << ms(mid) << " | "
+         << ratio(fixed, mid) << " | " << ms(vd) << " | " << ms(vc) << " | " << db(ours) << " | "
+         << db(nogl) << " | " << db(mid) << " | " << db(fixed) << " | " << db(oct) << " | "
+         << db(vd) << " |\n";
     }
   }
 }
 
-void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<std::string>& renderers)
+void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,
+  const std::vector<std::string>& renderers)
 {
-  const char* palette[] = { "#1f77b4", "#17becf", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#7f7f7f" };
+  const char* palette[] = { "#1f77b4", "#17becf", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd",
+    "#8c564b", "#7f7f7f" };
   auto colours = [&](std::size_t k) { return palette[k % (sizeof palette / sizeof palette[0])]; };
   std::vector<std::string> groups;
   for (const BenchRow& r : rows)
@@ -88,30 +104,44 @@ void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows, c
   double maxMs = 1.0;
   for (const BenchRow& r : rows)
     maxMs = std::max(maxMs, r.MedianMs);
-  const double logMax = std::ceil(std::log10(maxMs)), logMin = std::floor(std::log10(std::max(1.0, maxMs / 1e4)));
-  const int bar = 8, groupWidth = bar * int(renderers.size()) + 12, left = 60, top = 30, height = 300;
+  const double logMax = std::ceil(std::log10(maxMs)),
+               logMin = std::floor(std::log10(std::max(1.0, maxMs / 1e4)));
+  const int bar = 8, groupWidth = bar * int(renderers.size()) + 12, left = 60, top = 30,
+            height = 300;
   const int width = left + groupWidth * int(groups.size()) + 20;
   std::ofstream svg(path);
-  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << std::max(width, 700) << "' height='" << top + height + 420
-      << "' font-family='sans-serif' font-size='10'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  svg << "<text x='" << left << "' y='18' font-size='13'>median ms per frame (log scale), by case, image size and threads</text>\n";
-  auto y = [&](double ms) { return top + height - (std::log10(std::max(ms, 1.0)) - logMin) / (logMax - logMin) * height; };
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << std::max(width, 700) << "' height='"
+      << top + height + 420
+      << "' font-family='sans-serif' font-size='10'>\n<rect width='100%' height='100%' "
+         "fill='white'/>\n";
+  svg << "<text x='" << left
+      << "' y='18' font-size='13'>median ms per frame (log scale), by case, image size and "
+         "threads</text>\n";
+  auto y = [&](double ms) {
+    return top + height - (std::log10(std::max(ms, 1.0)) - logMin) / (logMax - logMin) * height;
+  };
   for (double e = logMin; e <= logMax; ++e)
-    svg << "<line x1='" << left << "' x2='" << width - 10 << "' y1='" << y(std::pow(10, e)) << "' y2='" << y(std::pow(10, e))
-        << "' stroke='#ddd'/><text x='5' y='" << y(std::pow(10, e)) + 3 << "'>" << std::pow(10, e) << " ms</text>\n";
+    svg << "<line x1='" << left << "' x2='" << width - 10 << "' y1='" << y(std::pow(10, e))
+        << "' y2='" << y(std::pow(10, e)) << "' stroke='#ddd'/><text x='5' y='"
+        << y(std::pow(10, e)) + 3 << "'>" << std::pow(10, e) << " ms</text>\n";
   for (std::size_t g = 0; g < groups.size(); ++g)
   {
     const int x0 = left + int(g) * groupWidth;
     for (std::size_t k = 0; k < renderers.size(); ++k)
       for (const BenchRow& r : rows)
-        if (r.Case + " " + r.Image + " " + std::to_string(r.Threads) + "t" == groups[g] && r.Renderer == renderers[k])
-          svg << "<rect x='" << x0 + int(k) * bar << "' y='" << y(r.MedianMs) << "' width='" << bar - 1 << "' height='"
-              << top + height - y(r.MedianMs) << "' fill='" << colours(k) << "'/>\n";
-    svg << "<text transform='translate(" << x0 + 4 << "," << top + height + 8 << ") rotate(60)'>" << groups[g] << "</text>\n";
+        if (r.Case + " " + r.Image + " " + std::to_string(r.Threads) + "t" == groups[g] &&
+          r.Renderer == renderers[k])
+          svg << "<rect x='" << x0 + int(k) * bar << "' y='" << y(r.MedianMs) << "' width='"
+              << bar - 1 << "' height='" << top + height - y(r.MedianMs) << "' fill='" << colours(k)
+              << "'/>\n";
+    svg << "<text transform='translate(" << x0 + 4 << "," << top + height + 8 << ") rotate(60)'>"
+        << groups[g] << "</text>\n";
   }
   for (std::size_t k = 0; k < renderers.size(); ++k)
-    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112 << "' width='10' height='10' fill='" << colours(k)
-        << "'/><text x='" << left + int(k) * 110 + 14 << "' y='" << top + height + 121 << "'>" << renderers[k] << "</text>\n";
+    svg << "<rect x='" << left + int(k) * 110 << "' y='" << top + height + 112
+        << "' width='10' height='10' fill='" << colours(k) << "'/><text x='"
+        << left + int(k) * 110 + 14 << "' y='" << top + height + 121 << "'>" << renderers[k]
+        << "</text>\n";
   // Speed against quality.
   const int py = top + height + 130, ph = 250, pw = 500;
   double minDb = 60, maxDb = 10;
@@ -123,20 +153,26 @@ void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows, c
     }
   minDb = std::floor(minDb) - 1;
   maxDb = std::ceil(maxDb) + 1;
-  svg << "<text x='" << left << "' y='" << py - 8 << "' font-size='13'>PSNR against the reference (dB) vs median ms per frame (log)</text>\n";
-  svg << "<rect x='" << left << "' y='" << py << "' width='" << pw << "' height='" << ph << "' fill='none' stroke='#999'/>\n";
+  svg << "<text x='" << left << "' y='" << py - 8
+      << "' font-size='13'>PSNR against the reference (dB) vs median ms per frame (log)</text>\n";
+  svg << "<rect x='" << left << "' y='" << py << "' width='" << pw << "' height='" << ph
+      << "' fill='none' stroke='#999'/>\n";
   for (const BenchRow& r : rows)
   {
     if (!(r.PSNR > 0) || !std::isfinite(r.PSNR))
       continue;
-    const std::size_t k = std::find(renderers.begin(), renderers.end(), r.Renderer) - renderers.begin();
-    const double px = left + (std::log10(std::max(r.MedianMs, 1.0)) - logMin) / (logMax - logMin) * pw;
+    const std::size_t k =
+      std::find(renderers.begin(), renderers.end(), r.Renderer) - renderers.begin();
+    const double px =
+      left + (std::log10(std::max(r.MedianMs, 1.0)) - logMin) / (logMax - logMin) * pw;
     const double pyy = py + ph - (r.PSNR - minDb) / (maxDb - minDb) * ph;
     svg << "<circle cx='" << px << "' cy='" << pyy << "' r='3' fill='" << colours(k) << "'/>\n";
   }
-  svg << "<text x='" << left << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMin) << " ms</text><text x='" << left + pw - 40
-      << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMax) << " ms</text>\n";
-  svg << "<text x='5' y='" << py + 10 << "'>" << maxDb << " dB</text><text x='5' y='" << py + ph << "'>" << minDb << " dB</text>\n";
+  svg << "<text x='" << left << "' y='" << py + ph + 14 << "'>" << std::pow(10, logMin)
+      << " ms</text><text x='" << left + pw - 40 << "' y='" << py + ph + 14 << "'>"
+      << std::pow(10, logMax) << " ms</text>\n";
+  svg << "<text x='5' y='" << py + 10 << "'>" << maxDb << " dB</text><text x='5' y='" << py + ph
+      << "'>" << minDb << " dB</text>\n";
   svg << "</svg>\n";
 }
 

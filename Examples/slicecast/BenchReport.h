@@ -25,17 +25,20 @@ struct BenchRow
 };
 
 /// Counters as a JSON object, `fields` of FrameCounters::Fields by name (all when empty).
-nlohmann::ordered_json CountersJson(const FrameCounters& counters, const std::vector<std::string>& fields = {});
+nlohmann::ordered_json CountersJson(
+  const FrameCounters& counters, const std::vector<std::string>& fields = {});
 
 /// The row as one JSON object (a line of bench.jsonl); `views` and `rounds` as run.
 nlohmann::ordered_json RowJson(const BenchRow& row, int views, int rounds);
 
 /// bench.md: per thread count, one row per case and image size with every renderer's time,
 /// the speed-ups and the PSNRs.
-void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<int>& threads, int views);
+void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
+  const std::vector<int>& threads, int views);
 
 /// bench.svg: median ms per frame per case and renderer (log scale), and ms against PSNR.
-void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows, const std::vector<std::string>& renderers);
+void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,
+  const std::vector<std::string>& renderers);
 
 } // namespace slicecast
 

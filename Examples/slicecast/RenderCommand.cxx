@@ -21,8 +21,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <utility>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace slicecast
@@ -59,7 +59,8 @@ CLI::Option* AddChoice(CLI::App& c, const std::string& name, T& target,
   for (const auto& choice : choices)
     names.push_back(choice.first);
   return c
-    .add_option_function<std::string>(name,
+    .add_option_function<std::string>(
+      name,
       [&target, choices](const std::string& v) {
         for (const auto& choice : choices)
           if (choice.first == v)
@@ -73,13 +74,14 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
 {
   c.add_option("input", o.Input, "the volume (the formats are listed below)");
   c.add_option("-o,--output", o.Output, "the image to write")->capture_default_str();
-  c.add_option_function<std::string>("--size",
-     [&o](const std::string& text) { ParseSize(text, o.Width, o.Height); },
+  c.add_option_function<std::string>(
+     "--size", [&o](const std::string& text) { ParseSize(text, o.Width, o.Height); },
      "image size WxH or N (default 512x512)")
     ->check(CLI::Validator(
       [](std::string& text) {
         int w, h;
-        return ParseSize(text, w, h) ? std::string() : "bad size '" + text + "' (WxH or N, 1 to 16384)";
+        return ParseSize(text, w, h) ? std::string()
+                                     : "bad size '" + text + "' (WxH or N, 1 to 16384)";
       },
       "WxH"));
   c.add_option("--azimuth", o.Azimuth, "camera azimuth about the volume, degrees (0: the face)")
@@ -88,12 +90,14 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
   c.add_option("--zoom", o.Zoom, "camera zoom")->check(CLI::PositiveNumber)->capture_default_str();
   c.add_flag("--parallel", o.Parallel, "parallel projection (default perspective)");
   std::vector<std::pair<std::string, Preset>> presets;
-  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone, Preset::CTBoneSkin, Preset::PhantomBone,
-         Preset::PhantomSkin })
+  for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone, Preset::CTBoneSkin,
+         Preset::PhantomBone, Preset::PhantomSkin })
     presets.emplace_back(PresetName(p), p);
-  AddChoice(c, "--preset", o.TransferFunction, presets, "transfer-function preset (default: by the data's range)")
+  AddChoice(c, "--preset", o.TransferFunction, presets,
+    "transfer-function preset (default: by the data's range)")
     ->each([&o](const std::string&) { o.PresetGiven = true; });
-  AddChoice<bool>(c, "--interpolation", o.Linear, { { "linear", true }, { "nearest", false } }, "default linear");
+  AddChoice<bool>(
+    c, "--interpolation", o.Linear, { { "linear", true }, { "nearest", false } }, "default linear");
   AddChoice<MapperKind>(c, "--mapper", o.Mapper,
     { { MapperName(MapperKind::SliceCast), MapperKind::SliceCast },
       { MapperName(MapperKind::FixedPoint), MapperKind::FixedPoint } },
@@ -102,7 +106,9 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
      "render an orbit of N frames (azimuth steps of 360/N); the first frame is written")
     ->check(CLI::Range(1, 100000))
     ->capture_default_str();
-  c.add_option("--leaf-size", o.LeafSize, "octree leaf size")->check(CLI::IsMember({ 2, 4, 8 }))->capture_default_str();
+  c.add_option("--leaf-size", o.LeafSize, "octree leaf size")
+    ->check(CLI::IsMember({ 2, 4, 8 }))
+    ->capture_default_str();
   c.add_option("--threads", o.Threads, "rendering threads (default: one per hardware thread)")
     ->check(CLI::Range(1, 256));
   c.add_flag("--no-gl", o.NoGL, "render with no window and no OpenGL (slicecast only)");
@@ -112,7 +118,8 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
   AddChoice<int>(c, "--blend", o.Blend,
     { { "composite", 0 }, { "maximum", 1 }, { "minimum", 2 }, { "additive", 4 }, { "average", 3 } },
     "default composite");
-  c.footer("Prints the milliseconds of each frame and their median.\nFormats: " + SupportedVolumeFormats());
+  c.footer("Prints the milliseconds of each frame and their median.\nFormats: " +
+    SupportedVolumeFormats());
 }
 
 bool CheckRenderOptions(const RenderOptions& o, std::string& error)
@@ -120,7 +127,8 @@ bool CheckRenderOptions(const RenderOptions& o, std::string& error)
   if (o.Input.empty())
     error = "no input given";
   else if (o.NoGL && o.Mapper != MapperKind::SliceCast)
-    error = "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
+    error =
+      "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
   else if (o.MidSlices && o.Mapper != MapperKind::SliceCast)
     error = "--mid-slices works with the slicecast mapper only";
   return error.empty();
@@ -163,7 +171,8 @@ int RunRender(const RenderOptions& o)
   image->GetDimensions(dims);
   std::printf("%s: %dx%dx%d %s, preset %s%s, mapper %s%s, %dx%d %s\n", o.Input.c_str(), dims[0],
     dims[1], dims[2], image->GetScalarTypeAsString(), PresetName(preset), o.Shade ? " shaded" : "",
-    MapperName(o.Mapper), o.NoGL ? " (no GL)" : "", o.Width, o.Height, o.Parallel ? "parallel" : "perspective");
+    MapperName(o.Mapper), o.NoGL ? " (no GL)" : "", o.Width, o.Height,
+    o.Parallel ? "parallel" : "perspective");
 
   std::vector<double> times;
   std::vector<unsigned char> first;
@@ -184,8 +193,10 @@ int RunRender(const RenderOptions& o)
   ProgressBar orbit("rendering");
   for (int f = 0; f < o.Frames; ++f)
   {
-    orbit.Update(double(f) / o.Frames, "frame " + std::to_string(f + 1) + "/" + std::to_string(o.Frames));
-    SetupCamera(renderer, volume, o.Azimuth + f * 360.0 / o.Frames, o.Elevation, o.Parallel, o.Zoom);
+    orbit.Update(
+      double(f) / o.Frames, "frame " + std::to_string(f + 1) + "/" + std::to_string(o.Frames));
+    SetupCamera(
+      renderer, volume, o.Azimuth + f * 360.0 / o.Frames, o.Elevation, o.Parallel, o.Zoom);
     const auto start = std::chrono::steady_clock::now();
     if (o.NoGL)
     {
@@ -200,7 +211,8 @@ int RunRender(const RenderOptions& o)
     {
       window->Render();
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     times.push_back(ms);
     orbit.Clear();
     std::printf("frame %d azimuth %.1f: %.2f ms\n", f, o.Azimuth + f * 360.0 / o.Frames, ms);
@@ -219,7 +231,8 @@ int RunRender(const RenderOptions& o)
       }
     }
   }
-  std::printf("median %.2f ms per frame over %d frame%s\n", Median(times), o.Frames, o.Frames > 1 ? "s" : "");
+  std::printf(
+    "median %.2f ms per frame over %d frame%s\n", Median(times), o.Frames, o.Frames > 1 ? "s" : "");
   if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
   {
     std::printf("last frame: %llu nodes visited, %llu skipped as empty, %llu skipped as opaque, "

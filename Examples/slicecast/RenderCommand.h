@@ -32,9 +32,9 @@ struct RenderOptions
   bool NoGL = false;
   bool MidSlices = false;
   bool Shade = false;
-  int Blend = 0; // vtkVolumeMapper::COMPOSITE_BLEND
+  int Blend = 0;    // vtkVolumeMapper::COMPOSITE_BLEND
   int LeafSize = 8; // vtkSliceCastVolumeMapper's default
-  int Threads = 0; // 0: the mapper's default (one per hardware thread)
+  int Threads = 0;  // 0: the mapper's default (one per hardware thread)
 };
 
 /// Declares the command's options on `command` (CLI11), each with its help text and its

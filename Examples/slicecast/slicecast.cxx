@@ -19,10 +19,12 @@ int main(int argc, char* argv[])
   app.footer("Formats: " + slicecast::SupportedVolumeFormats());
   app.require_subcommand(1);
   slicecast::RenderOptions render;
-  CLI::App* renderCommand = app.add_subcommand("render", "render one volume, one or more views, to an image");
+  CLI::App* renderCommand =
+    app.add_subcommand("render", "render one volume, one or more views, to an image");
   slicecast::AddRenderOptions(*renderCommand, render);
   slicecast::BenchOptions bench;
-  CLI::App* benchCommand = app.add_subcommand("bench", "the paper's Table 1, side by side with every peer");
+  CLI::App* benchCommand =
+    app.add_subcommand("bench", "the paper's Table 1, side by side with every peer");
   slicecast::AddBenchOptions(*benchCommand, bench);
   if (argc < 2)
   {
@@ -39,7 +41,8 @@ int main(int argc, char* argv[])
   }
   catch (const CLI::ParseError& e)
   {
-    const CLI::App* command = renderCommand->parsed() ? renderCommand : (benchCommand->parsed() ? benchCommand : &app);
+    const CLI::App* command =
+      renderCommand->parsed() ? renderCommand : (benchCommand->parsed() ? benchCommand : &app);
     const std::string name = command == &app ? "slicecast" : "slicecast " + command->get_name();
     std::fprintf(stderr, "%s: %s (try %s --help)\n", name.c_str(), e.what(), name.c_str());
     return 2;

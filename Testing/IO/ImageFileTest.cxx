@@ -38,7 +38,8 @@ std::vector<unsigned char> Pattern(int w, int h, int channels)
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < channels; ++c)
-        p[(std::size_t(y) * w + x) * channels + c] = static_cast<unsigned char>((x * 7 + y * 31 + c * 85) % 256);
+        p[(std::size_t(y) * w + x) * channels + c] =
+          static_cast<unsigned char>((x * 7 + y * 31 + c * 85) % 256);
   return p;
 }
 
@@ -74,7 +75,8 @@ TEST_F(ImageFile, BadPathsFailWithAMessage)
 {
   const std::vector<unsigned char> rgb = Pattern(4, 4, 3);
   std::string error;
-  EXPECT_FALSE(slicecast::WriteImageFile((this->Dir / "no/such/folder/x.png").string(), rgb.data(), 4, 4, 3, error));
+  EXPECT_FALSE(slicecast::WriteImageFile(
+    (this->Dir / "no/such/folder/x.png").string(), rgb.data(), 4, 4, 3, error));
   EXPECT_FALSE(error.empty());
   std::vector<unsigned char> back;
   int w = 0, h = 0;
@@ -96,7 +98,8 @@ TEST_F(ImageFile, KnowsWhatItCannotWrite)
   EXPECT_FALSE(slicecast::CanWriteImageFile("x.nosuchformat", error));
   EXPECT_FALSE(error.empty());
   const std::vector<unsigned char> rgb = Pattern(4, 4, 3);
-  EXPECT_FALSE(slicecast::WriteImageFile((this->Dir / "x.nosuchformat").string(), rgb.data(), 4, 4, 3, error));
+  EXPECT_FALSE(
+    slicecast::WriteImageFile((this->Dir / "x.nosuchformat").string(), rgb.data(), 4, 4, 3, error));
   EXPECT_FALSE(fs::exists(this->Dir / "x.nosuchformat"));
 }
 

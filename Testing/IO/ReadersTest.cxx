@@ -14,9 +14,9 @@
 #include <vtkPointData.h>
 #include <vtkXMLImageDataWriter.h>
 
-#include <zlib.h>
 #include <archive.h>
 #include <archive_entry.h>
+#include <zlib.h>
 
 #include <unistd.h>
 
@@ -51,12 +51,9 @@ double Pattern(int type, int i, int j, int k)
   const int n = i * 37 + j * 101 + k * 211 + i * j * k;
   switch (type)
   {
-    case VTK_UNSIGNED_CHAR:
-      return n % 256;
-    case VTK_SHORT:
-      return n % 4096 - 1024;
-    default:
-      return (n % 4096 - 1024) * 0.25;
+    case VTK_UNSIGNED_CHAR: return n % 256;
+    case VTK_SHORT: return n % 4096 - 1024;
+    default: return (n % 4096 - 1024) * 0.25;
   }
 }
 
@@ -192,7 +189,7 @@ std::string DenFile(int x, int y, int z, const std::string& densities, bool bigE
       bytes += static_cast<char>((value >> shift) & 0xff);
     }
   };
-  put(1, 2); // map_version
+  put(1, 2);                              // map_version
   for (int group = 0; group < 3; ++group) // orig, extr, map: min, max, len
   {
     for (int axis = 0; axis < 3; ++axis)
@@ -200,7 +197,7 @@ std::string DenFile(int x, int y, int z, const std::string& densities, bool bigE
     put(x - 1, 2), put(y - 1, 2), put(z - 1, 2);
     put(x, 2), put(y, 2), put(z, 2);
   }
-  put(0, 2);                       // map_warps
+  put(0, 2);                         // map_warps
   put(std::int64_t{ x } * y * z, 4); // map_length
   return bytes + densities;
 }
@@ -439,11 +436,10 @@ TEST_F(ReadVolume, NrrdKeepsEveryVoxel)
     auto header = [&](const char* encoding, const char* endian, const std::string& dataFile) {
       std::ostringstream text;
       text << "NRRD0004\n# SliceCast test volume\ntype: " << NrrdType(type)
-           << "\ndimension: 3\nspace: right-anterior-superior\nsizes: " << Dims[0] << " "
-           << Dims[1] << " " << Dims[2] << "\nspace directions: (" << Spacing[0] << ",0,0) (0,"
-           << Spacing[1] << ",0) (0,0," << Spacing[2] << ")\nspace origin: (" << Origin[0] << ","
-           << Origin[1] << "," << Origin[2] << ")\nencoding: " << encoding << "\nendian: " << endian
-           << "\n";
+           << "\ndimension: 3\nspace: right-anterior-superior\nsizes: " << Dims[0] << " " << Dims[1]
+           << " " << Dims[2] << "\nspace directions: (" << Spacing[0] << ",0,0) (0," << Spacing[1]
+           << ",0) (0,0," << Spacing[2] << ")\nspace origin: (" << Origin[0] << "," << Origin[1]
+           << "," << Origin[2] << ")\nencoding: " << encoding << "\nendian: " << endian << "\n";
       if (!dataFile.empty())
       {
         text << "data file: " << dataFile << "\n";
@@ -530,7 +526,8 @@ TEST_F(ReadVolume, InVesaliusReadsLongNames)
     SCOPED_TRACE(gnu ? "GNU tar" : "pax");
     const fs::path file = this->Dir / (gnu ? "gnu.inv3" : "pax.inv3");
     archive* a = archive_write_new();
-    ASSERT_EQ(gnu ? archive_write_set_format_gnutar(a) : archive_write_set_format_pax(a), ARCHIVE_OK);
+    ASSERT_EQ(
+      gnu ? archive_write_set_format_gnutar(a) : archive_write_set_format_pax(a), ARCHIVE_OK);
     ASSERT_EQ(archive_write_add_filter_gzip(a), ARCHIVE_OK);
     ASSERT_EQ(archive_write_open_filename(a, file.c_str()), ARCHIVE_OK);
     auto add = [&](const std::string& name, const std::string& data) {
@@ -540,7 +537,8 @@ TEST_F(ReadVolume, InVesaliusReadsLongNames)
       archive_entry_set_filetype(entry, AE_IFREG);
       archive_entry_set_perm(entry, 0644);
       EXPECT_EQ(archive_write_header(a, entry), ARCHIVE_OK);
-      EXPECT_EQ(archive_write_data(a, data.data(), data.size()), static_cast<la_ssize_t>(data.size()));
+      EXPECT_EQ(
+        archive_write_data(a, data.data(), data.size()), static_cast<la_ssize_t>(data.size()));
       archive_entry_free(entry);
     };
     add("main.plist", MainPlist(VTK_SHORT, Dims, Spacing));
@@ -669,11 +667,11 @@ TEST(ReadRealVolume, BrainSmallDen)
 TEST(ReadRealVolume, CraniumInVesalius)
 {
   const char* path = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
-  auto image =
-    ReadReal(path, { { 256, 256, 108 }, { 0.9570312, 0.9570312, 1.5 }, VTK_SHORT });
+  auto image = ReadReal(path, { { 256, 256, 108 }, { 0.9570312, 0.9570312, 1.5 }, VTK_SHORT });
   if (!image && !fs::exists(path))
   {
-    FAIL() << path << " not installed (Debian invesalius-examples, which scripts/setup.sh installs)";
+    FAIL() << path
+           << " not installed (Debian invesalius-examples, which scripts/setup.sh installs)";
   }
   ASSERT_NE(image, nullptr);
   const double* range = image->GetPointData()->GetScalars()->GetRange();
@@ -786,8 +784,8 @@ TEST_F(ReadVolume, CorruptInVesaliusFails)
   WriteGzip(this->Dir / "no-matrix.inv3", noMatrix);
   ExpectFailure(this->Dir / "no-matrix.inv3", "matrix.dat");
 
-  WriteGzip(this->Dir / "short-matrix.inv3",
-    InVesaliusTar(plist, RawBytes(volume).substr(0, 1000)));
+  WriteGzip(
+    this->Dir / "short-matrix.inv3", InVesaliusTar(plist, RawBytes(volume).substr(0, 1000)));
   ExpectFailure(this->Dir / "short-matrix.inv3", "matrix.dat holds 1000 bytes");
 
   WriteGzip(this->Dir / "bad-plist.inv3", InVesaliusTar("<plist><dict>", RawBytes(volume)));
@@ -864,8 +862,9 @@ TEST_F(ReadVolume, CorruptVTKFormatsFail)
   WriteFile(this->Dir / "garbage.nrrd", "garbage");
   ExpectFailure(this->Dir / "garbage.nrrd");
   {
-    const std::string header = "NRRD0004\ntype: short\ndimension: 3\nsizes: " +
-      std::to_string(Dims[0]) + " " + std::to_string(Dims[1]) + " " + std::to_string(Dims[2]) +
+    const std::string header =
+      "NRRD0004\ntype: short\ndimension: 3\nsizes: " + std::to_string(Dims[0]) + " " +
+      std::to_string(Dims[1]) + " " + std::to_string(Dims[2]) +
       "\nencoding: raw\nendian: little\n\n";
     const std::string bytes = RawBytes(volume);
     WriteFile(this->Dir / "cut.nrrd", header + bytes.substr(0, bytes.size() / 2));

@@ -12,7 +12,8 @@ namespace slicecast
 namespace testing
 {
 
-double PSNR(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height)
+double PSNR(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height)
 {
   if (a.size() != std::size_t(width) * height * 3)
     return 0.0;
@@ -38,13 +39,14 @@ double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char
   return PSNR(a, b, width, height) - 10.0 * std::log10(double(mask.size()) / compared);
 }
 
-std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double, 2>>& points,
-  int width, int height, double band)
+std::vector<unsigned char> HullBoundaryBand(
+  const std::vector<std::array<double, 2>>& points, int width, int height, double band)
 {
   // Andrew's monotone chain.
   std::vector<std::array<double, 2>> p = points, hull;
   std::sort(p.begin(), p.end());
-  auto cross = [](const std::array<double, 2>& o, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+  auto cross = [](const std::array<double, 2>& o, const std::array<double, 2>& a,
+                 const std::array<double, 2>& b) {
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
   };
   for (int pass = 0; pass < 2; ++pass)
@@ -70,7 +72,8 @@ std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double,
         const auto& b = hull[(i + 1) % hull.size()];
         const double dx = b[0] - a[0], dy = b[1] - a[1];
         const double len2 = dx * dx + dy * dy;
-        const double t = len2 > 0 ? std::clamp(((px - a[0]) * dx + (py - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+        const double t =
+          len2 > 0 ? std::clamp(((px - a[0]) * dx + (py - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
         const double ex = a[0] + t * dx - px, ey = a[1] + t * dy - py;
         if (ex * ex + ey * ey <= band * band)
         {
@@ -85,7 +88,9 @@ std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double,
 std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h)
 {
   std::vector<unsigned char> out(std::size_t(w) * h * 3);
-  auto texel = [&](int x, int y, int c) { return double(image[(std::size_t(y) * w + x) * channels + c]); };
+  auto texel = [&](int x, int y, int c) {
+    return double(image[(std::size_t(y) * w + x) * channels + c]);
+  };
   for (int y = 0; y < h; ++y)
   {
     const double py = (y + 0.5) * (h - 1) / h;

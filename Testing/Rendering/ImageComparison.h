@@ -13,7 +13,8 @@ namespace testing
 
 /// PSNR in dB between two RGB byte images of one size (ImagePSNR: values scaled to [0, 1]);
 /// infinity when they are identical, 0 when `a` is not width x height.
-double PSNR(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height);
+double PSNR(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int width, int height);
 
 /// The same over the pixels where `mask` is zero only (`mask`: one byte a pixel): the
 /// masked pixels are copied from `a` into `b` before they are compared, and the
@@ -23,8 +24,8 @@ double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char
 
 /// Marks (1) the pixels whose centres lie within `band` pixels of the boundary of the
 /// convex hull of `points` (display coordinates, x right, y up).
-std::vector<unsigned char> HullBoundaryBand(const std::vector<std::array<double, 2>>& points,
-  int width, int height, double band);
+std::vector<unsigned char> HullBoundaryBand(
+  const std::vector<std::array<double, 2>>& points, int width, int height, double band);
 
 /// What vtkOpenGLRayCastImageDisplayHelper makes of an image of w x h pixels (RGBA or RGB,
 /// premultiplied) drawn over a w x h viewport on black: a linearly filtered texture whose
@@ -36,7 +37,8 @@ std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels,
 bool ReadPNG(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height);
 
 /// Writes RGB bytes, rows bottom to top, as a PNG (WriteImageFile).
-bool WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
+bool WritePNG(
+  const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
 
 } // namespace testing
 } // namespace slicecast

@@ -73,7 +73,8 @@ void HeadComparison::View(double azimuth, double elevation, bool parallel) const
 
 MapperComparison HeadComparison::Compare() const
 {
-  return CompareMappers(this->Window, this->Renderer, this->Head.Volume, this->FixedPoint, this->Head.Mapper);
+  return CompareMappers(
+    this->Window, this->Renderer, this->Head.Volume, this->FixedPoint, this->Head.Mapper);
 }
 
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
@@ -107,12 +108,14 @@ MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, 
   return r;
 }
 
-bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with, const MapperComparison& without,
-  const char* offName, long litDivisor)
+bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with,
+  const MapperComparison& without, const char* offName, long litDivisor)
 {
   const double apart = PSNR(without.Candidate, with.Candidate, with.Width, with.Height);
-  const bool ok = with.PSNR >= 33.0 && with.LitChannels > long(with.Width) * with.Height / litDivisor && apart < 40.0;
-  std::printf("%s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), %.2f dB whole; "
+  const bool ok = with.PSNR >= 33.0 &&
+    with.LitChannels > long(with.Width) * with.Height / litDivisor && apart < 40.0;
+  std::printf("%s: PSNR %.2f dB against the fixed-point mapper off the box silhouette (floor 33), "
+              "%.2f dB whole; "
               "%.2f dB against %s (below 40: not the same): %s\n",
     what.c_str(), with.PSNR, with.WholePSNR, apart, offName, ok ? "ok" : "FAIL");
   return ok;

@@ -73,8 +73,8 @@ HeadComparison MakeHeadComparison(int argc, char* argv[]);
 /// silhouette with more than width * height / litDivisor lit channels; `without` is the same
 /// scene with the feature off, whose SliceCast image must differ (below 40 dB), so that the
 /// feature shows. Prints one line naming `what` and `offName`; true when it passed.
-bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with, const MapperComparison& without,
-  const char* offName, long litDivisor);
+bool FeatureShowsAndMatches(const std::string& what, const MapperComparison& with,
+  const MapperComparison& without, const char* offName, long litDivisor);
 
 } // namespace testing
 } // namespace slicecast

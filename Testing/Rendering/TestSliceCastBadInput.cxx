@@ -1,7 +1,7 @@
 // Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
 // extent, a volume one voxel thick, cell scalars (drawn) and cell scalars too thin, NaN
-// scalars, three dependent and five components, the isosurface blend mode, a 1x1 viewport, a zero-sized
-// viewport and a camera inside the volume.
+// scalars, three dependent and five components, the isosurface blend mode, a 1x1 viewport, a
+// zero-sized viewport and a camera inside the volume.
 //
 // Usage: TestSliceCastBadInput COLIN27
 #include "ImageComparison.h"
@@ -14,9 +14,8 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
-#include <vtkPlane.h>
-#include <vtkVolumeProperty.h>
 #include <vtkImageData.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -24,6 +23,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <cmath>
 #include <cstdio>
@@ -189,7 +189,8 @@ int main(int argc, char* argv[])
     Check(drawn && messages.Errors.empty() && lit > 0, "3 independent components: drawn, no error");
   }
   volume->GetProperty()->IndependentComponentsOff();
-  Check(!renderImage(32, 32) && messages.ErrorHas("Dependent components"), "3 dependent components: error");
+  Check(!renderImage(32, 32) && messages.ErrorHas("Dependent components"),
+    "3 dependent components: error");
   volume->GetProperty()->IndependentComponentsOn();
   mapper->SetInputData(Sphere(16, VTK_UNSIGNED_CHAR, 5));
   Check(!renderImage(32, 32) && messages.ErrorHas("1 to 4 components"), "5 components: error");
@@ -209,13 +210,14 @@ int main(int argc, char* argv[])
     for (unsigned char c : Pixels(output))
       lit += c > 0;
     Check(rendered && warned && messages.Errors.empty() && lit > 0,
-      std::string(what) + ": warning, still drawn (rendered " + std::to_string(rendered) + ", warned " +
-        std::to_string(warned) + ", " + std::to_string(messages.Errors.size()) + " errors, " +
-        std::to_string(lit) + " lit)");
+      std::string(what) + ": warning, still drawn (rendered " + std::to_string(rendered) +
+        ", warned " + std::to_string(warned) + ", " + std::to_string(messages.Errors.size()) +
+        " errors, " + std::to_string(lit) + " lit)");
     off();
   };
   // Seven clipping planes, one more than the engine takes (each keeps the whole volume).
-  unsupported("seven clipping planes", "first 6",
+  unsupported(
+    "seven clipping planes", "first 6",
     [&] {
       for (int i = 0; i < 7; ++i)
       {
@@ -297,7 +299,8 @@ int main(int argc, char* argv[])
     window->Render();
     const std::vector<unsigned char> ours = slicecast::ReadPixels(window);
     Check(messages.Errors.empty(), "camera inside: no error");
-    vtkSmartPointer<vtkVolumeMapper> fixed = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+    vtkSmartPointer<vtkVolumeMapper> fixed =
+      slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
     fixed->SetInputData(head);
     volume->SetMapper(fixed);
     window->Render();
@@ -305,14 +308,18 @@ int main(int argc, char* argv[])
     const double psnr = slicecast::testing::PSNR(ours, theirs, 128, 128);
     if (std::getenv("SLICECAST_SAVE"))
     {
-      slicecast::testing::WritePNG(std::string(std::getenv("SLICECAST_SAVE")) + "/inside_slicecast.png", ours, 128, 128);
-      slicecast::testing::WritePNG(std::string(std::getenv("SLICECAST_SAVE")) + "/inside_fixedpoint.png", theirs, 128, 128);
+      slicecast::testing::WritePNG(
+        std::string(std::getenv("SLICECAST_SAVE")) + "/inside_slicecast.png", ours, 128, 128);
+      slicecast::testing::WritePNG(
+        std::string(std::getenv("SLICECAST_SAVE")) + "/inside_fixedpoint.png", theirs, 128, 128);
     }
     long seen = 0;
     for (unsigned char c : theirs)
       seen += c > 8;
-    std::printf("camera inside: PSNR %.2f dB against the fixed-point mapper, %ld lit channels\n", psnr, seen);
-    Check(psnr >= 30.0 && seen > 128 * 128 / 10, "camera inside: matches the fixed-point mapper (PSNR >= 30)");
+    std::printf(
+      "camera inside: PSNR %.2f dB against the fixed-point mapper, %ld lit channels\n", psnr, seen);
+    Check(psnr >= 30.0 && seen > 128 * 128 / 10,
+      "camera inside: matches the fixed-point mapper (PSNR >= 30)");
   }
   std::printf("%d failure%s\n", failures, failures == 1 ? "" : "s");
   return failures == 0 ? 0 : 1;

@@ -33,7 +33,8 @@ int main(int argc, char* argv[])
     return 1;
   }
   auto volume = vtkSmartPointer<vtkVolume>::New();
-  volume->SetProperty(slicecast::MakeProperty(cranium ? slicecast::Preset::CTBone : slicecast::Preset::MRISkin, true));
+  volume->SetProperty(slicecast::MakeProperty(
+    cranium ? slicecast::Preset::CTBone : slicecast::Preset::MRISkin, true));
   vtkSmartPointer<vtkVolumeMapper> mapper = slicecast::MakeMapper(slicecast::MapperKind::SliceCast);
   mapper->SetInputData(image);
   volume->SetMapper(mapper);

@@ -49,7 +49,8 @@ int main(int argc, char* argv[])
   property->SetScalarOpacity(opacity);
   property->SetColor(colour);
 
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  vtkSmartPointer<vtkVolumeMapper> fixedMapper =
+    slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
   fixedMapper->SetInputData(head.Data);
   auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
   gpu->SetInputData(head.Data);
@@ -59,7 +60,8 @@ int main(int argc, char* argv[])
   vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
 
   int failures = 0;
-  auto check = [&](const char* what, int mode, vtkVolumeMapper* reference, const char* referenceName) {
+  auto check = [&](const char* what, int mode, vtkVolumeMapper* reference,
+                 const char* referenceName) {
     for (bool parallel : { false, true })
     {
       slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel);
@@ -73,11 +75,14 @@ int main(int argc, char* argv[])
         slicecast::testing::CompareMappers(window, renderer, head.Volume, reference, head.Mapper);
       // The GPU mapper draws the whole box, so its comparison is over the whole window.
       const double psnr = reference == gpu.GetPointer() ? m.WholePSNR : m.PSNR;
-      const double apart = slicecast::testing::PSNR(composite.Candidate, m.Candidate, m.Width, m.Height);
+      const double apart =
+        slicecast::testing::PSNR(composite.Candidate, m.Candidate, m.Width, m.Height);
       const bool ok = psnr >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && apart < 40.0;
-      std::printf("%s, %s: PSNR %.2f dB against the %s mapper (floor 33); %.2f dB against the composite image "
+      std::printf("%s, %s: PSNR %.2f dB against the %s mapper (floor 33); %.2f dB against the "
+                  "composite image "
                   "(below 40: not the same): %s\n",
-        what, parallel ? "parallel" : "perspective", psnr, referenceName, apart, ok ? "ok" : "FAIL");
+        what, parallel ? "parallel" : "perspective", psnr, referenceName, apart,
+        ok ? "ok" : "FAIL");
       failures += ok ? 0 : 1;
     }
   };
@@ -91,14 +96,17 @@ int main(int argc, char* argv[])
     planes[2 * a] = bounds[2 * a] + 0.3 * (bounds[2 * a + 1] - bounds[2 * a]);
     planes[2 * a + 1] = bounds[2 * a] + 0.7 * (bounds[2 * a + 1] - bounds[2 * a]);
   }
-  for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), fixedMapper.GetPointer() })
+  for (vtkVolumeMapper* m :
+    { static_cast<vtkVolumeMapper*>(head.Mapper), fixedMapper.GetPointer() })
   {
     m->SetCroppingRegionPlanes(planes);
     m->SetCroppingRegionFlagsToSubVolume();
     m->CroppingOn();
   }
-  check("minimum intensity inside the head", vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, fixedMapper, "fixed-point");
-  for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), fixedMapper.GetPointer() })
+  check("minimum intensity inside the head", vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, fixedMapper,
+    "fixed-point");
+  for (vtkVolumeMapper* m :
+    { static_cast<vtkVolumeMapper*>(head.Mapper), fixedMapper.GetPointer() })
     m->CroppingOff();
   check("additive", vtkVolumeMapper::ADDITIVE_BLEND, gpu, "GPU");
   check("average intensity", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, gpu, "GPU");
@@ -108,12 +116,14 @@ int main(int argc, char* argv[])
     slicecast::testing::CompareMappers(window, renderer, head.Volume, gpu, head.Mapper);
   head.Mapper->SetAverageIPScalarRange(upper[0], upper[1]);
   gpu->SetAverageIPScalarRange(upper[0], upper[1]);
-  check("average intensity of the upper half", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, gpu, "GPU");
+  check(
+    "average intensity of the upper half", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, gpu, "GPU");
   const slicecast::testing::MapperComparison half =
     slicecast::testing::CompareMappers(window, renderer, head.Volume, gpu, head.Mapper);
-  const double moved = slicecast::testing::PSNR(whole.Candidate, half.Candidate, half.Width, half.Height);
-  std::printf("AverageIPScalarRange: %.2f dB against the whole range's image (below 40): %s\n", moved,
-    moved < 40.0 ? "ok" : "FAIL");
+  const double moved =
+    slicecast::testing::PSNR(whole.Candidate, half.Candidate, half.Width, half.Height);
+  std::printf("AverageIPScalarRange: %.2f dB against the whole range's image (below 40): %s\n",
+    moved, moved < 40.0 ? "ok" : "FAIL");
   failures += moved < 40.0 ? 0 : 1;
   return failures == 0 ? 0 : 1;
 }

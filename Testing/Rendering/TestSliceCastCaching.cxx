@@ -40,15 +40,18 @@ int main(int argc, char* argv[])
 
   int failures = 0;
   auto expect = [&](const char* what, int octrees, int tables) {
-    const bool ok = mapper->GetOctreeBuildCount() == octrees && mapper->GetTransferFunctionBuildCount() == tables;
+    const bool ok =
+      mapper->GetOctreeBuildCount() == octrees && mapper->GetTransferFunctionBuildCount() == tables;
     std::printf("%s: %d octree builds (expected %d), %d table builds (expected %d): %s\n", what,
-      mapper->GetOctreeBuildCount(), octrees, mapper->GetTransferFunctionBuildCount(), tables, ok ? "ok" : "FAIL");
+      mapper->GetOctreeBuildCount(), octrees, mapper->GetTransferFunctionBuildCount(), tables,
+      ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   };
   window->Render();
   expect("first frame", 1, 1);
   const bool timed = mapper->GetTimeToDraw() > 0.0;
-  std::printf("TimeToDraw after a frame: %g s: %s\n", mapper->GetTimeToDraw(), timed ? "ok" : "FAIL");
+  std::printf(
+    "TimeToDraw after a frame: %g s: %s\n", mapper->GetTimeToDraw(), timed ? "ok" : "FAIL");
   failures += timed ? 0 : 1;
   window->Render();
   expect("same frame again", 1, 1);

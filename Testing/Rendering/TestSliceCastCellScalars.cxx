@@ -80,8 +80,9 @@ bool CellsMatchPoints(const Scene& s, const std::string& what)
   const double pointGpu = slicecast::testing::PSNR(m.Reference, point, m.Width, m.Height);
   const bool ok = m.WholePSNR >= 33.0 && m.WholePSNR >= pointGpu - 1.0 && same >= 50.0 &&
     m.LitChannels > long(m.Width) * m.Height / 20;
-  std::printf("%s: cells against the GPU mapper's points %.2f dB (floor 33, and within 1 dB of SliceCast's "
-              "points against the GPU's, %.2f), against SliceCast's points %.2f dB (floor 50); %ld lit: %s\n",
+  std::printf(
+    "%s: cells against the GPU mapper's points %.2f dB (floor 33, and within 1 dB of SliceCast's "
+    "points against the GPU's, %.2f), against SliceCast's points %.2f dB (floor 50); %ld lit: %s\n",
     what.c_str(), m.WholePSNR, pointGpu, same, m.LitChannels, ok ? "ok" : "FAIL");
   return ok;
 }
@@ -127,8 +128,8 @@ int main(int argc, char* argv[])
     for (const View& v : views)
     {
       setupCamera(v.Azimuth, v.Elevation, v.Parallel);
-      const std::string what =
-        std::string(linear ? "linear" : "nearest") + ", " + (v.Parallel ? "parallel" : "perspective");
+      const std::string what = std::string(linear ? "linear" : "nearest") + ", " +
+        (v.Parallel ? "parallel" : "perspective");
       failures += CellsMatchPoints(scene, what) ? 0 : 1;
     }
   }
@@ -171,8 +172,9 @@ int main(int argc, char* argv[])
     const double same = slicecast::testing::PSNR(shadedPoints, shadedCells, 301, 300);
     const double apart = slicecast::testing::PSNR(unshadedCells, shadedCells, 301, 300);
     const bool ok = same >= 50.0 && apart < 40.0;
-    std::printf("nearest, shaded, perspective: cells against SliceCast's points %.2f dB (floor 50); "
-                "against the unshaded cells %.2f dB (below 40): %s\n",
+    std::printf(
+      "nearest, shaded, perspective: cells against SliceCast's points %.2f dB (floor 50); "
+      "against the unshaded cells %.2f dB (below 40): %s\n",
       same, apart, ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   }
@@ -190,7 +192,8 @@ int main(int argc, char* argv[])
   head.Data->Modified();
   cellMapper->SetInputData(AsCells(head.Data));
   setupCamera(30.0, 15.0, false);
-  const bool oblique = CellsMatchPoints(scene, "nearest, oblique direction, spacing 1.2 x 0.9 x 1.1, perspective");
+  const bool oblique =
+    CellsMatchPoints(scene, "nearest, oblique direction, spacing 1.2 x 0.9 x 1.1, perspective");
   failures += oblique ? 0 : 1;
   return failures == 0 ? 0 : 1;
 }

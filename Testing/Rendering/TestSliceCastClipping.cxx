@@ -35,7 +35,8 @@ vtkSmartPointer<vtkPlane> Plane(const double origin[3], double nx, double ny, do
 
 int main(int argc, char* argv[])
 {
-  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadComparison scene =
+    slicecast::testing::MakeHeadComparison(argc, argv);
   const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {

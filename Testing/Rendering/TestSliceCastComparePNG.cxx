@@ -19,7 +19,8 @@ int main(int argc, char* argv[])
   }
   std::vector<unsigned char> a, b;
   int wa = 0, ha = 0, wb = 0, hb = 0;
-  if (!slicecast::testing::ReadPNG(argv[1], a, wa, ha) || !slicecast::testing::ReadPNG(argv[2], b, wb, hb))
+  if (!slicecast::testing::ReadPNG(argv[1], a, wa, ha) ||
+    !slicecast::testing::ReadPNG(argv[2], b, wb, hb))
   {
     std::fprintf(stderr, "cannot read %s or %s\n", argv[1], argv[2]);
     return 1;
@@ -40,7 +41,7 @@ int main(int argc, char* argv[])
   }
   const double floor = std::atof(argv[3]);
   const bool ok = psnr >= floor && litA > long(a.size()) / 20 && litB > long(b.size()) / 20;
-  std::printf("%s vs %s: PSNR %.2f dB (floor %.1f), %ld and %ld lit channels: %s\n", argv[1], argv[2],
-    psnr, floor, litA, litB, ok ? "ok" : "FAIL");
+  std::printf("%s vs %s: PSNR %.2f dB (floor %.1f), %ld and %ld lit channels: %s\n", argv[1],
+    argv[2], psnr, floor, litA, litB, ok ? "ok" : "FAIL");
   return ok ? 0 : 1;
 }

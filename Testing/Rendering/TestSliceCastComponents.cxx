@@ -106,17 +106,17 @@ int main(int argc, char* argv[])
     for (int parallel = 0; parallel < 2; ++parallel)
     {
       slicecast::SetupCamera(renderer, head.Volume, 35.0, 20.0, parallel != 0);
-      slicecast::testing::MapperComparison m = slicecast::testing::CompareMappers(
-        window, renderer, head.Volume, againstGPU ? static_cast<vtkVolumeMapper*>(gpu) : fixedMapper.GetPointer(),
-        head.Mapper);
+      slicecast::testing::MapperComparison m =
+        slicecast::testing::CompareMappers(window, renderer, head.Volume,
+          againstGPU ? static_cast<vtkVolumeMapper*>(gpu) : fixedMapper.GetPointer(), head.Mapper);
       if (againstGPU)
       {
         // The GPU mapper draws the whole box: the whole window counts. The fixed-point
         // mapper's image, for the record, against the same reference.
         const slicecast::testing::MapperComparison f =
           slicecast::testing::CompareMappers(window, renderer, head.Volume, gpu, fixedMapper);
-        std::printf("%s%s: the fixed-point mapper's image is %.2f dB from the GPU mapper's\n", what.c_str(),
-          parallel ? ", parallel" : ", perspective", f.WholePSNR);
+        std::printf("%s%s: the fixed-point mapper's image is %.2f dB from the GPU mapper's\n",
+          what.c_str(), parallel ? ", parallel" : ", perspective", f.WholePSNR);
         m.PSNR = m.WholePSNR;
       }
       const char* reference = againstGPU ? "GPU" : "fixed-point";
@@ -124,14 +124,17 @@ int main(int argc, char* argv[])
       if (alone[parallel].empty())
       {
         alone[parallel] = m.Candidate;
-        std::printf("%s: PSNR %.2f dB against the %s mapper (floor 33): %s\n", label.c_str(), m.PSNR, reference,
-          m.PSNR >= 33.0 ? "ok" : "FAIL");
+        std::printf("%s: PSNR %.2f dB against the %s mapper (floor 33): %s\n", label.c_str(),
+          m.PSNR, reference, m.PSNR >= 33.0 ? "ok" : "FAIL");
         failures += m.PSNR >= 33.0 ? 0 : 1;
         continue;
       }
-      const double apart = slicecast::testing::PSNR(alone[parallel], m.Candidate, m.Width, m.Height);
-      const bool ok = m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && apart < 40.0;
-      std::printf("%s: PSNR %.2f dB against the %s mapper (floor 33), %.2f dB whole; %.2f dB against the first "
+      const double apart =
+        slicecast::testing::PSNR(alone[parallel], m.Candidate, m.Width, m.Height);
+      const bool ok =
+        m.PSNR >= 33.0 && m.LitChannels > long(m.Width) * m.Height / 20 && apart < 40.0;
+      std::printf("%s: PSNR %.2f dB against the %s mapper (floor 33), %.2f dB whole; %.2f dB "
+                  "against the first "
                   "component alone (below 40: not the same): %s\n",
         label.c_str(), m.PSNR, reference, m.WholePSNR, apart, ok ? "ok" : "FAIL");
       failures += ok ? 0 : 1;

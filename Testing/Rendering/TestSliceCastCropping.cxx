@@ -17,7 +17,8 @@
 
 int main(int argc, char* argv[])
 {
-  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadComparison scene =
+    slicecast::testing::MakeHeadComparison(argc, argv);
   const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
@@ -52,7 +53,8 @@ int main(int argc, char* argv[])
       head.Mapper->CroppingOff();
       scene.FixedPoint->CroppingOff();
       const slicecast::testing::MapperComparison whole = scene.Compare();
-      for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(head.Mapper), scene.FixedPoint.GetPointer() })
+      for (vtkVolumeMapper* m :
+        { static_cast<vtkVolumeMapper*>(head.Mapper), scene.FixedPoint.GetPointer() })
       {
         m->CroppingOn();
         m->SetCroppingRegionPlanes(planes);
@@ -60,7 +62,8 @@ int main(int argc, char* argv[])
       }
       const slicecast::testing::MapperComparison m = scene.Compare();
       const bool ok = slicecast::testing::FeatureShowsAndMatches(
-        std::string(flags.Name) + ", " + (parallel ? "parallel" : "perspective"), m, whole, "the uncropped image", 50);
+        std::string(flags.Name) + ", " + (parallel ? "parallel" : "perspective"), m, whole,
+        "the uncropped image", 50);
       failures += ok ? 0 : 1;
     }
   return failures == 0 ? 0 : 1;

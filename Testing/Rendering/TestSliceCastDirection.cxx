@@ -65,14 +65,16 @@ int main(int argc, char* argv[])
       {
         straight[parallel] = m.WholePSNR;
         straightImage[parallel] = m.Candidate;
-        std::printf("identity direction, %s: PSNR %.2f dB against the GPU mapper, %ld lit\n", view, m.WholePSNR,
-          m.LitChannels);
+        std::printf("identity direction, %s: PSNR %.2f dB against the GPU mapper, %ld lit\n", view,
+          m.WholePSNR, m.LitChannels);
         continue;
       }
-      const double moved = slicecast::testing::PSNR(straightImage[parallel], m.Candidate, m.Width, m.Height);
+      const double moved =
+        slicecast::testing::PSNR(straightImage[parallel], m.Candidate, m.Width, m.Height);
       const bool ok = m.WholePSNR >= 33.0 && m.WholePSNR >= straight[parallel] - 3.0 &&
         m.LitChannels > long(m.Width) * m.Height / 20 && moved < 25.0;
-      std::printf("oblique direction, %s: PSNR %.2f dB against the GPU mapper (floor 33, and within 3 dB of the "
+      std::printf("oblique direction, %s: PSNR %.2f dB against the GPU mapper (floor 33, and "
+                  "within 3 dB of the "
                   "identity's %.2f); %.2f dB against the identity's image (below 25): %s\n",
         view, m.WholePSNR, straight[parallel], moved, ok ? "ok" : "FAIL");
       failures += ok ? 0 : 1;

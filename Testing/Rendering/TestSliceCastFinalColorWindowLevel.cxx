@@ -27,7 +27,8 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> reference = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  vtkSmartPointer<vtkVolumeMapper> reference =
+    slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
   reference->SetInputData(head.Data);
   auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(reference);
   vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(head.Volume, 301, 280, true);
@@ -40,7 +41,8 @@ int main(int argc, char* argv[])
     const char* Name;
     double Window, Level;
   };
-  for (const Setting& s : { Setting{ "window 0.6, level 0.35", 0.6, 0.35 }, Setting{ "window -1.2, level 0.55", -1.2, 0.55 } })
+  for (const Setting& s : { Setting{ "window 0.6, level 0.35", 0.6, 0.35 },
+         Setting{ "window -1.2, level 0.55", -1.2, 0.55 } })
     for (bool parallel : { false, true })
     {
       slicecast::SetupCamera(renderer, head.Volume, 40.0, 20.0, parallel);
@@ -78,8 +80,8 @@ int main(int argc, char* argv[])
   for (int i = 0; a && b && i < 120 * 110 * 4; ++i)
     changed += p[i] != q[i];
   const bool ok = a && b && changed > 1000;
-  std::printf("RenderImage: %ld of %d channels changed by the window and level: %s\n", changed, 120 * 110 * 4,
-    ok ? "ok" : "FAIL");
+  std::printf("RenderImage: %ld of %d channels changed by the window and level: %s\n", changed,
+    120 * 110 * 4, ok ? "ok" : "FAIL");
   failures += ok ? 0 : 1;
   return failures == 0 ? 0 : 1;
 }

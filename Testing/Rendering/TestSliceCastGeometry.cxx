@@ -44,13 +44,15 @@ void Report(const std::string& what, const slicecast::testing::MapperComparison&
 
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
+  vtkSmartPointer<vtkImageData> head =
+    slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
   if (!head)
   {
     return 1;
   }
   auto ours = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  vtkSmartPointer<vtkVolumeMapper> fixedMapper =
+    slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
   auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(fixedMapper);
   ours->SetInputData(head);
   fixed->SetInputData(head);
@@ -110,11 +112,15 @@ int main(int argc, char* argv[])
   same->AddRGBPoint(255.0, 1.0, 1.0, 1.0);
   volume->GetProperty()->SetColor(gray);
   Report("gray colour", CompareMappers(window, renderer, volume, fixed, ours), 35.0);
-  const std::vector<unsigned char> grayImage = CompareMappers(window, renderer, volume, ours, ours).Candidate;
+  const std::vector<unsigned char> grayImage =
+    CompareMappers(window, renderer, volume, ours, ours).Candidate;
   volume->GetProperty()->SetColor(same);
-  const slicecast::testing::MapperComparison rgb = CompareMappers(window, renderer, volume, ours, ours);
-  const double grayVsRGB = slicecast::testing::PSNR(grayImage, rgb.Candidate, rgb.Width, rgb.Height);
-  std::printf("gray vs equal-channel RGB: PSNR %.2f dB (floor 60): %s\n", grayVsRGB, grayVsRGB >= 60.0 ? "ok" : "FAIL");
+  const slicecast::testing::MapperComparison rgb =
+    CompareMappers(window, renderer, volume, ours, ours);
+  const double grayVsRGB =
+    slicecast::testing::PSNR(grayImage, rgb.Candidate, rgb.Width, rgb.Height);
+  std::printf("gray vs equal-channel RGB: PSNR %.2f dB (floor 60): %s\n", grayVsRGB,
+    grayVsRGB >= 60.0 ? "ok" : "FAIL");
   failures += grayVsRGB >= 60.0 ? 0 : 1;
   volume->SetProperty(slicecast::MakeProperty(slicecast::Preset::MRISkin, true));
 
@@ -156,8 +162,9 @@ int main(int argc, char* argv[])
   for (unsigned char c : byMatrix)
     lit += c > 8;
   const bool directionOk = directionPSNR >= 60.0 && lit > 320 * 280 / 20;
-  std::printf("direction matrix vs the same placement by the volume matrix: PSNR %.2f dB (floor 60), "
-              "%ld lit: %s\n",
+  std::printf(
+    "direction matrix vs the same placement by the volume matrix: PSNR %.2f dB (floor 60), "
+    "%ld lit: %s\n",
     directionPSNR, lit, directionOk ? "ok" : "FAIL");
   failures += directionOk ? 0 : 1;
 

@@ -20,7 +20,8 @@
 
 int main(int argc, char* argv[])
 {
-  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadComparison scene =
+    slicecast::testing::MakeHeadComparison(argc, argv);
   const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
@@ -47,12 +48,15 @@ int main(int argc, char* argv[])
       property->DisableGradientOpacityOff();
       const slicecast::testing::MapperComparison on = scene.Compare();
       const std::string label = what + ", " + (parallel ? "parallel" : "perspective");
-      failures += slicecast::testing::FeatureShowsAndMatches(label, on, off, "the image without it", 20) ? 0 : 1;
+      failures +=
+        slicecast::testing::FeatureShowsAndMatches(label, on, off, "the image without it", 20) ? 0
+                                                                                               : 1;
       // Off again: the image without gradient opacity, exactly.
       property->DisableGradientOpacityOn();
       const slicecast::testing::MapperComparison again = scene.Compare();
       const bool same = again.Candidate == off.Candidate;
-      std::printf("%s, turned off again: %s\n", label.c_str(), same ? "the image without it, ok" : "a different image, FAIL");
+      std::printf("%s, turned off again: %s\n", label.c_str(),
+        same ? "the image without it, ok" : "a different image, FAIL");
       failures += same ? 0 : 1;
     }
   };

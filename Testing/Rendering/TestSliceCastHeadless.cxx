@@ -65,7 +65,8 @@ int main(int argc, char* argv[])
   int failures = 0;
   const bool matches = c.PSNR >= 35.0 && c.LitChannels > long(w) * h / 10;
   std::printf("SliceCast vs fixed point, no display: %.2f dB off the box silhouette (floor 35), "
-              "%ld lit channels: %s\n", c.PSNR, c.LitChannels, matches ? "ok" : "FAIL");
+              "%ld lit channels: %s\n",
+    c.PSNR, c.LitChannels, matches ? "ok" : "FAIL");
   failures += matches ? 0 : 1;
 
   const std::string windowClass = window->GetClassName();
@@ -77,7 +78,8 @@ int main(int argc, char* argv[])
   const std::set<std::string> x = MappedXLibraries(mapped);
   for (const std::string& path : x)
     std::printf("X library mapped: %s\n", path.c_str());
-  std::printf("%zu files mapped, %zu of them X libraries: %s\n", mapped, x.size(), x.empty() ? "ok" : "FAIL");
+  std::printf(
+    "%zu files mapped, %zu of them X libraries: %s\n", mapped, x.size(), x.empty() ? "ok" : "FAIL");
   failures += x.empty() ? 0 : 1;
   return failures == 0 ? 0 : 1;
 }

@@ -77,10 +77,13 @@ int main(int argc, char* argv[])
   const Frame two = render(interactive);
   const double ratio = double(two.Samples) / full.Samples;
   const double psnr = slicecast::testing::PSNR(full.Pixels, two.Pixels, w, h);
-  std::printf("interactive, stride 2: %.2f of the still frame's samples, PSNR %.2f dB against it\n", ratio, psnr);
-  Check(two.Stride == 2 && two.Distance == 1.0, "interactive: the default 2 samples every second slice");
+  std::printf("interactive, stride 2: %.2f of the still frame's samples, PSNR %.2f dB against it\n",
+    ratio, psnr);
+  Check(two.Stride == 2 && two.Distance == 1.0,
+    "interactive: the default 2 samples every second slice");
   Check(ratio > 0.4 && ratio < 0.6, "interactive, stride 2: about half the samples");
-  Check(psnr > 25.0 && psnr < 45.0, "interactive, stride 2: close to the still image, not the same");
+  Check(
+    psnr > 25.0 && psnr < 45.0, "interactive, stride 2: close to the still image, not the same");
 
   // 3 rounds to every third slice; 1.4 rounds to every slice, and that frame is the still one.
   mapper->SetInteractiveSampleDistance(3.0);
@@ -88,7 +91,8 @@ int main(int argc, char* argv[])
   Check(three.Stride == 3 && three.Samples < two.Samples, "interactive, 3: every third slice");
   mapper->SetInteractiveSampleDistance(1.4);
   const Frame one = render(interactive);
-  Check(one.Stride == 1 && one.Pixels == full.Pixels, "interactive, 1.4: every slice, the still image");
+  Check(
+    one.Stride == 1 && one.Pixels == full.Pixels, "interactive, 1.4: every slice, the still image");
 
   // MidSlices are left out of interactive frames with a stride, as the fixed-point mapper
   // gives up quality there: the image is the one without them.
@@ -98,13 +102,15 @@ int main(int argc, char* argv[])
   Check(mid.Stride == 2 && mid.Pixels == two.Pixels && mid.Samples == two.Samples,
     "interactive with MidSlices: stride 2 without mid-slice samples");
   const Frame midStill = render(still);
-  Check(midStill.Stride == 1 && midStill.Samples > full.Samples, "still with MidSlices: they are back");
+  Check(
+    midStill.Stride == 1 && midStill.Samples > full.Samples, "still with MidSlices: they are back");
   mapper->MidSlicesOff();
 
   // AutoAdjustSampleDistances off: never used, as in the fixed-point mapper.
   mapper->AutoAdjustSampleDistancesOff();
   const Frame off = render(interactive);
-  Check(off.Stride == 1 && off.Pixels == full.Pixels, "AutoAdjustSampleDistances off: every slice, the still image");
+  Check(off.Stride == 1 && off.Pixels == full.Pixels,
+    "AutoAdjustSampleDistances off: every slice, the still image");
   Check(full.Samples > 100000, "the head is drawn");
   return failures == 0 ? 0 : 1;
 }

@@ -31,7 +31,8 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  vtkSmartPointer<vtkVolumeMapper> fixedMapper = slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
+  vtkSmartPointer<vtkVolumeMapper> fixedMapper =
+    slicecast::MakeMapper(slicecast::MapperKind::FixedPoint);
   auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(fixedMapper);
   fixed->SetInputData(head.Data);
   fixed->IntermixIntersectingGeometryOn();
@@ -67,7 +68,8 @@ int main(int argc, char* argv[])
       slicecast::testing::CompareMappers(window, renderer, head.Volume, fixed, head.Mapper);
     head.Mapper->IntermixIntersectingGeometryOn();
     const bool ok = slicecast::testing::FeatureShowsAndMatches(
-      std::string("sphere half inside, ") + (parallel ? "parallel" : "perspective"), m, off, "intermixing off", 20);
+      std::string("sphere half inside, ") + (parallel ? "parallel" : "perspective"), m, off,
+      "intermixing off", 20);
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;

@@ -68,16 +68,19 @@ int main(int argc, char* argv[])
   // Still: back to ImageSampleDistance, and the image of a render with the setting off.
   window->SetDesiredUpdateRate(0.0001);
   window->Render();
-  Check(mapper->GetLastImageSampleDistance() == mapper->GetImageSampleDistance(), "still: full resolution");
+  Check(mapper->GetLastImageSampleDistance() == mapper->GetImageSampleDistance(),
+    "still: full resolution");
   slicecast::testing::MapperComparison still =
     slicecast::testing::CompareMappers(window, renderer, head.Volume, mapper, mapper);
   mapper->AutoAdjustSampleDistancesOff();
   window->SetDesiredUpdateRate(10000.0);
   for (int frame = 0; frame < 3; ++frame)
     window->Render();
-  Check(mapper->GetLastImageSampleDistance() == mapper->GetImageSampleDistance(), "off: the distance stays");
+  Check(mapper->GetLastImageSampleDistance() == mapper->GetImageSampleDistance(),
+    "off: the distance stays");
   const slicecast::testing::MapperComparison off =
     slicecast::testing::CompareMappers(window, renderer, head.Volume, mapper, mapper);
-  Check(still.Candidate == off.Candidate && still.LitChannels > 1000, "still frame equals the frame with it off");
+  Check(still.Candidate == off.Candidate && still.LitChannels > 1000,
+    "still frame equals the frame with it off");
   return failures == 0 ? 0 : 1;
 }

@@ -19,8 +19,8 @@
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkRenderWindow.h>
-#include <vtkRendererCollection.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
@@ -34,7 +34,8 @@ int main(int argc, char* argv[])
 {
   if (argc < 8)
   {
-    std::fprintf(stderr, "usage: %s DATA PRESET WIDTH HEIGHT linear|nearest MIN_PSNR VIEW... [--save DIR]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s DATA PRESET WIDTH HEIGHT linear|nearest MIN_PSNR VIEW... [--save DIR]\n", argv[0]);
     return 2;
   }
   const std::string path = argv[1];
@@ -102,8 +103,8 @@ int main(int argc, char* argv[])
     if (!saveDir.empty())
     {
       std::ostringstream name;
-      name << saveDir << "/" << argv[2] << "_" << width << "x" << height << "_" << (linear ? "linear" : "nearest")
-           << "_" << azimuth << "_" << elevation << "_" << kind;
+      name << saveDir << "/" << argv[2] << "_" << width << "x" << height << "_"
+           << (linear ? "linear" : "nearest") << "_" << azimuth << "_" << elevation << "_" << kind;
       slicecast::testing::WritePNG(name.str() + "_fixedpoint.png", reference, width, height);
       slicecast::testing::WritePNG(name.str() + "_slicecast.png", candidate, width, height);
     }

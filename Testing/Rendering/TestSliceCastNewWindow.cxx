@@ -30,14 +30,17 @@ int main(int argc, char* argv[])
   vtkVolume* volume = scene.Volume;
   int errors = 0;
   auto count = vtkSmartPointer<vtkCallbackCommand>::New();
-  count->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  count->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
   count->SetClientData(&errors);
   mapper->AddObserver(vtkCommand::ErrorEvent, count);
   long lit = 0;
   for (int round = 0; round < 3; ++round)
   {
-    vtkSmartPointer<vtkRenderWindow> window = slicecast::MakeWindow(volume, 120 + 40 * round, 100 + 30 * round, true);
-    slicecast::SetupCamera(window->GetRenderers()->GetFirstRenderer(), volume, 20.0 * round, 10.0, round == 1);
+    vtkSmartPointer<vtkRenderWindow> window =
+      slicecast::MakeWindow(volume, 120 + 40 * round, 100 + 30 * round, true);
+    slicecast::SetupCamera(
+      window->GetRenderers()->GetFirstRenderer(), volume, 20.0 * round, 10.0, round == 1);
     window->Render();
     if (round == 1)
     {

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> image = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
+  vtkSmartPointer<vtkImageData> image =
+    slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
   if (!image)
   {
     return 1;
@@ -58,7 +58,8 @@ int main(int argc, char* argv[])
       for (int c = 0; c < 3; ++c)
         raw[i * 3 + c] = rgba[i * 4 + c];
     const double rawPSNR = slicecast::testing::PSNR(raw, shown, w, h);
-    const double psnr = slicecast::testing::PSNR(slicecast::testing::AsDisplayed(rgba, 4, w, h), shown, w, h);
+    const double psnr =
+      slicecast::testing::PSNR(slicecast::testing::AsDisplayed(rgba, 4, w, h), shown, w, h);
     long lit = 0;
     for (unsigned char c : shown)
       lit += c > 8;

@@ -85,7 +85,8 @@ bool CompleteFrame(const Log& log, std::size_t minimumReports)
 
 long Lit(const std::vector<unsigned char>& pixels)
 {
-  return static_cast<long>(std::count_if(pixels.begin(), pixels.end(), [](unsigned char c) { return c > 0; }));
+  return static_cast<long>(
+    std::count_if(pixels.begin(), pixels.end(), [](unsigned char c) { return c > 0; }));
 }
 
 } // namespace
@@ -106,8 +107,8 @@ int main(int argc, char* argv[])
   auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
   observer->SetCallback(Observe);
   observer->SetClientData(&log);
-  for (unsigned long event : { vtkCommand::VolumeMapperRenderStartEvent, vtkCommand::VolumeMapperRenderProgressEvent,
-         vtkCommand::VolumeMapperRenderEndEvent })
+  for (unsigned long event : { vtkCommand::VolumeMapperRenderStartEvent,
+         vtkCommand::VolumeMapperRenderProgressEvent, vtkCommand::VolumeMapperRenderEndEvent })
     mapper->AddObserver(event, observer);
 
   // 1. Complete frames: one thread (progress follows the walk: many reports), then the
@@ -116,20 +117,22 @@ int main(int argc, char* argv[])
   window->Render();
   const std::vector<unsigned char> normal = slicecast::ReadPixels(window);
   Check(CompleteFrame(log, 10) && Lit(normal) > 10000,
-    "one thread: S, " + std::to_string(log.Fractions.size()) + " increasing progress events ending at 1, E");
+    "one thread: S, " + std::to_string(log.Fractions.size()) +
+      " increasing progress events ending at 1, E");
   mapper->SetNumberOfThreads(0);
   log.Clear();
   window->Render();
   Check(CompleteFrame(log, 1) && slicecast::ReadPixels(window) == normal,
-    "default threads: S, " + std::to_string(log.Fractions.size()) + " progress events ending at 1, E; same image");
+    "default threads: S, " + std::to_string(log.Fractions.size()) +
+      " progress events ending at 1, E; same image");
 
   // 2. Aborted from the first progress event, then from one half way, with one thread and
   // with the default count: the frame stops there and draws no volume.
   for (int threads : { 1, 0 })
     for (double at : { 0.0, 0.5 })
     {
-      const std::string what = std::string(threads == 1 ? "one thread" : "default threads") + ", abort at " +
-        std::to_string(at).substr(0, 3);
+      const std::string what = std::string(threads == 1 ? "one thread" : "default threads") +
+        ", abort at " + std::to_string(at).substr(0, 3);
       mapper->SetNumberOfThreads(threads);
       log.Clear();
       log.AbortAt = at;
@@ -142,7 +145,8 @@ int main(int argc, char* argv[])
       // With several threads the calling thread may, if the scheduler starves it, report
       // nothing before the last report, 1, which an abort then stops as well.
       const bool stoppedAtIt = reports >= 1 && log.Fractions.back() >= at &&
-        (reports == 1 || log.Fractions[reports - 2] < at) && (threads != 1 || log.Fractions.back() < 1.0);
+        (reports == 1 || log.Fractions[reports - 2] < at) &&
+        (threads != 1 || log.Fractions.back() < 1.0);
       Check(log.Events == "S" + std::string(reports, 'P') + "E" && stoppedAtIt,
         what + ": S, progress up to the abort (" + std::to_string(reports) + " events, last " +
           std::to_string(reports ? log.Fractions.back() : -1.0) + "), E");
@@ -170,6 +174,7 @@ int main(int argc, char* argv[])
     "interactive abort: LastImageSampleDistance stays " + std::to_string(before));
   window->SetDesiredUpdateRate(0.0001);
   window->Render();
-  Check(slicecast::ReadPixels(window) == normal, "the still frame after it equals the frame before the abort");
+  Check(slicecast::ReadPixels(window) == normal,
+    "the still frame after it equals the frame before the abort");
   return failures == 0 ? 0 : 1;
 }

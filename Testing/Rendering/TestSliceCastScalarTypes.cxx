@@ -28,7 +28,8 @@
 
 int main(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkImageData> head = slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
+  vtkSmartPointer<vtkImageData> head =
+    slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
   if (!head)
   {
     return 1;
@@ -100,7 +101,8 @@ int main(int argc, char* argv[])
     std::vector<unsigned char> image;
     const bool rendered = render(type, image);
     const bool floating = type == VTK_FLOAT || type == VTK_DOUBLE;
-    const double psnr = rendered ? slicecast::testing::PSNR(rgb(reference), rgb(image), 200, 180) : 0.0;
+    const double psnr =
+      rendered ? slicecast::testing::PSNR(rgb(reference), rgb(image), 200, 180) : 0.0;
     const double floor = floating ? 45.0 : INFINITY;
     const bool ok = rendered && psnr >= floor;
     std::printf("%s: PSNR %.2f dB against unsigned char (floor %s): %s\n",

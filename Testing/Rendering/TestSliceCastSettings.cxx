@@ -34,16 +34,19 @@ int main()
 {
   auto m = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
   Check(m->GetLeafSize() == 8 && m->GetEarlyRayTermination() == 1 && m->GetNumberOfThreads() == 0 &&
-      m->GetFixedPointNearest() == 1 && m->GetMidSlices() == 0 && m->GetIntermixIntersectingGeometry() == 1 &&
-      m->GetImageSampleDistance() == 1.0 && m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0 &&
+      m->GetFixedPointNearest() == 1 && m->GetMidSlices() == 0 &&
+      m->GetIntermixIntersectingGeometry() == 1 && m->GetImageSampleDistance() == 1.0 &&
+      m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0 &&
       m->GetAutoAdjustSampleDistances() == 1 && m->GetMinimumImageSampleDistance() == 1.0 &&
       m->GetMaximumImageSampleDistance() == 10.0 && m->GetInteractiveSampleDistance() == 2.0 &&
-      m->GetLastSliceStride() == 1 && m->GetFinalColorWindow() == 1.0 && m->GetFinalColorLevel() == 0.5,
+      m->GetLastSliceStride() == 1 && m->GetFinalColorWindow() == 1.0 &&
+      m->GetFinalColorLevel() == 0.5,
     "defaults");
   const std::string defaults = Printed(m);
-  for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0", "FixedPointNearest: On",
-         "MidSlices: Off", "IntermixIntersectingGeometry: On", "ImageSampleDistance: 1", "TerminationOpacity: ",
-         "AutoAdjustSampleDistances: On", "MinimumImageSampleDistance: 1", "MaximumImageSampleDistance: 10",
+  for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0",
+         "FixedPointNearest: On", "MidSlices: Off", "IntermixIntersectingGeometry: On",
+         "ImageSampleDistance: 1", "TerminationOpacity: ", "AutoAdjustSampleDistances: On",
+         "MinimumImageSampleDistance: 1", "MaximumImageSampleDistance: 10",
          "LastImageSampleDistance: 1", "InteractiveSampleDistance: 2", "LastSliceStride: 1",
          "FinalColorWindow: 1", "FinalColorLevel: 0.5", "LastFrame: " })
     Check(defaults.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
@@ -67,13 +70,15 @@ int main()
       m->GetFinalColorWindow() == -0.75 && m->GetFinalColorLevel() == 0.25,
     "set and get, level of detail and window/level");
   Check(m->GetLeafSize() == 4 && m->GetEarlyRayTermination() == 0 && m->GetNumberOfThreads() == 3 &&
-      m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 && m->GetIntermixIntersectingGeometry() == 0 &&
-      m->GetImageSampleDistance() == 2.5 && m->GetTerminationOpacity() == 0.9,
+      m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 &&
+      m->GetIntermixIntersectingGeometry() == 0 && m->GetImageSampleDistance() == 2.5 &&
+      m->GetTerminationOpacity() == 0.9,
     "set and get");
   const std::string set = Printed(m);
-  for (const char* line : { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3", "FixedPointNearest: Off",
-         "MidSlices: On", "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9",
-         "AutoAdjustSampleDistances: Off", "MinimumImageSampleDistance: 2", "MaximumImageSampleDistance: 6",
+  for (const char* line : { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3",
+         "FixedPointNearest: Off", "MidSlices: On", "IntermixIntersectingGeometry: Off",
+         "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9", "AutoAdjustSampleDistances: Off",
+         "MinimumImageSampleDistance: 2", "MaximumImageSampleDistance: 6",
          "InteractiveSampleDistance: 3", "FinalColorWindow: -0.75", "FinalColorLevel: 0.25" })
     Check(set.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
@@ -82,8 +87,9 @@ int main()
   m->SetTerminationOpacity(2.0);
   m->SetIntermixIntersectingGeometry(5);
   m->SetInteractiveSampleDistance(0.0);
-  Check(m->GetNumberOfThreads() == 256 && m->GetImageSampleDistance() == 0.1 && m->GetTerminationOpacity() == 1.0 &&
-      m->GetIntermixIntersectingGeometry() == 1 && m->GetInteractiveSampleDistance() == 0.1,
+  Check(m->GetNumberOfThreads() == 256 && m->GetImageSampleDistance() == 0.1 &&
+      m->GetTerminationOpacity() == 1.0 && m->GetIntermixIntersectingGeometry() == 1 &&
+      m->GetInteractiveSampleDistance() == 0.1,
     "clamps");
   return failures == 0 ? 0 : 1;
 }

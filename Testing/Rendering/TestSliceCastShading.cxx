@@ -18,7 +18,8 @@
 
 int main(int argc, char* argv[])
 {
-  const slicecast::testing::HeadComparison scene = slicecast::testing::MakeHeadComparison(argc, argv);
+  const slicecast::testing::HeadComparison scene =
+    slicecast::testing::MakeHeadComparison(argc, argv);
   const slicecast::testing::HeadScene& head = scene.Head;
   if (!head.Data)
   {
@@ -39,8 +40,9 @@ int main(int argc, char* argv[])
       const slicecast::testing::MapperComparison flat = scene.Compare();
       property->ShadeOn();
       const slicecast::testing::MapperComparison m = scene.Compare();
-      failures += slicecast::testing::FeatureShowsAndMatches(
-                    what + ", " + (parallel ? "parallel" : "perspective"), m, flat, "the unshaded image", 20)
+      failures +=
+        slicecast::testing::FeatureShowsAndMatches(
+          what + ", " + (parallel ? "parallel" : "perspective"), m, flat, "the unshaded image", 20)
         ? 0
         : 1;
     }
@@ -49,7 +51,8 @@ int main(int argc, char* argv[])
   check("headlight");
   auto side = vtkSmartPointer<vtkLight>::New();
   side->SetLightTypeToSceneLight();
-  side->SetPosition(head.Volume->GetCenter()[0] + 500.0, head.Volume->GetCenter()[1], head.Volume->GetCenter()[2] + 200.0);
+  side->SetPosition(head.Volume->GetCenter()[0] + 500.0, head.Volume->GetCenter()[1],
+    head.Volume->GetCenter()[2] + 200.0);
   side->SetFocalPoint(head.Volume->GetCenter());
   side->SetColor(1.0, 0.6, 0.3);
   side->SetIntensity(0.7);

@@ -51,7 +51,8 @@ int main(int argc, char* argv[])
         for (unsigned char c : bytes)
           lit += c > 8;
         const bool ok = lit > w * h / 5;
-        std::printf("%s, 1 thread: %ld lit channels: %s\n", parallel ? "parallel" : "perspective", lit, ok ? "ok" : "FAIL");
+        std::printf("%s, 1 thread: %ld lit channels: %s\n", parallel ? "parallel" : "perspective",
+          lit, ok ? "ok" : "FAIL");
         failures += ok ? 0 : 1;
         first = bytes;
         continue;

@@ -42,7 +42,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkInEveryBlendMode)
   ASSERT_TRUE(scene.SetTransferFunction(tf));
   const ScalarMapping& m = scene.Mapping();
   int trial = 0;
-  for (BlendMode mode : { BlendMode::Maximum, BlendMode::Minimum, BlendMode::Additive, BlendMode::Average })
+  for (BlendMode mode :
+    { BlendMode::Maximum, BlendMode::Minimum, BlendMode::Additive, BlendMode::Average })
     for (int axis = 0; axis < 3; ++axis)
       for (double sign : { -1.0, 1.0 })
       {
@@ -58,14 +59,16 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkInEveryBlendMode)
         settings.MidSlices = trial % 4 == 0; // ignored by these modes, both ways
         settings.AverageLo = m.Minimum + 0.3 * (m.Maximum - m.Minimum);
         if (trial % 7 == 2)
-          settings.ClipPlanes.push_back(glm::dvec4(glm::normalize(glm::dvec3(1.0, 0.4, -0.2)), -WorldCentre(vol.View).x));
+          settings.ClipPlanes.push_back(
+            glm::dvec4(glm::normalize(glm::dvec3(1.0, 0.4, -0.2)), -WorldCentre(vol.View).x));
         if (trial % 7 == 4)
         {
           settings.Crop.On = true;
           settings.Crop.Planes = { 6.0, 15.0, 5.0, 12.0, 4.0, 11.0 };
           settings.Crop.Flags = 0x0002000; // the subvolume: region 13
         }
-        ExpectMatchesPerRayWalk(scene, cam, settings, std::string(Name(mode)) + " trial " + std::to_string(trial), 1e-5f, 40);
+        ExpectMatchesPerRayWalk(scene, cam, settings,
+          std::string(Name(mode)) + " trial " + std::to_string(trial), 1e-5f, 40);
       }
 }
 
@@ -216,7 +219,8 @@ TEST(ObjectOrderRenderer, ExtremeIntensitySkipsTransparentEnds)
     {
       RenderSettings settings;
       settings.Blend = mode;
-      const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.3, -0.6, 0.7 }, 60.0, parallel, 47, 43);
+      const Camera cam =
+        MakeCamera(WorldCentre(vol.View), { 0.3, -0.6, 0.7 }, 60.0, parallel, 47, 43);
       FrameCounters c;
       ExpectMatchesPerRayWalk(scene, cam, settings, Name(mode), 1e-6f, 20, &c);
       EXPECT_GT(c.NodesSkippedEmpty, 0u) << Name(mode) << ": " << c.ToString();
@@ -255,7 +259,8 @@ TEST(ObjectOrderRenderer, ExtremeIntensityClosesRaysAtATransparentEnd)
     {
       RenderSettings settings;
       settings.Blend = mode;
-      const Camera cam = MakeCamera(WorldCentre(vol.View), { -0.4, 0.5, 0.6 }, 60.0, parallel, 45, 41);
+      const Camera cam =
+        MakeCamera(WorldCentre(vol.View), { -0.4, 0.5, 0.6 }, 60.0, parallel, 45, 41);
       FrameCounters c;
       ExpectMatchesPerRayWalk(scene, cam, settings, Name(mode), 1e-6f, 20, &c);
       EXPECT_GT(c.PixelsTerminated, 0u) << Name(mode) << ": " << c.ToString();

@@ -70,8 +70,10 @@ TEST(Components, MatchPerRayWalkInEveryMode)
     ComponentMode Mode;
   };
   const Case cases[] = { { ScalarType::UInt8, 2, ComponentMode::Independent },
-    { ScalarType::Int16, 3, ComponentMode::Independent }, { ScalarType::Float32, 4, ComponentMode::Independent },
-    { ScalarType::UInt16, 2, ComponentMode::ColorAndOpacity }, { ScalarType::UInt8, 4, ComponentMode::RGBA } };
+    { ScalarType::Int16, 3, ComponentMode::Independent },
+    { ScalarType::Float32, 4, ComponentMode::Independent },
+    { ScalarType::UInt16, 2, ComponentMode::ColorAndOpacity },
+    { ScalarType::UInt8, 4, ComponentMode::RGBA } };
   int trial = 0;
   for (const Case& k : cases)
   {
@@ -117,11 +119,14 @@ TEST(Components, MatchPerRayWalkInEveryMode)
         {
           settings.Light.Shade = true;
           settings.Light.ToEye = from;
-          settings.Light.Lights.push_back(DirectionalLight{ from, glm::dvec3(0.2), glm::dvec3(0.8), glm::dvec3(0.5) });
+          settings.Light.Lights.push_back(
+            DirectionalLight{ from, glm::dvec3(0.2), glm::dvec3(0.8), glm::dvec3(0.5) });
           settings.ChannelMaterials[0] = glm::dvec4(0.3, 0.5, 0.6, 20.0);
         }
-        ExpectMatchesPerRayWalk(scene, MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37), settings,
-          std::string(ScalarTypeName(k.Type)) + " x" + std::to_string(k.Count) + " trial " + std::to_string(trial));
+        ExpectMatchesPerRayWalk(scene,
+          MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37), settings,
+          std::string(ScalarTypeName(k.Type)) + " x" + std::to_string(k.Count) + " trial " +
+            std::to_string(trial));
       }
   }
 }
@@ -138,7 +143,8 @@ TEST(Components, ZeroWeightLeavesTheOtherComponentAlone)
   ASSERT_TRUE(pair.SetVolume(both.View, 4));
   const TransferFunction tf = MakeTransferFunction(single.Mapping(), 3u, true);
   ASSERT_TRUE(single.SetTransferFunction(tf));
-  ASSERT_TRUE(pair.SetTransferFunctions({ tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, true) }, { 1.0f, 0.0f }));
+  ASSERT_TRUE(pair.SetTransferFunctions(
+    { tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, true) }, { 1.0f, 0.0f }));
   for (bool parallel : { true, false })
     for (bool shade : { false, true })
     {
@@ -149,7 +155,8 @@ TEST(Components, ZeroWeightLeavesTheOtherComponentAlone)
       {
         settings.Light.Shade = true;
         settings.Light.ToEye = from;
-        settings.Light.Lights.push_back(DirectionalLight{ from, glm::dvec3(0.0), glm::dvec3(0.9), glm::dvec3(0.6) });
+        settings.Light.Lights.push_back(
+          DirectionalLight{ from, glm::dvec3(0.0), glm::dvec3(0.9), glm::dvec3(0.6) });
       }
       RGBAImage a, b;
       ObjectOrderRenderer renderer;
@@ -212,7 +219,8 @@ TEST(Components, RefusesWhatDoesNotFit)
   EXPECT_NE(why.find("RGBA"), std::string::npos);
   EXPECT_FALSE(scene.SetVolume(three.View, 4, &why, ComponentMode::ColorAndOpacity));
   ASSERT_TRUE(scene.SetVolume(three.View, 4, &why));
-  EXPECT_FALSE(scene.SetTransferFunctions({ MakeTransferFunction(scene.Mapping(), 1u, false) }, {}, &why));
+  EXPECT_FALSE(
+    scene.SetTransferFunctions({ MakeTransferFunction(scene.Mapping(), 1u, false) }, {}, &why));
   EXPECT_FALSE(scene.IsReady());
 }
 
@@ -221,11 +229,13 @@ TEST(Components, RefusesWhatDoesNotFit)
 // the object-order image against the per-ray walk, both projections and interpolations.
 TEST(Components, ExtremeIntensityMatchesPerRayWalk)
 {
-  const ComponentMode modes[] = { ComponentMode::Independent, ComponentMode::ColorAndOpacity, ComponentMode::RGBA };
+  const ComponentMode modes[] = { ComponentMode::Independent, ComponentMode::ColorAndOpacity,
+    ComponentMode::RGBA };
   int trial = 0;
   for (ComponentMode mode : modes)
   {
-    const int count = mode == ComponentMode::ColorAndOpacity ? 2 : (mode == ComponentMode::RGBA ? 4 : 3);
+    const int count =
+      mode == ComponentMode::ColorAndOpacity ? 2 : (mode == ComponentMode::RGBA ? 4 : 3);
     std::vector<OwnedVolume> parts;
     for (int c = 0; c < count; ++c)
       parts.push_back(MakeVolume(ScalarType::UInt8, { 25, 21, 18 }, 31u + 5u * c));
@@ -245,7 +255,8 @@ TEST(Components, ExtremeIntensityMatchesPerRayWalk)
     }
     std::vector<float> weights(count, 1.0f);
     weights[1] = 0.5f;
-    ASSERT_TRUE(scene.SetTransferFunctions(tfs, mode == ComponentMode::Independent ? weights : std::vector<float>{}));
+    ASSERT_TRUE(scene.SetTransferFunctions(
+      tfs, mode == ComponentMode::Independent ? weights : std::vector<float>{}));
     for (BlendMode blend : { BlendMode::Maximum, BlendMode::Minimum })
       for (bool parallel : { true, false })
       {
@@ -254,8 +265,10 @@ TEST(Components, ExtremeIntensityMatchesPerRayWalk)
         settings.Blend = blend;
         settings.Interpolate = trial % 3 == 1 ? Interpolation::Nearest : Interpolation::Linear;
         const glm::dvec3 from(0.5 - 0.1 * trial, 0.3, -0.7);
-        ExpectMatchesPerRayWalk(scene, MakeCamera(WorldCentre(vol.View), from, 50.0, parallel, 39, 35), settings,
-          "mode " + std::to_string(static_cast<int>(mode)) + " trial " + std::to_string(trial), 1e-6f);
+        ExpectMatchesPerRayWalk(scene,
+          MakeCamera(WorldCentre(vol.View), from, 50.0, parallel, 39, 35), settings,
+          "mode " + std::to_string(static_cast<int>(mode)) + " trial " + std::to_string(trial),
+          1e-6f);
       }
   }
 }
@@ -278,7 +291,8 @@ TEST(Components, ExtremeIntensityReducesToOneComponent)
   const Interleaved two = Interleave({ &shape, &other });
   VolumeScene pair;
   ASSERT_TRUE(pair.SetVolume(two.View, 4));
-  ASSERT_TRUE(pair.SetTransferFunctions({ tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, false) }, { 1.0f, 0.0f }));
+  ASSERT_TRUE(pair.SetTransferFunctions(
+    { tf, MakeTransferFunction(pair.ChannelMapping(1), 5u, false) }, { 1.0f, 0.0f }));
   const OwnedVolume r = Constant(shape, 200), g = Constant(shape, 100), b = Constant(shape, 50);
   const Interleaved rgba = Interleave({ &r, &g, &b, &shape });
   VolumeScene four;

@@ -89,7 +89,8 @@ std::unique_ptr<UniformBlock> MakeUniformBlock()
 
 glm::dvec3 WorldCentre(const Volume& v)
 {
-  const glm::dvec3 centre = (glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5;
+  const glm::dvec3 centre =
+    (glm::dvec3(v.Dimensions[0], v.Dimensions[1], v.Dimensions[2]) - 1.0) * 0.5;
   return glm::dvec3(v.DataToWorld * v.IndexToData * glm::dvec4(centre, 1.0));
 }
 
@@ -143,8 +144,9 @@ Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double dista
   return camera;
 }
 
-RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
-  const std::string& what, float tolerance, int coverDivisor, FrameCounters* counters)
+RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera,
+  const RenderSettings& settings, const std::string& what, float tolerance, int coverDivisor,
+  FrameCounters* counters)
 {
   RGBAImage objectOrder, perRay;
   ObjectOrderRenderer renderer;

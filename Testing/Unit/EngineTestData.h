@@ -26,7 +26,8 @@ struct OwnedVolume
 
 /// Random-ish smooth data of the given type: a blob in the middle, noise, empty corners,
 /// and for floating types a few NaN voxels when `withNaN`.
-OwnedVolume MakeVolume(ScalarType type, std::array<int, 3> dims, std::uint32_t seed, bool withNaN = false);
+OwnedVolume MakeVolume(
+  ScalarType type, std::array<int, 3> dims, std::uint32_t seed, bool withNaN = false);
 
 /// A volume and a scene over it with a transfer function from MakeTransferFunction.
 struct TestScene
@@ -52,7 +53,8 @@ glm::dvec3 WorldCentre(const Volume& v);
 
 /// A transfer function over `mapping` with transparent stretches, colour ramps and an
 /// opaque band; `opaque` raises opacities so that rays terminate.
-TransferFunction MakeTransferFunction(const ScalarMapping& mapping, std::uint32_t seed, bool opaque);
+TransferFunction MakeTransferFunction(
+  const ScalarMapping& mapping, std::uint32_t seed, bool opaque);
 
 /// A camera looking at `centre` from direction `from` (world units), parallel or perspective.
 Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double distance, bool parallel,
@@ -62,8 +64,9 @@ Camera MakeCamera(const glm::dvec3& centre, const glm::dvec3& from, double dista
 /// two images to agree within `tolerance` and the walk's to cover more than 1 / coverDivisor of
 /// the image, so that an empty image cannot pass. Returns the object-order image; its counters
 /// in `counters` unless null.
-RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings,
-  const std::string& what, float tolerance = 1e-5f, int coverDivisor = 20, FrameCounters* counters = nullptr);
+RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera,
+  const RenderSettings& settings, const std::string& what, float tolerance = 1e-5f,
+  int coverDivisor = 20, FrameCounters* counters = nullptr);
 
 /// Largest absolute difference of any channel of two images of one size.
 float MaxDifference(const RGBAImage& a, const RGBAImage& b);

@@ -362,7 +362,7 @@ TEST(ObjectOrderRenderer, MidSlicesComeCloserToTheReference)
       ASSERT_TRUE(renderer.Render(scene, cam, settings, mid));
       EXPECT_GT(CoveredPixels(reference), cam.Width * cam.Height / 10);
       const double plainDb = PSNR(reference, plain), midDb = PSNR(reference, mid);
-      EXPECT_GT(midDb, plainDb + 1.0) << (parallel ? "parallel" : "perspective") << ": " << plainDb << " dB without, "
-                                      << midDb << " dB with";
+      EXPECT_GT(midDb, plainDb + 1.0) << (parallel ? "parallel" : "perspective") << ": " << plainDb
+                                      << " dB without, " << midDb << " dB with";
     }
 }

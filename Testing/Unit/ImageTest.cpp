@@ -90,7 +90,8 @@ TEST(ColorWindowLevel, EqualsWindowingTheUnpremultipliedColour)
       {
         const double x = in.a > 0.0f ? double(in[c]) / in.a : 0.0;
         const double expected = std::clamp(in.a * ((x - levels[w]) / windows[w] + 0.5), 0.0, 1.0);
-        EXPECT_NEAR(image.Pixels[i][c], expected, 2e-6) << "window " << windows[w] << " pixel " << i;
+        EXPECT_NEAR(image.Pixels[i][c], expected, 2e-6)
+          << "window " << windows[w] << " pixel " << i;
         changed += std::abs(image.Pixels[i][c] - in[c]) > 1e-3f;
       }
       EXPECT_EQ(image.Pixels[i].a, in.a);

@@ -60,7 +60,8 @@ TEST(SliceStride, EqualsRenderingEveryKthSliceAsAVolume)
     for (bool parallel : { true, false })
       for (double side : { 1.0, -1.0 })
       {
-        const Camera cam = MakeCamera(WorldCentre(full.View), { 0.1, -0.1, side }, 60.0, parallel, 45, 41);
+        const Camera cam =
+          MakeCamera(WorldCentre(full.View), { 0.1, -0.1, side }, 60.0, parallel, 45, 41);
         RenderSettings strided, plain;
         strided.SliceStride = k;
         strided.Threads = parallel ? 1 : 2;
@@ -69,8 +70,8 @@ TEST(SliceStride, EqualsRenderingEveryKthSliceAsAVolume)
         ASSERT_TRUE(r1.Render(a, cam, strided, withStride));
         ASSERT_TRUE(r2.Render(b, cam, plain, ofSlices));
         ASSERT_TRUE(r3.Render(a, cam, plain, everySlice));
-        const std::string what = "stride " + std::to_string(k) + (parallel ? " parallel" : " perspective") +
-          (side > 0 ? " from +z" : " from -z");
+        const std::string what = "stride " + std::to_string(k) +
+          (parallel ? " parallel" : " perspective") + (side > 0 ? " from +z" : " from -z");
         ASSERT_EQ(r1.View().Axis(), 2) << what;
         ASSERT_EQ(r2.View().Axis(), 2) << what;
         EXPECT_LE(MaxDifference(withStride, ofSlices), 1e-5f) << what;
@@ -91,7 +92,8 @@ TEST(SliceStride, UniformBlockFollowsBeerLambert)
 {
   const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
   ASSERT_TRUE(block);
-  const Camera cam = MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+  const Camera cam =
+    MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
   for (int k : { 2, 3 })
   {
     RenderSettings settings;
@@ -109,7 +111,8 @@ TEST(SliceStride, UniformBlockFollowsBeerLambert)
 // MidSlices samples need both neighbouring slices: with it on, the stride is ignored.
 TEST(SliceStride, IgnoredWithMidSlices)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 24, 22, 20 }, 3u, 4, 1u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::Int16, { 24, 22, 20 }, 3u, 4, 1u, false);
   ASSERT_TRUE(t);
   const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.3, -1.0, 0.2 }, 50.0, false, 37, 33);
   RenderSettings mid, midStride;
@@ -128,9 +131,11 @@ TEST(SliceStride, IgnoredWithMidSlices)
 // scheduler); it does not change the image. One and three threads.
 TEST(RenderProgress, IncreasingFractionsEndingAtOneOnTheCallingThread)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 48, 44, 40 }, 11u, 4, 4u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::Int16, { 48, 44, 40 }, 11u, 4, 4u, false);
   ASSERT_TRUE(t);
-  const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.4, -1.0, 0.3 }, 70.0, false, 97, 203);
+  const Camera cam =
+    MakeCamera(WorldCentre(t->Data.View), { 0.4, -1.0, 0.3 }, 70.0, false, 97, 203);
   for (int threads : { 1, 3 })
   {
     RenderSettings quiet, reporting;
@@ -165,15 +170,16 @@ TEST(RenderProgress, IncreasingFractionsEndingAtOneOnTheCallingThread)
 // threads, with MidSlices (whose per-pixel state outlives a band) and without.
 TEST(RenderProgress, StoppingLeavesNothingBehind)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 48, 44, 40 }, 5u, 4, 2u, true);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::UInt8, { 48, 44, 40 }, 5u, 4, 2u, true);
   ASSERT_TRUE(t);
   const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 1.0, 0.3, -0.2 }, 70.0, true, 101, 89);
   for (int threads : { 1, 3 })
     for (bool mid : { false, true })
       for (double stopAt : { 0.0, 0.5 })
       {
-        const std::string what = std::to_string(threads) + " threads" + (mid ? ", mid slices" : "") +
-          ", stop at " + std::to_string(stopAt);
+        const std::string what = std::to_string(threads) + " threads" +
+          (mid ? ", mid slices" : "") + ", stop at " + std::to_string(stopAt);
         RenderSettings settings;
         settings.Threads = threads;
         settings.MidSlices = mid;

@@ -21,7 +21,8 @@ double Voxel(const Volume& v, int i, int j, int k)
 {
   return DispatchScalarType(v.Type, [&](auto tag) {
     using T = decltype(tag);
-    return static_cast<double>(static_cast<const T*>(v.Scalars)[(std::size_t(k) * v.Dimensions[1] + j) * v.Dimensions[0] + i]);
+    return static_cast<double>(static_cast<const T*>(
+      v.Scalars)[(std::size_t(k) * v.Dimensions[1] + j) * v.Dimensions[0] + i]);
   });
 }
 
@@ -58,7 +59,8 @@ bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, 
 
 // Every node of `tree` holds exactly its stencil's entries (its box widened by `margin`
 // voxels), widened by one against round-off; nodes of NaN only hold an empty range.
-void ExpectStencilRanges(const OwnedVolume& vol, const ScalarMapping& m, const MinMaxOctree& tree, int leaf, int margin)
+void ExpectStencilRanges(
+  const OwnedVolume& vol, const ScalarMapping& m, const MinMaxOctree& tree, int leaf, int margin)
 {
   const ScalarType type = vol.View.Type;
   for (int level = 0; level < tree.LevelCount(); ++level)
@@ -76,7 +78,8 @@ void ExpectStencilRanges(const OwnedVolume& vol, const ScalarMapping& m, const M
             continue;
           }
           EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
-          EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1)) << ScalarTypeName(type) << " level " << level;
+          EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1))
+            << ScalarTypeName(type) << " level " << level;
         }
   }
 }
@@ -137,8 +140,10 @@ TEST(MinMaxOctree, SamplesFallInsideTheirLeafRange)
       {
         const int au = (axis + 1) % 3, av = (axis + 2) % 3;
         const auto& n = vol.View.Dimensions;
-        SliceResampler<T, Interpolation::Linear> linear(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
-        SliceResampler<T, Interpolation::Nearest> nearest(vol.View.Stride(au), vol.View.Stride(av), n[au], n[av], NearestVoxel::Closest);
+        SliceResampler<T, Interpolation::Linear> linear(
+          vol.View.Stride(au), vol.View.Stride(av), n[au], n[av]);
+        SliceResampler<T, Interpolation::Nearest> nearest(
+          vol.View.Stride(au), vol.View.Stride(av), n[au], n[av], NearestVoxel::Closest);
         for (int trial = 0; trial < 2000; ++trial)
         {
           const int c = int(rng() % n[axis]);
@@ -180,7 +185,8 @@ TEST(OpacityRangeTable, SkipDecisionEqualsFullScan)
       // Random transparent holes make the decision non-trivial.
       for (int h = 0; h < 4; ++h)
       {
-        const int a = int(rng() % m.TableSize), b = std::min(m.TableSize, a + int(rng() % (m.TableSize / 3 + 1)));
+        const int a = int(rng() % m.TableSize),
+                  b = std::min(m.TableSize, a + int(rng() % (m.TableSize / 3 + 1)));
         std::fill(tf.Opacity.begin() + a, tf.Opacity.begin() + b, 0.0f);
       }
       OpacityRangeTable table;

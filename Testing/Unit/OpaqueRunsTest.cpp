@@ -23,7 +23,8 @@ const Size kSizes[] = { { 1, 1 }, { 1, 23 }, { 37, 1 }, { 7, 5 }, { 64, 64 }, { 
 
 int BruteForceNextOpen(const std::vector<bool>& opaque, int width, int x, int y)
 {
-  while (x < width && opaque[static_cast<std::size_t>(y) * width + x]) ++x;
+  while (x < width && opaque[static_cast<std::size_t>(y) * width + x])
+    ++x;
   return x;
 }
 
@@ -93,10 +94,12 @@ TEST(OpaqueRuns, ScanVisitsExactlyTheOpenPixels)
   {
     const int y = static_cast<int>(rng() % height);
     int x0 = static_cast<int>(rng() % (width + 1)), x1 = static_cast<int>(rng() % (width + 1));
-    if (x0 > x1) std::swap(x0, x1);
+    if (x0 > x1)
+      std::swap(x0, x1);
     std::vector<int> expected, visited;
     for (int x = x0; x < x1; ++x)
-      if (!opaque[y * width + x]) expected.push_back(x);
+      if (!opaque[y * width + x])
+        expected.push_back(x);
     for (int x = runs.NextOpen(x0, y); x < x1; x = runs.NextOpen(x + 1, y))
     {
       visited.push_back(x);
@@ -135,7 +138,8 @@ TEST(OpaqueRuns, OpenRunEndMatchesBruteForce)
         int expected = x;
         while (expected < limit && !opaque[y * width + expected])
           ++expected;
-        ASSERT_EQ(runs.OpenRunEnd(x, limit, y), expected) << "row " << y << " pixel " << x << " limit " << limit;
+        ASSERT_EQ(runs.OpenRunEnd(x, limit, y), expected)
+          << "row " << y << " pixel " << x << " limit " << limit;
       }
     }
 }

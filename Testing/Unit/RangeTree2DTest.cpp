@@ -21,7 +21,11 @@ struct BruteForceMask
   std::vector<bool> Opaque;
 
   BruteForceMask(int width, int height)
-    : Width(width), Height(height), Opaque(static_cast<std::size_t>(width) * height) {}
+    : Width(width)
+    , Height(height)
+    , Opaque(static_cast<std::size_t>(width) * height)
+  {
+  }
 
   long long Count(int x0, int y0, int x1, int y1) const
   {
@@ -48,8 +52,8 @@ struct Size
 
 // 1x1, single rows and columns, odd, non-power-of-two (VTK's 301x300) and
 // power-of-two sizes, each with its own padding case.
-const Size kSizes[] = { { 1, 1 }, { 1, 23 }, { 37, 1 }, { 2, 2 }, { 7, 5 }, { 33, 17 },
-  { 64, 64 }, { 128, 32 }, { 301, 300 } };
+const Size kSizes[] = { { 1, 1 }, { 1, 23 }, { 37, 1 }, { 2, 2 }, { 7, 5 }, { 33, 17 }, { 64, 64 },
+  { 128, 32 }, { 301, 300 } };
 
 // A random rectangle reaching up to a few pixels beyond every border, so some are
 // clipped, some are empty or inverted, and some miss the image altogether.
@@ -62,15 +66,18 @@ void RandomRectangle(std::mt19937& rng, int width, int height, int r[4])
   r[3] = ys(rng);
   if (rng() % 8 != 0) // mostly ordered corners, sometimes inverted ones
   {
-    if (r[0] > r[2]) std::swap(r[0], r[2]);
-    if (r[1] > r[3]) std::swap(r[1], r[3]);
+    if (r[0] > r[2])
+      std::swap(r[0], r[2]);
+    if (r[1] > r[3])
+      std::swap(r[1], r[3]);
   }
 }
 
 int Log2(int powerOfTwo)
 {
   int log = 0;
-  while ((1 << log) < powerOfTwo) ++log;
+  while ((1 << log) < powerOfTwo)
+    ++log;
   return log;
 }
 
@@ -108,8 +115,8 @@ TEST(RangeTree2D, MatchesBruteForceUnderRandomMarks)
         const long long expected = mask.Count(r[0], r[1], r[2], r[3]);
         ASSERT_EQ(tree.CountOpaque(r[0], r[1], r[2], r[3]), expected)
           << r[0] << "," << r[1] << " - " << r[2] << "," << r[3];
-        ASSERT_EQ(tree.IsOpaque(r[0], r[1], r[2], r[3]),
-          expected == mask.Area(r[0], r[1], r[2], r[3]))
+        ASSERT_EQ(
+          tree.IsOpaque(r[0], r[1], r[2], r[3]), expected == mask.Area(r[0], r[1], r[2], r[3]))
           << r[0] << "," << r[1] << " - " << r[2] << "," << r[3];
       }
     }
@@ -161,9 +168,9 @@ TEST(RangeTree2D, EmptyRectanglesAreOpaque)
   tree.Reset(301, 300);
   EXPECT_FALSE(tree.IsOpaque(0, 0, 301, 300));
   EXPECT_FALSE(tree.IsOpaque(-100, -100, 1, 1));
-  EXPECT_TRUE(tree.IsOpaque(5, 5, 5, 9));    // zero width
-  EXPECT_TRUE(tree.IsOpaque(5, 5, 9, 5));    // zero height
-  EXPECT_TRUE(tree.IsOpaque(9, 9, 5, 5));    // inverted
+  EXPECT_TRUE(tree.IsOpaque(5, 5, 5, 9));       // zero width
+  EXPECT_TRUE(tree.IsOpaque(5, 5, 9, 5));       // zero height
+  EXPECT_TRUE(tree.IsOpaque(9, 9, 5, 5));       // inverted
   EXPECT_TRUE(tree.IsOpaque(301, 0, 400, 300)); // right of the image
   EXPECT_TRUE(tree.IsOpaque(0, -10, 301, 0));   // above the image
   EXPECT_TRUE(tree.IsOpaque(-5, -5, 0, 0));
@@ -206,8 +213,10 @@ TEST(RangeTree2D, DecomposesIntoFewStandardRectangles)
     tree.Reset(size.Width, size.Height);
     BruteForceMask mask(size.Width, size.Height);
     int padded[2] = { 1, 1 };
-    while (padded[0] < size.Width) padded[0] *= 2;
-    while (padded[1] < size.Height) padded[1] *= 2;
+    while (padded[0] < size.Width)
+      padded[0] *= 2;
+    while (padded[1] < size.Height)
+      padded[1] *= 2;
     const int bound = std::max(1, 2 * Log2(padded[0])) * std::max(1, 2 * Log2(padded[1]));
     int largest = 0;
     for (int query = 0; query < 2000; ++query)

@@ -48,8 +48,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForAllPrincipalAxes)
         from[axis] = sign;
         const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
         ExpectMatchesPerRayWalk(scene, cam, settings,
-          std::string(ScalarTypeName(k.Type)) + (k.Parallel ? " parallel" : " perspective") + " axis " +
-            std::to_string(axis) + (sign > 0 ? "+" : "-"));
+          std::string(ScalarTypeName(k.Type)) + (k.Parallel ? " parallel" : " perspective") +
+            " axis " + std::to_string(axis) + (sign > 0 ? "+" : "-"));
       }
   }
 }
@@ -75,8 +75,10 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkForRandomCameras)
         settings.Interpolate = Interpolation::Nearest;
       const bool parallel = trial % 2 == 0;
       const double distance = std::uniform_real_distribution<double>(28.0, 90.0)(rng);
-      const Camera cam = MakeCamera(WorldCentre(vol.View), { d(rng), d(rng), d(rng) }, distance, parallel, 33, 40);
-      ExpectMatchesPerRayWalk(scene, cam, settings, "leaf " + std::to_string(leaf) + " trial " + std::to_string(trial));
+      const Camera cam =
+        MakeCamera(WorldCentre(vol.View), { d(rng), d(rng), d(rng) }, distance, parallel, 33, 40);
+      ExpectMatchesPerRayWalk(
+        scene, cam, settings, "leaf " + std::to_string(leaf) + " trial " + std::to_string(trial));
     }
   }
 }
@@ -106,22 +108,27 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithMidSlices)
         from[axis] = sign;
         const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
         ExpectMatchesPerRayWalk(scene, cam, settings,
-          std::string("mid slices ") + ScalarTypeName(k.Type) + (k.Parallel ? " parallel" : " perspective") +
-            " axis " + std::to_string(axis) + (sign > 0 ? "+" : "-"));
+          std::string("mid slices ") + ScalarTypeName(k.Type) +
+            (k.Parallel ? " parallel" : " perspective") + " axis " + std::to_string(axis) +
+            (sign > 0 ? "+" : "-"));
       }
-    const Camera inside = MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 3.0, false, 35, 31, 60.0);
-    ExpectMatchesPerRayWalk(scene, inside, settings, std::string("mid slices, eye inside, ") + ScalarTypeName(k.Type));
+    const Camera inside =
+      MakeCamera(WorldCentre(vol.View), { 1.0, 0.2, 0.1 }, 3.0, false, 35, 31, 60.0);
+    ExpectMatchesPerRayWalk(
+      scene, inside, settings, std::string("mid slices, eye inside, ") + ScalarTypeName(k.Type));
   }
 }
 
 // The eye inside the volume: only what lies beyond the near plane is drawn, both ways alike.
 TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 30, 28, 26 }, 8u, 4, 2u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::Int16, { 30, 28, 26 }, 8u, 4, 2u, false);
   ASSERT_TRUE(t);
   const OwnedVolume& vol = t->Data;
   const VolumeScene& scene = t->Scene;
-  for (const glm::dvec3& from : { glm::dvec3(1, 0.2, 0.1), glm::dvec3(-0.3, 1, 0.2), glm::dvec3(0.1, 0.3, -1) })
+  for (const glm::dvec3& from :
+    { glm::dvec3(1, 0.2, 0.1), glm::dvec3(-0.3, 1, 0.2), glm::dvec3(0.1, 0.3, -1) })
   {
     // The eye 3 units from the centre: well inside the volume.
     const Camera cam = MakeCamera(WorldCentre(vol.View), from, 3.0, false, 35, 31, 60.0);
@@ -134,7 +141,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithTheEyeInside)
 // subtrees, and early termination takes fewer samples than none.
 TEST(ObjectOrderRenderer, CountersShowSkippingAndTermination)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 40, 40, 40 }, 6u, 4, 5u, true);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::UInt8, { 40, 40, 40 }, 6u, 4, 5u, true);
   ASSERT_TRUE(t);
   const OwnedVolume& vol = t->Data;
   const VolumeScene& scene = t->Scene;
@@ -160,7 +168,8 @@ TEST(ObjectOrderRenderer, UniformBlockFollowsBeerLambert)
   ASSERT_TRUE(block);
   const VolumeScene& scene = block->Scene;
   ASSERT_EQ(scene.Mapping().TableSize, 1);
-  const Camera cam = MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+  const Camera cam =
+    MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
   RGBAImage image;
   ObjectOrderRenderer renderer;
   RenderSettings settings;
@@ -199,49 +208,54 @@ TEST(VolumeScene, RefusesVolumesItCannotRender)
 // pixel's samples, never the samples or their order.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalForOneTwoAndThreeThreads)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 36, 31, 29 }, 21u, 4, 4u, true);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::Int16, { 36, 31, 29 }, 21u, 4, 4u, true);
   ASSERT_TRUE(t);
   const OwnedVolume& vol = t->Data;
   const VolumeScene& scene = t->Scene;
   for (bool parallel : { true, false })
-  for (bool mid : { false, true })
-  {
-    const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.4, -1.0, 0.3 }, 70.0, parallel, 97, 203);
-    RGBAImage images[3];
-    FrameCounters counters[3];
-    for (int threads = 1; threads <= 3; ++threads)
+    for (bool mid : { false, true })
     {
-      RenderSettings settings;
-      settings.Threads = threads;
-      settings.MidSlices = mid;
-      ObjectOrderRenderer renderer;
-      ASSERT_TRUE(renderer.Render(scene, cam, settings, images[threads - 1]));
-      counters[threads - 1] = renderer.Counters();
+      const Camera cam =
+        MakeCamera(WorldCentre(vol.View), { 0.4, -1.0, 0.3 }, 70.0, parallel, 97, 203);
+      RGBAImage images[3];
+      FrameCounters counters[3];
+      for (int threads = 1; threads <= 3; ++threads)
+      {
+        RenderSettings settings;
+        settings.Threads = threads;
+        settings.MidSlices = mid;
+        ObjectOrderRenderer renderer;
+        ASSERT_TRUE(renderer.Render(scene, cam, settings, images[threads - 1]));
+        counters[threads - 1] = renderer.Counters();
+      }
+      EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10);
+      EXPECT_GT(counters[0].PixelsTerminated, 0u);
+      for (int i = 1; i < 3; ++i)
+      {
+        ASSERT_EQ(images[i].Pixels.size(), images[0].Pixels.size());
+        EXPECT_EQ(0,
+          std::memcmp(images[i].Pixels.data(), images[0].Pixels.data(),
+            images[0].Pixels.size() * sizeof(glm::vec4)))
+          << (i + 1) << " threads, " << (parallel ? "parallel" : "perspective")
+          << (mid ? ", mid slices" : "");
+        EXPECT_EQ(counters[i].Samples, counters[0].Samples);
+        EXPECT_EQ(counters[i].PixelsTerminated, counters[0].PixelsTerminated);
+      }
+      // And still the per-ray walk's image.
+      RGBAImage perRay;
+      RenderSettings reference;
+      reference.MidSlices = mid;
+      ASSERT_TRUE(RenderPerRay(scene, cam, reference, perRay));
+      EXPECT_LE(MaxDifference(images[2], perRay), 1e-5f);
     }
-    EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10);
-    EXPECT_GT(counters[0].PixelsTerminated, 0u);
-    for (int i = 1; i < 3; ++i)
-    {
-      ASSERT_EQ(images[i].Pixels.size(), images[0].Pixels.size());
-      EXPECT_EQ(0, std::memcmp(images[i].Pixels.data(), images[0].Pixels.data(),
-                     images[0].Pixels.size() * sizeof(glm::vec4)))
-        << (i + 1) << " threads, " << (parallel ? "parallel" : "perspective") << (mid ? ", mid slices" : "");
-      EXPECT_EQ(counters[i].Samples, counters[0].Samples);
-      EXPECT_EQ(counters[i].PixelsTerminated, counters[0].PixelsTerminated);
-    }
-    // And still the per-ray walk's image.
-    RGBAImage perRay;
-    RenderSettings reference;
-    reference.MidSlices = mid;
-    ASSERT_TRUE(RenderPerRay(scene, cam, reference, perRay));
-    EXPECT_LE(MaxDifference(images[2], perRay), 1e-5f);
-  }
 }
 
 // A renderer keeps working when its thread count changes between frames.
 TEST(ObjectOrderRenderer, ThreadCountCanChangeBetweenFrames)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 20, 20, 20 }, 2u, 4, 1u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::UInt8, { 20, 20, 20 }, 2u, 4, 1u, false);
   ASSERT_TRUE(t);
   const OwnedVolume& vol = t->Data;
   const VolumeScene& scene = t->Scene;
@@ -287,7 +301,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithClippingPlanes)
     from[trial % 3] = trial % 2 ? 1.0 : -1.0;
     const Camera cam = MakeCamera(centre, from, 50.0, trial % 4 < 2, 43, 39);
     FrameCounters counters;
-    ExpectMatchesPerRayWalk(scene, cam, settings, "clipping, trial " + std::to_string(trial), 1e-5f, 20, &counters);
+    ExpectMatchesPerRayWalk(
+      scene, cam, settings, "clipping, trial " + std::to_string(trial), 1e-5f, 20, &counters);
     EXPECT_GT(counters.NodesClipped, 0u) << "trial " << trial;
   }
 }
@@ -296,7 +311,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithClippingPlanes)
 // blanks the half of the image it clips and leaves the other half as it was.
 TEST(ObjectOrderRenderer, ClippingPlaneKeepsOneHalf)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 32, 30, 28 }, 3u, 4, 2u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::UInt8, { 32, 30, 28 }, 3u, 4, 2u, false);
   ASSERT_TRUE(t);
   const glm::dvec3 centre = WorldCentre(t->Data.View);
   // Parallel view down -z; world x grows with the image's s.
@@ -359,11 +375,13 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithCropping)
       if (f == 3)
         settings.ClipPlanes = { glm::dvec4(glm::normalize(glm::dvec3(1.0, 0.3, -0.2)), 0.0) };
       if (f == 3)
-        settings.ClipPlanes[0].w = -glm::dot(glm::dvec3(settings.ClipPlanes[0]), centre - glm::dvec3(4.0, 0.0, 0.0));
+        settings.ClipPlanes[0].w =
+          -glm::dot(glm::dvec3(settings.ClipPlanes[0]), centre - glm::dvec3(4.0, 0.0, 0.0));
       glm::dvec3 from(d(rng), d(rng), d(rng));
       from[view] = f % 2 ? 1.0 : -1.0;
       const Camera cam = MakeCamera(centre, from, 50.0, (f + view) % 2 == 0, 45, 41);
-      const std::string what = "cropping flags " + std::to_string(flags[f]) + ", view " + std::to_string(view);
+      const std::string what =
+        "cropping flags " + std::to_string(flags[f]) + ", view " + std::to_string(view);
       RGBAImage objectOrder, perRay;
       ObjectOrderRenderer renderer;
       ASSERT_TRUE(renderer.Render(scene, cam, settings, objectOrder)) << what;
@@ -378,11 +396,13 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithCropping)
 // Cropping with every region drawn is no cropping, and with none draws nothing.
 TEST(ObjectOrderRenderer, CroppingAllOrNothing)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::Int16, { 24, 22, 20 }, 9u, 4, 4u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::Int16, { 24, 22, 20 }, 9u, 4, 4u, false);
   ASSERT_TRUE(t);
   for (bool parallel : { true, false })
   {
-    const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.3, -1.0, 0.4 }, 50.0, parallel, 40, 40);
+    const Camera cam =
+      MakeCamera(WorldCentre(t->Data.View), { 0.3, -1.0, 0.4 }, 50.0, parallel, 40, 40);
     RenderSettings settings;
     RGBAImage plain, all, none;
     ObjectOrderRenderer renderer;
@@ -423,14 +443,16 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithDepthLimits)
     std::vector<float> limits(std::size_t(w) * h);
     for (int t = 0; t < h; ++t)
       for (int s = 0; s < w; ++s)
-        limits[std::size_t(t) * w + s] =
-          (s > 30 && t > 25) ? 1.0f : static_cast<float>(zc + 0.01 * (s - w / 2) * (parallel ? 1.0 : 0.1));
+        limits[std::size_t(t) * w + s] = (s > 30 && t > 25)
+          ? 1.0f
+          : static_cast<float>(zc + 0.01 * (s - w / 2) * (parallel ? 1.0 : 0.1));
     RenderSettings settings;
     settings.DepthLimits = limits.data();
     settings.EarlyTermination = view % 3 != 0;
     settings.MidSlices = view % 5 == 1;
     FrameCounters counters;
-    ExpectMatchesPerRayWalk(scene, cam, settings, "depth limits, view " + std::to_string(view), 1e-5f, 20, &counters);
+    ExpectMatchesPerRayWalk(
+      scene, cam, settings, "depth limits, view " + std::to_string(view), 1e-5f, 20, &counters);
     EXPECT_GT(counters.PixelsAtGeometry, 50u) << "view " << view;
   }
 }
@@ -438,11 +460,13 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithDepthLimits)
 // Geometry at the near plane hides the volume; at the far plane it changes nothing.
 TEST(ObjectOrderRenderer, DepthLimitsAtNearAndFar)
 {
-  const std::unique_ptr<TestScene> t = MakeScene(ScalarType::UInt8, { 24, 22, 20 }, 5u, 4, 3u, false);
+  const std::unique_ptr<TestScene> t =
+    MakeScene(ScalarType::UInt8, { 24, 22, 20 }, 5u, 4, 3u, false);
   ASSERT_TRUE(t);
   for (bool parallel : { true, false })
   {
-    const Camera cam = MakeCamera(WorldCentre(t->Data.View), { 0.4, 0.9, -0.3 }, 50.0, parallel, 36, 34);
+    const Camera cam =
+      MakeCamera(WorldCentre(t->Data.View), { 0.4, 0.9, -0.3 }, 50.0, parallel, 36, 34);
     RenderSettings settings;
     RGBAImage plain, far, near;
     ObjectOrderRenderer renderer;

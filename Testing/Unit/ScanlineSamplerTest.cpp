@@ -62,12 +62,14 @@ void ExpectKernelsAgree(const OwnedVolume& vol, std::mt19937& rng)
       int scalar[32], vector[32];
       float scalarValues[32], vectorValues[32];
       SampleRun<T, I, Perspective>(resampler, lookup, slice, row, s, count, scalar, scalarValues);
-      SampleRunAVX2<T, I, Perspective>(resampler, lookup, slice, row, s, count, vector, vectorValues);
+      SampleRunAVX2<T, I, Perspective>(
+        resampler, lookup, slice, row, s, count, vector, vectorValues);
       for (int i = 0; i < count; ++i)
       {
         ASSERT_EQ(0, std::memcmp(&scalarValues[i], &vectorValues[i], sizeof(float)))
           << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
-        ASSERT_EQ(scalar[i], vector[i]) << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
+        ASSERT_EQ(scalar[i], vector[i])
+          << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
       }
     }
   }
@@ -128,35 +130,35 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
     for (Interpolation interpolation : { Interpolation::Linear, Interpolation::Nearest })
       for (bool parallel : { true, false })
         for (bool mid : { false, true })
-        for (int axis = 0; axis < 3; ++axis)
-          for (double sign : { -1.0, 1.0 })
-          {
-            glm::dvec3 from(0.3, -0.2, 0.25);
-            from[axis] = sign;
-            const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37);
-            RGBAImage images[2];
-            FrameCounters counters[2];
-            for (int k = 0; k < 2; ++k)
+          for (int axis = 0; axis < 3; ++axis)
+            for (double sign : { -1.0, 1.0 })
             {
-              RenderSettings settings;
-              settings.Interpolate = interpolation;
-              settings.MidSlices = mid;
-              settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
-              ObjectOrderRenderer renderer;
-              ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
-              counters[k] = renderer.Counters();
+              glm::dvec3 from(0.3, -0.2, 0.25);
+              from[axis] = sign;
+              const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, parallel, 41, 37);
+              RGBAImage images[2];
+              FrameCounters counters[2];
+              for (int k = 0; k < 2; ++k)
+              {
+                RenderSettings settings;
+                settings.Interpolate = interpolation;
+                settings.MidSlices = mid;
+                settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
+                ObjectOrderRenderer renderer;
+                ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
+                counters[k] = renderer.Counters();
+              }
+              const std::string what = std::string(ScalarTypeName(type)) +
+                (parallel ? " parallel" : " perspective") +
+                (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
+                std::to_string(axis) + (sign > 0 ? "+" : "-");
+              EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
+              EXPECT_EQ(0,
+                std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
+                  images[0].Pixels.size() * sizeof(glm::vec4)))
+                << what;
+              EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
             }
-            const std::string what = std::string(ScalarTypeName(type)) +
-              (parallel ? " parallel" : " perspective") +
-              (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
-              std::to_string(axis) + (sign > 0 ? "+" : "-");
-            EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
-            EXPECT_EQ(0,
-              std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
-                images[0].Pixels.size() * sizeof(glm::vec4)))
-              << what;
-            EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
-          }
   }
 }
 

@@ -16,7 +16,8 @@ namespace
 
 double AngleDegrees(const glm::dvec3& a, const glm::dvec3& b)
 {
-  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180.0 / 3.14159265358979;
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180.0 /
+    3.14159265358979;
 }
 
 // A lighting with one white headlight from `toEye` and a material of known weights.
@@ -79,7 +80,8 @@ TEST(GradientField, LinearFieldHasItsGradientEverywhere)
     Volume v;
     v.Type = type;
     v.Dimensions = dims;
-    const glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), 0.4, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
+    const glm::dmat4 rotation =
+      glm::rotate(glm::dmat4(1.0), 0.4, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
     v.IndexToData = rotation * glm::scale(glm::dmat4(1.0), glm::dvec3(0.7, 1.1, 1.6));
     v.IndexToData[3] = glm::dvec4(2.0, -1.0, 0.5, 1.0);
     const glm::dvec3 a(3.0, -2.0, 1.5);
@@ -94,8 +96,8 @@ TEST(GradientField, LinearFieldHasItsGradientEverywhere)
           {
             const glm::dvec3 x(v.IndexToData * glm::dvec4(i, j, k, 1.0));
             // Integers: scaled up and offset so that rounding stays small against the slope.
-            data[(std::size_t(k) * dims[1] + j) * dims[0] + i] =
-              static_cast<T>(std::is_integral<T>::value ? std::lround(100.0 * glm::dot(a, x)) : glm::dot(a, x));
+            data[(std::size_t(k) * dims[1] + j) * dims[0] + i] = static_cast<T>(
+              std::is_integral<T>::value ? std::lround(100.0 * glm::dot(a, x)) : glm::dot(a, x));
           }
     });
     v.Scalars = bytes.data();
@@ -110,7 +112,8 @@ TEST(GradientField, LinearFieldHasItsGradientEverywhere)
     double worstAngle = 0.0, worstCode = 0.0;
     for (std::size_t i = 0; i < v.VoxelCount(); ++i)
     {
-      worstAngle = std::max(worstAngle, AngleDegrees(glm::dvec3(NormalCode::Decode(field.Normals[i])), -a));
+      worstAngle =
+        std::max(worstAngle, AngleDegrees(glm::dvec3(NormalCode::Decode(field.Normals[i])), -a));
       worstCode = std::max(worstCode, std::abs(field.Magnitudes[i] - code));
     }
     EXPECT_LT(worstAngle, type == ScalarType::Int16 ? 1.5 : 0.8) << ScalarTypeName(type);
@@ -173,7 +176,8 @@ TEST(ShadingTable, FollowsThePhongTermsOfTheFixedPointMapper)
     // space to +z in the world, facing the eye, and +z away from it.
     l.TwoSided = false;
     table.Build(l, glm::rotate(glm::dmat4(1.0), 3.14159265358979 / 2, glm::dvec3(0.0, 1.0, 0.0)));
-    EXPECT_NEAR(table.At(NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))).Diffuse.x, ambient + 0.6f, 1e-3f);
+    EXPECT_NEAR(
+      table.At(NormalCode::Encode(glm::dvec3(-1.0, 0.0, 0.0))).Diffuse.x, ambient + 0.6f, 1e-3f);
     EXPECT_NEAR(table.At(facing).Diffuse.x, ambient, 1e-3f);
   }
 }

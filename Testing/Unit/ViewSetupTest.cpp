@@ -53,7 +53,8 @@ TEST(ViewSetup, ResamplingPointsProjectOntoPixelCentres)
   for (int trial = 0; trial < 40; ++trial)
   {
     const bool parallel = trial % 2 == 0;
-    const Camera cam = MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, 60.0, parallel, 37, 29);
+    const Camera cam =
+      MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, 60.0, parallel, 37, 29);
     ViewSetup view;
     ASSERT_TRUE(view.Compute(vol, cam));
     const glm::dmat4 P = view.IndexToDisplay();
@@ -120,7 +121,8 @@ TEST(ViewSetup, SampleSpacingIsTheDistanceBetweenSlices)
   for (int trial = 0; trial < 20; ++trial)
   {
     const bool parallel = trial % 2 == 1;
-    const Camera cam = MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, 50.0, parallel, 24, 20);
+    const Camera cam =
+      MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, 50.0, parallel, 24, 20);
     ViewSetup view;
     ASSERT_TRUE(view.Compute(vol, cam));
     for (int t = 0; t < cam.Height; t += 3)
@@ -142,7 +144,8 @@ TEST(ViewSetup, SampleSpacingIsTheDistanceBetweenSlices)
           q[i][view.AxisU()] = u;
           q[i][view.AxisV()] = v;
         }
-        const double expected = glm::length(glm::dvec3(vol.IndexToData * q[1] - vol.IndexToData * q[0]));
+        const double expected =
+          glm::length(glm::dvec3(vol.IndexToData * q[1] - vol.IndexToData * q[0]));
         EXPECT_NEAR(view.SampleSpacing(s, t), expected, 1e-9 * expected);
         if (parallel)
           EXPECT_NEAR(view.ParallelSpacing(), expected, 1e-9 * expected);
@@ -169,7 +172,8 @@ void CheckTiling(const ViewSetup& view, int width, int height, int& assigned)
         for (double v0 : { 0.0, 4.0 })
         {
           int s0, s1;
-          SegmentScanner<Perspective>(view.Slice(c), width, u0, u0 + 4.0, v0, v0 + 4.0).Interval(t, s0, s1);
+          SegmentScanner<Perspective>(view.Slice(c), width, u0, u0 + 4.0, v0, v0 + 4.0)
+            .Interval(t, s0, s1);
           for (int s = 0; s < width; ++s)
           {
             double u, v;
@@ -179,18 +183,21 @@ void CheckTiling(const ViewSetup& view, int width, int height, int& assigned)
             assigned += member;
             if (member) // the point lies in the tile, up to rounding
             {
-              EXPECT_TRUE(u >= u0 - 1e-9 && u < u0 + 4.0 + 1e-9 && v >= v0 - 1e-9 && v < v0 + 4.0 + 1e-9)
+              EXPECT_TRUE(
+                u >= u0 - 1e-9 && u < u0 + 4.0 + 1e-9 && v >= v0 - 1e-9 && v < v0 + 4.0 + 1e-9)
                 << "slice " << c << " row " << t << " pixel " << s;
             }
-            const bool clearlyInside = (!Perspective || row.Q.At(s) > 1e-12) && std::abs(row.Z.At(s)) < 1.0 - 1e-9 &&
-              u > u0 + 1e-9 && u < u0 + 4.0 - 1e-9 && v > v0 + 1e-9 && v < v0 + 4.0 - 1e-9;
+            const bool clearlyInside = (!Perspective || row.Q.At(s) > 1e-12) &&
+              std::abs(row.Z.At(s)) < 1.0 - 1e-9 && u > u0 + 1e-9 && u < u0 + 4.0 - 1e-9 &&
+              v > v0 + 1e-9 && v < v0 + 4.0 - 1e-9;
             if (clearlyInside)
               EXPECT_TRUE(member) << "slice " << c << " row " << t << " pixel " << s;
           }
         }
       // The tiles partition the interval of the rectangle they tile.
       for (int s = 0; s < width; ++s)
-        EXPECT_EQ(owners[s], (s >= w0 && s < w1) ? 1 : 0) << "slice " << c << " row " << t << " pixel " << s;
+        EXPECT_EQ(owners[s], (s >= w0 && s < w1) ? 1 : 0)
+          << "slice " << c << " row " << t << " pixel " << s;
     }
 }
 
@@ -206,7 +213,8 @@ TEST(SegmentScanner, SegmentsTileTheSliceExactly)
   for (int trial = 0; trial < 30; ++trial)
   {
     const bool parallel = trial % 2 == 0;
-    const Camera cam = MakeCamera(WorldCentre(vol), { d(rng), d(rng), d(rng) }, trial < 4 ? 12.0 : 40.0, parallel, 64, 48);
+    const Camera cam = MakeCamera(
+      WorldCentre(vol), { d(rng), d(rng), d(rng) }, trial < 4 ? 12.0 : 40.0, parallel, 64, 48);
     ViewSetup view;
     ASSERT_TRUE(view.Compute(vol, cam));
     int assigned = 0;
