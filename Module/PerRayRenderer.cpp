@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace slicecast
 {
@@ -185,23 +186,18 @@ bool RenderPerRay(
   {
     frame.ComputePixelUnits(0, camera.Height);
   }
+  auto walk = [&](auto tag, auto interpolation, auto perspective) {
+    WalkRays<decltype(tag), decltype(interpolation)::value, decltype(perspective)::value>(
+      scene, frame, settings, image);
+  };
+  using Linear = std::integral_constant<Interpolation, Interpolation::Linear>;
+  using Nearest = std::integral_constant<Interpolation, Interpolation::Nearest>;
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
-    using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;
     if (camera.Parallel)
-    {
-      if (linear)
-        WalkRays<T, Interpolation::Linear, false>(scene, frame, settings, image);
-      else
-        WalkRays<T, Interpolation::Nearest, false>(scene, frame, settings, image);
-    }
+      linear ? walk(tag, Linear{}, std::false_type{}) : walk(tag, Nearest{}, std::false_type{});
     else
-    {
-      if (linear)
-        WalkRays<T, Interpolation::Linear, true>(scene, frame, settings, image);
-      else
-        WalkRays<T, Interpolation::Nearest, true>(scene, frame, settings, image);
-    }
+      linear ? walk(tag, Linear{}, std::true_type{}) : walk(tag, Nearest{}, std::true_type{});
   });
   return true;
 }

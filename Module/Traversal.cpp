@@ -8,6 +8,7 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace slicecast
 {
@@ -601,31 +602,20 @@ bool FrameProgress::Finish()
 void WalkBand(const VolumeScene& scene, const RenderSettings& settings, const Frame& frame,
   RayState& rays, Band& band, FrameProgress& progress, bool caller, RGBAImage& image)
 {
+  // The walk's instance for the scalar type, the interpolation and the projection.
+  auto walk = [&](auto tag, auto interpolation, auto perspective) {
+    Traversal<decltype(tag), decltype(interpolation)::value, decltype(perspective)::value>(
+      scene, settings, frame, rays, band, progress, caller, image)
+      .Run();
+  };
+  using Linear = std::integral_constant<Interpolation, Interpolation::Linear>;
+  using Nearest = std::integral_constant<Interpolation, Interpolation::Nearest>;
   DispatchScalarType(scene.GetVolume().Type, [&](auto tag) {
-    using T = decltype(tag);
     const bool linear = settings.Interpolate == Interpolation::Linear;
     if (frame.View.IsParallel())
-    {
-      if (linear)
-        Traversal<T, Interpolation::Linear, false>(
-          scene, settings, frame, rays, band, progress, caller, image)
-          .Run();
-      else
-        Traversal<T, Interpolation::Nearest, false>(
-          scene, settings, frame, rays, band, progress, caller, image)
-          .Run();
-    }
+      linear ? walk(tag, Linear{}, std::false_type{}) : walk(tag, Nearest{}, std::false_type{});
     else
-    {
-      if (linear)
-        Traversal<T, Interpolation::Linear, true>(
-          scene, settings, frame, rays, band, progress, caller, image)
-          .Run();
-      else
-        Traversal<T, Interpolation::Nearest, true>(
-          scene, settings, frame, rays, band, progress, caller, image)
-          .Run();
-    }
+      linear ? walk(tag, Linear{}, std::true_type{}) : walk(tag, Nearest{}, std::true_type{});
   });
 }
 

@@ -111,8 +111,10 @@ endforeach ()
 add_test(NAME SliceCast.NoGLMatchesWindow COMMAND TestSliceCastNoGLMatchesWindow ${SLICECAST_COLIN27})
 # The module's library loads no graphics (vtk.module: OpenGL in TEST_DEPENDS only).
 add_test(NAME SliceCast.ModuleNeedsNoGL
-  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:VTK::RenderingSliceCast>
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/ModuleNeedsNoGL.cmake)
+  COMMAND ${CMAKE_COMMAND} -DFILES=$<TARGET_FILE:VTK::RenderingSliceCast>
+    "-DFORBIDDEN=GL[A-Za-z_]*|EGL|OSMesa|X11|xcb|vtk[A-Za-z]*OpenGL2[-0-9.]*"
+    "-DWHAT=OpenGL, window system or VTK OpenGL module"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/ForbiddenLibraries.cmake)
 
 # Against a VTK for OSMesa: rendering with no display and no X library loaded, and no
 # program or library of ours that needs one (the tool's too, with SLICECAST_BUILD_EXAMPLES).
@@ -126,7 +128,9 @@ if (VTK_OPENGL_HAS_OSMESA)
     endif ()
   endforeach ()
   add_test(NAME SliceCast.Headless.NoXLibraries
-    COMMAND ${CMAKE_COMMAND} "-DFILES=${checked}" -P ${CMAKE_CURRENT_SOURCE_DIR}/NoXLibraries.cmake)
+    COMMAND ${CMAKE_COMMAND} "-DFILES=${checked}"
+      "-DFORBIDDEN=X[A-Za-z0-9]*|xcb[A-Za-z0-9-]*|GLX[A-Za-z_]*|X11-xcb" "-DWHAT=X library"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ForbiddenLibraries.cmake)
 endif ()
 
 # The interactive example's smoke mode: interactive frames at an update rate no frame can
