@@ -26,13 +26,14 @@ struct RunSamples
   static constexpr int Chunk = 64; // pixels resampled per call of the kernel
   int Entries[Chunk + 8];
   float Alphas[Chunk + 8]; // perspective: the corrected opacities of the entries
-  float Values[Chunk + 8]; // MidSlices, blend modes, components: the interpolated scalars
+  float Values[Chunk + 8]; // between slices, blend modes, components: the interpolated scalars
   int ChannelEntries[3][Chunk + 8];
   float ChannelValues[3][Chunk + 8];
 };
 
 /// The five ways a run's samples reach their pixels, one per sample path of the traversal:
-/// Composite (one component, lit or not), Channels (several components), Mid (MidSlices),
+/// Composite (one component, lit or not), Channels (several components), Between (samples
+/// between slices),
 /// Project (maximum, minimum, additive, average) and ProjectChannels (several components'
 /// maximum and minimum). Each takes pixels [first, first + n) of a row, whose samples are in
 /// Samples, classifies them with the frame's tables and composites or tallies them; pixels
@@ -140,15 +141,23 @@ public:
     }
   }
 
-  // MidSlices: before each pixel's slice sample, its ray's sample halfway back to slice
-  // c - dir, the mean of the two slice samples. The ray's sample on c - dir was taken just
-  // before, unless that slice's block was skipped as empty; then it is taken here.
-  void Mid(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
-    int bandRow, const RowPoints& points)
+  // Samples between slices (Frame::SamplesPerSlice N): before each pixel's slice sample, its
+  // ray's N - 1 samples back to slice c - dir, at the values and light factors interpolated
+  // between the two slice samples, nearest that slice first. The ray's sample on c - dir was
+  // taken just before, unless that slice's block was skipped as empty; then it is taken here.
+  // Lit: with shading or gradient opacity. Two: N is 2 (MidSlices, and the most common
+  // SampleDistance), whose loop the compiler then unrolls.
+  // Not inlined into the traversal's scanline loop, which its four instances would make too
+  // large for the compiler to inline the small helpers there (callgrind: 2 % more
+  // instructions a frame); a call per run of up to 64 pixels costs nothing.
+  template <bool Lit, bool Two>
+  [[gnu::noinline]] void Between(int c, int dir, int t, int first, int n, glm::vec4* pixels,
+    const float* units, int bandRow, const RowPoints& points)
   {
     const SampleLight& light = this->F.Light;
     const ViewSetup& view = this->F.View;
-    const bool lit = light.IsOn();
+    const int perSlice = Two ? 2 : this->F.SamplesPerSlice;
+    const float* weights = this->F.BetweenWeights.data();
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->F.Table;
     const bool terminate = this->Settings.EarlyTermination;
@@ -191,29 +200,52 @@ public:
       const float u = Perspective ? units[s] : 0.0f;
       glm::vec4& p = pixels[s];
       bool opaque = false;
-      // Lit: the slice sample's light, and the mid sample's, the mean of its two slice samples'.
-      LightFactors here, between;
-      if (lit)
+      if constexpr (Lit)
       {
+        // The slice sample's light, and the previous slice sample's.
+        LightFactors here, before;
         float su, sv;
         points.At<Perspective>(s, su, sv);
         here = light.At(this->Resampler, c * this->SliceStride, su, sv);
         if (hasPrevious)
         {
           RowPoints(view.Slice(c - dir), t, Perspective).At<Perspective>(s, su, sv);
-          between = light.At(this->Resampler, (c - dir) * this->SliceStride, su, sv).Mean(here);
+          before = light.At(this->Resampler, (c - dir) * this->SliceStride, su, sv);
         }
+        for (int j = 1; hasPrevious && j < perSlice && !opaque; ++j)
+        {
+          ++samples;
+          const float w = Two ? 0.5f : weights[j];
+          const int e = this->Lookup.template operator()<T>(Interpolated(previous, value, w));
+          const LightFactors between = before.Lerp(here, w);
+          opaque = AccumulateSample<Perspective>(
+            table, e, u, &between, p, terminate, threshold, transparent);
+        }
+        if (!opaque)
+          opaque = AccumulateSample<Perspective>(
+            table, this->Samples.Entries[i], u, &here, p, terminate, threshold, transparent);
       }
-      if (hasPrevious)
+      else
       {
-        ++samples;
-        const int mid = this->Lookup.template operator()<T>(0.5f * (previous + value));
-        opaque = AccumulateSample<Perspective>(
-          table, mid, u, lit ? &between : nullptr, p, terminate, threshold, transparent);
+        if (Two && hasPrevious)
+        {
+          ++samples;
+          const int e = this->Lookup.template operator()<T>(0.5f * (previous + value));
+          opaque = AccumulateSample<Perspective>(
+            table, e, u, nullptr, p, terminate, threshold, transparent);
+        }
+        for (int j = 1; !Two && hasPrevious && j < perSlice && !opaque; ++j)
+        {
+          ++samples;
+          const float w = weights[j];
+          const int e = this->Lookup.template operator()<T>(Interpolated(previous, value, w));
+          opaque = AccumulateSample<Perspective>(
+            table, e, u, nullptr, p, terminate, threshold, transparent);
+        }
+        if (!opaque)
+          opaque = AccumulateSample<Perspective>(
+            table, this->Samples.Entries[i], u, nullptr, p, terminate, threshold, transparent);
       }
-      if (!opaque)
-        opaque = AccumulateSample<Perspective>(table, this->Samples.Entries[i], u,
-          lit ? &here : nullptr, p, terminate, threshold, transparent);
       if (opaque)
       {
         ++terminated;

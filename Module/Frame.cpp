@@ -3,6 +3,7 @@
 #include "WorkerPool.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace slicecast
 {
@@ -71,6 +72,56 @@ ChannelTables PrepareChannels(const VolumeScene& scene, const ClassificationTabl
   return t;
 }
 
+// The largest spacing between consecutive slices along a ray of the view: the parallel
+// spacing, or for perspective the largest over the rays through the image's corners, edge
+// midpoints and centre (the spacing grows with the ray's angle to the principal axis, which
+// is largest towards the image's edges).
+double LargestRaySpacing(const ViewSetup& view)
+{
+  if (view.IsParallel())
+    return view.ParallelSpacing();
+  const int w = view.Width(), h = view.Height();
+  double largest = 0.0;
+  for (int s : { 0, (w - 1) / 2, w - 1 })
+    for (int t : { 0, (h - 1) / 2, h - 1 })
+    {
+      const double d = view.SampleSpacing(s, t);
+      if (d < HUGE_VAL)
+        largest = std::max(largest, d);
+    }
+  return largest > 0.0 ? largest : view.ParallelSpacing();
+}
+
+// Samples per slice spacing (N) and slices per sample (k) for RenderSettings::SampleDistance,
+// MidSlices and SliceStride at a ray spacing of `spacing`; samples between slices only where
+// `between` (composite, one component).
+void ChooseSampling(
+  const RenderSettings& settings, bool between, double spacing, int& perSlice, int& perSample)
+{
+  perSlice = 1;
+  perSample = std::max(1, settings.SliceStride);
+  const double distance = settings.SampleDistance;
+  if (distance > 0.0 && distance < HUGE_VAL && spacing > 0.0)
+  {
+    // A hair of slack, so that a spacing equal to the distance is one sample, not two.
+    const double ratio = spacing / distance;
+    if (ratio > 1.0 + 1e-9)
+      perSlice = static_cast<int>(
+        std::min<double>(RenderSettings::MaximumSamplesPerSlice, std::ceil(ratio - 1e-9)));
+    else
+      perSample = std::max(perSample, static_cast<int>(std::floor(1.0 / ratio + 1e-9)));
+  }
+  if (settings.MidSlices)
+  {
+    perSlice = std::max(perSlice, 2);
+    perSample = 1; // MidSlices' samples need both neighbouring slices, whatever the blend mode
+  }
+  if (!between)
+    perSlice = 1;
+  if (perSlice > 1)
+    perSample = 1;
+}
+
 } // namespace
 
 bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const RenderSettings& settings)
@@ -81,9 +132,13 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   }
   const int channels = scene.ChannelCount();
   const bool extreme = settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum;
-  this->MidSlices = settings.MidSlices && settings.Blend == BlendMode::Composite && channels == 1;
-  this->SlicesPerSample = settings.MidSlices ? 1 : std::max(1, settings.SliceStride);
-  this->Share = this->MidSlices ? 0.5 : this->SlicesPerSample;
+  this->LargestSpacing = LargestRaySpacing(this->View);
+  ChooseSampling(settings, settings.Blend == BlendMode::Composite && channels == 1,
+    this->LargestSpacing, this->SamplesPerSlice, this->SlicesPerSample);
+  this->Share = this->BetweenSlices() ? 1.0 / this->SamplesPerSlice : this->SlicesPerSample;
+  this->BetweenWeights.resize(this->SamplesPerSlice);
+  for (int j = 0; j < this->SamplesPerSlice; ++j)
+    this->BetweenWeights[j] = BetweenWeight(j, this->SamplesPerSlice);
   this->Threads = ResolveThreadCount(settings.Threads);
   this->UnitDistance = scene.Transfer().UnitDistance;
   this->Planes = this->View.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);

@@ -25,10 +25,10 @@ namespace slicecast
 /// object-order renderer, and by the per-ray reference, so that both take the same samples
 /// with the same numbers.
 ///
-/// Sampling: a sample stands for `Share` slice spacings along its ray, the opacity
-/// correction's spacing: `SlicesPerSample` (RenderSettings::SliceStride, 1 with MidSlices)
-/// without MidSlices, one half with them. MidSlices sample only composite frames of one
-/// component (`MidSlices`).
+/// Sampling (RenderSettings::SampleDistance, MidSlices, SliceStride): a ray takes
+/// `SamplesPerSlice` samples per slice spacing (the slice's and those between it and the
+/// previous slice: composite frames of one component only), or one every `SlicesPerSample`
+/// slices; each sample stands for `Share` slice spacings in the opacity correction.
 ///
 /// Not copyable: the channel mix and the lights point into the frame's own tables. Memory is
 /// reused from frame to frame.
@@ -46,10 +46,17 @@ public:
   void ComputePixelUnits(int t0, int t1);
 
   ViewSetup View;
-  bool MidSlices = false;  // MidSlices sampled: composite, one component
-  int SlicesPerSample = 1; // RenderSettings::SliceStride, or 1 with MidSlices
-  double Share = 1.0;      // slice spacings per sample: 0.5 with MidSlices, else SlicesPerSample
-  int Threads = 1;         // RenderSettings::Threads resolved (ResolveThreadCount)
+  int SamplesPerSlice = 1; // N >= 1; above 1 only for composite frames of one component
+  int SlicesPerSample = 1; // k >= 1; 1 where SamplesPerSlice is above 1
+  double Share = 1.0;      // slice spacings per sample: 1 / SamplesPerSlice, or SlicesPerSample
+  /// Whether samples are taken between slices (SamplesPerSlice above 1).
+  bool BetweenSlices() const { return this->SamplesPerSlice > 1; }
+  /// Where the samples between two slices lie: BetweenWeights[j] = BetweenWeight(j, N), for
+  /// j = 1 .. N - 1 (entry 0 unused).
+  std::vector<float> BetweenWeights;
+  /// The largest data-space distance between consecutive slices along a ray of the view.
+  double LargestSpacing = 1.0;
+  int Threads = 1; // RenderSettings::Threads resolved (ResolveThreadCount)
 
   /// Channel 0's classification for the frame's spacing (parallel) or per unit distance
   /// (perspective); several components: every channel's, with their weights (Mix).

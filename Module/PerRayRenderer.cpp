@@ -27,7 +27,7 @@ void WalkRays(
   const IntensityProjection& projection = frame.Projection;
   const std::vector<glm::dvec4>& planes = frame.Planes;
   const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
-  const bool mid = frame.MidSlices;
+  const int perSlice = frame.SamplesPerSlice, perSample = frame.SlicesPerSample;
   std::vector<EntryLookup> lookups;
   for (int k = 1; k < scene.ChannelCount(); ++k)
     lookups.emplace_back(scene.ChannelMapping(k));
@@ -137,28 +137,37 @@ void WalkRays(
           done = terminate && pixel.a >= threshold;
           return;
         }
+        // Between slices: the samples back to slice c - dir, nearest it first.
         float previous;
-        if (mid && c - dir >= 0 && c - dir < n &&
+        if (perSlice > 1 && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop,
             data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
-          const int halfway = lookup.template operator()<T>(0.5f * (previous + value));
-          const LightFactors between = light.IsOn() ? lightOn(c - dir).Mean(here) : LightFactors{};
-          done = AccumulateSample<Perspective>(table, halfway, units,
-            light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
-          if (done)
-            return;
+          const LightFactors before = light.IsOn() ? lightOn(c - dir) : LightFactors{};
+          for (int j = 1; j < perSlice; ++j)
+          {
+            const float w = BetweenWeight(j, perSlice);
+            const LightFactors between = light.IsOn() ? before.Lerp(here, w) : LightFactors{};
+            done = AccumulateSample<Perspective>(table,
+              lookup.template operator()<T>(Interpolated(previous, value, w)), units,
+              light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
+            if (done)
+              return;
+          }
         }
         done = AccumulateSample<Perspective>(table, lookup.template operator()<T>(value), units,
           light.IsOn() ? &here : nullptr, pixel, terminate, threshold, transparent);
       };
+      // Every slice, or with a stride the slices whose index is a multiple of it.
       for (int c = split; c < n && !done; ++c)
       {
-        sampleSlice(c, 1);
+        if (c % perSample == 0)
+          sampleSlice(c, 1);
       }
       for (int c = split - 1; c >= 0 && !done; --c)
       {
-        sampleSlice(c, -1);
+        if (c % perSample == 0)
+          sampleSlice(c, -1);
       }
       if (extremes)
         pixel = extremes->Pixel(tallies);
@@ -174,11 +183,8 @@ bool RenderPerRay(
   const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image)
 {
   image.Reset(std::max(camera.Width, 0), std::max(camera.Height, 0));
-  // Every slice is sampled: RenderSettings::SliceStride is not the reference's.
-  RenderSettings everySlice = settings;
-  everySlice.SliceStride = 1;
   Frame frame;
-  if (!frame.Prepare(scene, camera, everySlice))
+  if (!frame.Prepare(scene, camera, settings))
   {
     return false;
   }

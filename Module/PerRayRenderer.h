@@ -12,8 +12,8 @@ namespace slicecast
 
 /// The straightforward per-ray walk over the same sample points: for every pixel, every
 /// slice front to back, the same 2D interpolation, classification and compositing, no
-/// octree, with the same Frame. The object-order renderer must match it to floating-point
-/// round-off. RenderSettings::SliceStride is ignored (every slice is sampled); one thread.
+/// octree, with the same Frame (samples between slices and slice strides included). The
+/// object-order renderer must match it to floating-point round-off. One thread.
 bool RenderPerRay(
   const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image);
 

@@ -22,8 +22,12 @@ namespace slicecast
 /// depends on these, the scene and the camera only (not on Threads or Instructions).
 struct RenderSettings
 {
+  /// Samples per slice spacing at most (RenderSettings::SampleDistance).
+  static constexpr int MaximumSamplesPerSlice = 32;
+
   /// How samples make a pixel (IntensityProjection). Composite is the only mode that shades,
-  /// applies gradient opacity and samples MidSlices; the others take one sample per slice.
+  /// applies gradient opacity and samples between slices; the others take at most one sample
+  /// per slice.
   BlendMode Blend = BlendMode::Composite;
   /// BlendMode::Average counts only the samples whose scalars lie in [AverageLo, AverageHi].
   double AverageLo = -std::numeric_limits<double>::infinity();
@@ -36,17 +40,27 @@ struct RenderSettings
   /// Threads rendering the frame, in bands of image rows; 0: one per hardware thread. The
   /// image is the same, bit for bit, whatever the count.
   int Threads = 1;
-  /// Also sample every ray halfway between consecutive slices, at the mean of its two slice
-  /// samples (linear along the ray), each sample then weighing half the spacing: twice the
-  /// samples, no more voxel reads, and less aliasing of steep transfer functions and thin
-  /// structures seen edge-on (the spacing along a ray is the slice spacing over the cosine of
-  /// its angle to the principal axis, up to 1.7 times the voxel spacing).
+  /// The largest distance between consecutive samples along a ray, in data units (the
+  /// volume's physical coordinates, Volume::IndexToData, as vtkFixedPointVolumeRayCastMapper
+  /// measures its SampleDistance); 0 (or not finite): one sample per slice. A composite frame
+  /// of one component whose rays cross the slices further apart than this also samples
+  /// between the slices: N = ceil(spacing / SampleDistance) samples per slice spacing (at most
+  /// MaximumSamplesPerSlice), the N - 1 between two slices at the values and light factors
+  /// interpolated linearly along the ray between its two slice samples, so no more voxel
+  /// reads. Where the slices lie closer than half of it, every k-th slice is sampled, k =
+  /// floor(SampleDistance / spacing), as SliceStride. The spacing along a ray is the slice
+  /// spacing over the cosine of its angle to the principal axis (up to 1.7 times the voxel
+  /// spacing); for perspective, the largest over the image's corners, edge midpoints and
+  /// centre. (Frame::SamplesPerSlice, Frame::SlicesPerSample.)
+  double SampleDistance = 0.0;
+  /// At least two samples per slice spacing (the one halfway between slices): the effect of a
+  /// SampleDistance of half the spacing, whatever SampleDistance says. Less aliasing of steep
+  /// transfer functions and thin structures seen edge-on, for twice the samples.
   bool MidSlices = false;
   /// Sample only every SliceStride-th slice (those whose index along the principal axis is a
   /// multiple of it), each sample standing for SliceStride slice spacings in the opacity
-  /// correction: about 1 / SliceStride of the samples and slice segments, for interactive
-  /// frames (the mapper's InteractiveSampleDistance). 1: every slice. Ignored (taken as 1)
-  /// with MidSlices, whose samples need both neighbouring slices; RenderPerRay ignores it.
+  /// correction. 1: every slice. Taken as 1 wherever samples are taken between slices (they
+  /// need both neighbouring slices), and with MidSlices.
   int SliceStride = 1;
   /// Clipping planes in world space, at most MaximumClipPlanes (more are ignored): plane P keeps
   /// the points x with dot(P.xyz, x) + P.w >= 0. Nodes wholly outside one are skipped.

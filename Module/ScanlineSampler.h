@@ -198,10 +198,16 @@ struct LightFactors
   glm::vec3 Diffuse{ 1.0f };
   glm::vec3 Specular{ 0.0f };
 
-  LightFactors Mean(const LightFactors& o) const
+  /// These factors times 1 - w plus `o`'s times w (w in [0, 1]): the light of a sample a
+  /// fraction w of the way from this one's point to o's (BetweenWeight).
+  LightFactors Lerp(const LightFactors& o, float w) const
   {
-    return { 0.5f * (this->Opacity + o.Opacity), 0.5f * (this->Diffuse + o.Diffuse),
-      0.5f * (this->Specular + o.Specular) };
+    if (w == 0.5f) // the same bits as below, in fewer operations
+      return { 0.5f * (this->Opacity + o.Opacity), 0.5f * (this->Diffuse + o.Diffuse),
+        0.5f * (this->Specular + o.Specular) };
+    const float v = 1.0f - w;
+    return { this->Opacity * v + o.Opacity * w, this->Diffuse * v + o.Diffuse * w,
+      this->Specular * v + o.Specular * w };
   }
   /// The premultiplied sample lit: opacity times the factor, then colour times the diffuse
   /// factor plus opacity times the specular light (ShadingTable).
@@ -284,6 +290,24 @@ struct SampleLight
     return f;
   }
 };
+
+/// Where the j-th of the N - 1 samples between two slice samples lies, as a fraction of the
+/// way from the earlier slice sample to the later: j / N. Both renderers take the same
+/// fractions (exactly 1/2 for N = 2).
+inline float BetweenWeight(int j, int perSlice)
+{
+  return static_cast<float>(j) / static_cast<float>(perSlice);
+}
+
+/// The scalar a fraction w of the way from `from` to `to`, as the renderers interpolate along a
+/// ray between its slice samples: from (1 - w) + to w; at w = 1/2 the mean, the same bits
+/// (halving is exact) in fewer operations.
+inline float Interpolated(float from, float to, float w)
+{
+  if (w == 0.5f)
+    return 0.5f * (from + to);
+  return from * (1.0f - w) + to * w;
+}
 
 /// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel,
 /// lit by `light` unless it is null; true when that makes the pixel opaque. Counts samples that

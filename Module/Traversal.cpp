@@ -35,8 +35,8 @@ public:
     , MultiExtreme(scene.ChannelCount() > 1 &&
         (settings.Blend == BlendMode::Maximum || settings.Blend == BlendMode::Minimum))
     , Leaping(!(MultiExtreme && scene.Components() == ComponentMode::Independent))
-    , Mid(frame.MidSlices)
-    , Tree(Mid ? scene.DilatedOctree() : scene.Octree())
+    , Between(frame.BetweenSlices())
+    , Tree(Between ? scene.DilatedOctree() : scene.Octree())
     , Image(image)
     , Lookup(scene.Mapping())
     , Resampler(scene.GetVolume().Stride(frame.View.AxisU()),
@@ -58,7 +58,7 @@ public:
     , Path(MultiExtreme                            ? SamplePath::ChannelExtremes
           : settings.Blend != BlendMode::Composite ? SamplePath::Projection
           : Multi                                  ? SamplePath::Channels
-          : Mid                                    ? SamplePath::Mid
+          : Between                                ? SamplePath::Between
           : frame.Light.IsOn()                     ? SamplePath::Lit
                                                    : SamplePath::Plain)
     , Stride(frame.SlicesPerSample)
@@ -420,10 +420,10 @@ private:
               this->Compose.template Composite<true>(
                 first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
-            case SamplePath::Mid:
+            case SamplePath::Between:
               sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
                 samples.Values);
-              this->Compose.Mid(c, dir, t, first, n, pixels, units, bandRow, points);
+              this->BetweenSlices(c, dir, t, first, n, pixels, units, bandRow, points);
               break;
             case SamplePath::Channels:
               this->SampleChannels(sampleRun, plane, points, first, n);
@@ -444,6 +444,26 @@ private:
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
     }
+  }
+
+  // The compositor of samples between slices for the frame: lit or not, two samples per
+  // spacing or any number.
+  void BetweenSlices(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
+    int bandRow, const RowPoints& points)
+  {
+    const bool lit = this->F.Light.IsOn(), two = this->F.SamplesPerSlice == 2;
+    if (lit && two)
+      this->Compose.template Between<true, true>(
+        c, dir, t, first, n, pixels, units, bandRow, points);
+    else if (lit)
+      this->Compose.template Between<true, false>(
+        c, dir, t, first, n, pixels, units, bandRow, points);
+    else if (two)
+      this->Compose.template Between<false, true>(
+        c, dir, t, first, n, pixels, units, bandRow, points);
+    else
+      this->Compose.template Between<false, false>(
+        c, dir, t, first, n, pixels, units, bandRow, points);
   }
 
   // Closes the open pixels of [s0, s1) on row t whose slice point (depth z) lies beyond the
@@ -495,7 +515,7 @@ private:
   {
     Plain,          // one component, composite
     Lit,            // one component, composite, shading or gradient opacity
-    Mid,            // one component, composite, MidSlices
+    Between,        // one component, composite, samples between slices
     Channels,       // several components, composite
     Projection,     // one component, the other blend modes
     ChannelExtremes // several components, maximum or minimum
@@ -505,7 +525,7 @@ private:
   // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
   // independent components, each of which has its own extreme).
   const bool Leaping;
-  const bool Mid; // MidSlices, which only compositing of one component samples
+  const bool Between; // samples between slices (composite, one component)
   const MinMaxOctree& Tree;
   RGBAImage& Image;
   const EntryLookup Lookup;
@@ -563,7 +583,7 @@ void RayState::Reset(const VolumeScene& scene, const Frame& frame, const RenderS
   {
     this->Tallies.assign(pixels * (frame.Extremes ? scene.ChannelCount() : 1), RayTally{});
   }
-  if (frame.MidSlices)
+  if (frame.BetweenSlices())
   {
     this->PrevValue.assign(pixels, 0.0f);
     this->PrevSlice.assign(pixels, INT_MIN);

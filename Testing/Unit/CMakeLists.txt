@@ -10,6 +10,7 @@ add_executable(SliceCastEngineTests
   OpaqueRunsTest.cpp
   RangeTree2DTest.cpp
   RendererTest.cpp
+  SampleDistanceTest.cpp
   ScanlineSamplerTest.cpp
   ShadingTest.cpp
   ViewSetupTest.cpp)

@@ -364,5 +364,14 @@ TEST(ObjectOrderRenderer, MidSlicesComeCloserToTheReference)
       const double plainDb = PSNR(reference, plain), midDb = PSNR(reference, mid);
       EXPECT_GT(midDb, plainDb + 1.0) << (parallel ? "parallel" : "perspective") << ": " << plainDb
                                       << " dB without, " << midDb << " dB with";
+      // A quarter of a voxel between samples (RenderSettings::SampleDistance): four to seven
+      // samples per spacing, closer still.
+      RGBAImage fine;
+      settings.MidSlices = false;
+      settings.SampleDistance = 0.25;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, fine));
+      const double fineDb = PSNR(reference, fine);
+      EXPECT_GT(fineDb, midDb + 0.5) << (parallel ? "parallel" : "perspective") << ": " << midDb
+                                     << " dB with mid slices, " << fineDb << " dB at 0.25";
     }
 }

@@ -1,0 +1,171 @@
+// RenderSettings::SampleDistance: the samples per slice spacing and the slice strides it
+// asks for (Frame), the object-order image against the per-ray walk at the same samples,
+// and what the samples between slices add up to on a block whose answer is known.
+#include "EngineTestData.h"
+#include "Frame.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace slicecast;
+using namespace slicecast::testing;
+
+namespace
+{
+
+// The uniform block seen along z, parallel: its rays cross the slices 0.5 apart.
+Camera BlockCamera()
+{
+  return MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+}
+
+struct Sampling
+{
+  int PerSlice, PerSample;
+};
+
+Sampling SamplingFor(const VolumeScene& scene, const RenderSettings& settings)
+{
+  Frame frame;
+  EXPECT_TRUE(frame.Prepare(scene, BlockCamera(), settings));
+  EXPECT_DOUBLE_EQ(frame.LargestSpacing, 0.5);
+  EXPECT_DOUBLE_EQ(frame.Share,
+    frame.SamplesPerSlice > 1 ? 1.0 / frame.SamplesPerSlice : double(frame.SlicesPerSample));
+  return { frame.SamplesPerSlice, frame.SlicesPerSample };
+}
+
+} // namespace
+
+// N = ceil(spacing / distance) samples per spacing where the slices lie further apart than
+// the distance, every floor(distance / spacing)-th slice where they lie closer than half of
+// it; a distance equal to the spacing changes nothing. At most 32 samples per spacing; only
+// composite frames sample between slices; MidSlices asks for at least two and no stride.
+TEST(SampleDistance, ChoosesSamplesPerSliceAndStrides)
+{
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
+  ASSERT_TRUE(block);
+  const struct
+  {
+    double Distance;
+    Sampling Expected;
+  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 1, 1 } }, { 0.4, { 2, 1 } }, { 0.25, { 2, 1 } },
+    { 0.2, { 3, 1 } }, { 0.5 / 3.0, { 3, 1 } }, { 0.9, { 1, 1 } }, { 1.0, { 1, 2 } },
+    { 1.6, { 1, 3 } }, { 1e-6, { 32, 1 } }, { HUGE_VAL, { 1, 1 } } };
+  for (const auto& c : cases)
+  {
+    RenderSettings settings;
+    settings.SampleDistance = c.Distance;
+    const Sampling s = SamplingFor(block->Scene, settings);
+    EXPECT_EQ(s.PerSlice, c.Expected.PerSlice) << "distance " << c.Distance;
+    EXPECT_EQ(s.PerSample, c.Expected.PerSample) << "distance " << c.Distance;
+  }
+  RenderSettings settings;
+  settings.SampleDistance = 1.0;
+  settings.MidSlices = true;
+  Sampling s = SamplingFor(block->Scene, settings);
+  EXPECT_EQ(s.PerSlice, 2);
+  EXPECT_EQ(s.PerSample, 1);
+  settings.MidSlices = false;
+  settings.SampleDistance = 0.1;
+  settings.Blend = BlendMode::Maximum; // between slices only for composite
+  s = SamplingFor(block->Scene, settings);
+  EXPECT_EQ(s.PerSlice, 1);
+  EXPECT_EQ(s.PerSample, 1);
+  settings.SampleDistance = 1.6;
+  s = SamplingFor(block->Scene, settings);
+  EXPECT_EQ(s.PerSample, 3);
+}
+
+// Independent of the renderer's other paths: the block is 10 slices 0.5 apart along z. With
+// N samples per spacing the first slice takes one sample and each of the other nine N, each
+// for 0.5 / N: (4.5 + 0.5 / N) data units, at 0.2 opacity per 2 units.
+TEST(SampleDistance, UniformBlockFollowsBeerLambert)
+{
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
+  ASSERT_TRUE(block);
+  for (int n : { 2, 3, 5 })
+  {
+    RenderSettings settings;
+    settings.EarlyTermination = false;
+    settings.SampleDistance = 0.5 / n;
+    RGBAImage image;
+    ObjectOrderRenderer renderer;
+    ASSERT_TRUE(renderer.Render(block->Scene, BlockCamera(), settings, image));
+    const float expected = 1.0f - std::pow(0.8f, static_cast<float>((4.5 + 0.5 / n) / 2.0));
+    EXPECT_NEAR(image.At(8, 8).a, expected, 1e-5f) << n << " samples per spacing";
+    EXPECT_NEAR(image.At(8, 8).g, expected * 0.5f, 1e-5f) << n << " samples per spacing";
+    // Every ray through the block takes all of them.
+    EXPECT_EQ(renderer.Counters().Samples, std::uint64_t(1 + 9 * n) * CoveredPixels(image));
+  }
+}
+
+// The object-order image equals the per-ray walk at the same samples, between slices and
+// with strides: both projections, every principal axis, unshaded and shaded, with gradient
+// opacity, early termination on and off, cropped and clipped.
+TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
+{
+  const struct
+  {
+    ScalarType Type;
+    bool Parallel, Shade, Terminate, Crop;
+  } cases[] = { { ScalarType::UInt8, true, false, true, false },
+    { ScalarType::Int16, false, true, true, true },
+    { ScalarType::Float32, true, true, false, false },
+    { ScalarType::UInt16, false, false, false, true } };
+  int between = 0, strided = 0; // frames that sampled between slices, and with a stride
+  for (const auto& k : cases)
+  {
+    const OwnedVolume vol = MakeVolume(k.Type, { 23, 19, 17 }, 5u, true);
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 4u, k.Terminate);
+    if (k.Shade)
+    {
+      tf.GradientOpacity.resize(256);
+      for (int i = 0; i < 256; ++i)
+        tf.GradientOpacity[i] = std::min(1.0f, 0.2f + i / 64.0f);
+    }
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    for (double distance : { 0.7, 0.4, 0.26, 3.0, 4.5 }) // N about 2, 3, 5; k 2 or 3
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        RenderSettings settings;
+        settings.SampleDistance = distance;
+        settings.EarlyTermination = k.Terminate;
+        settings.Light.Shade = k.Shade;
+        settings.Light.Lights.push_back(DirectionalLight{});
+        if (k.Crop)
+        {
+          settings.Crop.On = true;
+          settings.Crop.Planes = { 4.0, 17.5, 3.0, 12.0, 2.5, 11.0 };
+          settings.Crop.Flags = 0x0002000; // the central region
+        }
+        settings.ClipPlanes.push_back(glm::dvec4(0.3, 1.0, 0.2, -4.0));
+        glm::dvec3 from(0.4, -0.3, 0.35);
+        from[axis] = axis == 1 ? -1.0 : 1.0;
+        const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
+        const std::string what = std::string(ScalarTypeName(k.Type)) +
+          (k.Parallel ? " parallel" : " perspective") + " axis " + std::to_string(axis) +
+          " distance " + std::to_string(distance);
+        FrameCounters sampled;
+        ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 20, &sampled);
+        // More samples than one per slice with samples between slices, fewer with a stride.
+        Frame frame;
+        ASSERT_TRUE(frame.Prepare(scene, cam, settings));
+        between += frame.SamplesPerSlice > 1;
+        strided += frame.SlicesPerSample > 1;
+        settings.SampleDistance = 0.0;
+        ObjectOrderRenderer one;
+        RGBAImage image;
+        ASSERT_TRUE(one.Render(scene, cam, settings, image));
+        const double ratio = double(sampled.Samples) / one.Counters().Samples;
+        if (frame.SamplesPerSlice > 1)
+          EXPECT_GT(ratio, 1.4) << what;
+        else if (frame.SlicesPerSample > 1)
+          EXPECT_LT(ratio, 0.75) << what;
+      }
+  }
+  EXPECT_GE(between, 20);
+  EXPECT_GE(strided, 10);
+}
