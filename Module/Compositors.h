@@ -156,8 +156,9 @@ public:
   {
     const SampleLight& light = this->F.Light;
     const ViewSetup& view = this->F.View;
-    const int perSlice = Two ? 2 : this->F.SamplesPerSlice;
-    const float* weights = this->F.BetweenWeights.data();
+    // N: the frame's (parallel), or each ray's own (perspective: Frame::PixelSamples).
+    const int frameSamples = Two ? 2 : this->F.SamplesPerSlice;
+    const float* frameWeights = BetweenWeights(frameSamples);
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->F.Table;
     const bool terminate = this->Settings.EarlyTermination;
@@ -165,6 +166,7 @@ public:
     const std::size_t row = std::size_t(t) * view.Width();
     float* prevValue = &this->Rays.PrevValue[row];
     int* prevSlice = &this->Rays.PrevSlice[row];
+    const std::uint8_t* pixelSamples = Perspective ? &this->F.PixelSamples[row] : nullptr;
     const bool previousExists = c - dir >= 0 && c - dir < view.SliceCount();
     const T* previousPlane = this->Data + (previousExists ? c - dir : c) * this->SliceStride;
     // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
@@ -192,9 +194,11 @@ public:
     {
       const int s = first + i;
       const float value = this->Samples.Values[i];
+      const int perSlice = Perspective ? pixelSamples[s] : frameSamples;
+      const float* weights = Perspective && !Two ? BetweenWeights(perSlice) : frameWeights;
       float previous = prevValue[s];
       const bool hasPrevious =
-        prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous));
+        perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous)));
       prevSlice[s] = c;
       prevValue[s] = value;
       const float u = Perspective ? units[s] : 0.0f;

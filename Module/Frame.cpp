@@ -136,9 +136,8 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   ChooseSampling(settings, settings.Blend == BlendMode::Composite && channels == 1,
     this->LargestSpacing, this->SamplesPerSlice, this->SlicesPerSample);
   this->Share = this->BetweenSlices() ? 1.0 / this->SamplesPerSlice : this->SlicesPerSample;
-  this->BetweenWeights.resize(this->SamplesPerSlice);
-  for (int j = 0; j < this->SamplesPerSlice; ++j)
-    this->BetweenWeights[j] = BetweenWeight(j, this->SamplesPerSlice);
+  this->SampleDistance = settings.SampleDistance;
+  this->MidSlices = settings.MidSlices;
   this->Threads = ResolveThreadCount(settings.Threads);
   this->UnitDistance = scene.Transfer().UnitDistance;
   this->Planes = this->View.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
@@ -173,6 +172,8 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   if (!camera.Parallel)
   {
     this->PixelUnits.resize(std::size_t(camera.Width) * camera.Height);
+    if (this->BetweenSlices())
+      this->PixelSamples.resize(this->PixelUnits.size());
   }
   return true;
 }
@@ -180,10 +181,40 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
 void Frame::ComputePixelUnits(int t0, int t1)
 {
   const int w = this->View.Width();
+  const bool between = this->BetweenSlices();
+  const double distance = this->SampleDistance > 0.0 ? this->SampleDistance : HUGE_VAL;
+  const int least = this->MidSlices ? 2 : 1;
   for (int t = t0; t < t1; ++t)
     for (int s = 0; s < w; ++s)
-      this->PixelUnits[std::size_t(t) * w + s] =
-        static_cast<float>(this->View.SampleSpacing(s, t) / this->UnitDistance * this->Share);
+    {
+      const std::size_t p = std::size_t(t) * w + s;
+      const double spacing = this->View.SampleSpacing(s, t);
+      if (!between)
+      {
+        this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance * this->Share);
+        continue;
+      }
+      // This ray's N, by the frame's rule (ChooseSampling) at its own spacing.
+      const double ratio = spacing / distance;
+      const int n =
+        ratio > 1.0 + 1e-9 && ratio < HUGE_VAL ? static_cast<int>(std::ceil(ratio - 1e-9)) : 1;
+      const int perSlice = std::clamp(n, least, this->SamplesPerSlice);
+      this->PixelSamples[p] = static_cast<std::uint8_t>(perSlice);
+      this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance / perSlice);
+    }
+}
+
+const float* BetweenWeights(int perSlice)
+{
+  constexpr int Most = RenderSettings::MaximumSamplesPerSlice;
+  static const std::array<std::array<float, Most + 1>, Most + 1> table = [] {
+    std::array<std::array<float, Most + 1>, Most + 1> t{};
+    for (int n = 1; n <= Most; ++n)
+      for (int j = 0; j < n; ++j)
+        t[n][j] = BetweenWeight(j, n);
+    return t;
+  }();
+  return table[std::clamp(perSlice, 1, Most)].data();
 }
 
 } // namespace slicecast

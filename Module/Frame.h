@@ -14,11 +14,16 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace slicecast
 {
+
+/// Where the samples between two slice samples lie for N samples per spacing: entry j (1 .. N -
+/// 1) is BetweenWeight(j, N); entry 0 is 0. For N up to RenderSettings::MaximumSamplesPerSlice.
+const float* BetweenWeights(int perSlice);
 
 /// What every ray of a frame is sampled, classified, lit and clipped with, prepared once from
 /// the scene, the camera and the settings (Prepare), then only read: by every band of the
@@ -51,9 +56,6 @@ public:
   double Share = 1.0;      // slice spacings per sample: 1 / SamplesPerSlice, or SlicesPerSample
   /// Whether samples are taken between slices (SamplesPerSlice above 1).
   bool BetweenSlices() const { return this->SamplesPerSlice > 1; }
-  /// Where the samples between two slices lie: BetweenWeights[j] = BetweenWeight(j, N), for
-  /// j = 1 .. N - 1 (entry 0 unused).
-  std::vector<float> BetweenWeights;
   /// The largest data-space distance between consecutive slices along a ray of the view.
   double LargestSpacing = 1.0;
   int Threads = 1; // RenderSettings::Threads resolved (ResolveThreadCount)
@@ -83,9 +85,15 @@ public:
   /// distances of channel 0, Share included; empty for parallel views, whose spacing is in
   /// the tables.
   std::vector<float> PixelUnits;
+  /// Perspective with samples between slices: per pixel, its ray's N (1 .. SamplesPerSlice),
+  /// which follows the ray's own spacing, so that the rays near the image's centre, which
+  /// cross the slices closest, take no more samples than they need; Share is 1 / N there.
+  std::vector<std::uint8_t> PixelSamples;
 
 private:
   double UnitDistance = 1.0;
+  double SampleDistance = 0.0; // RenderSettings::SampleDistance
+  bool MidSlices = false;      // RenderSettings::MidSlices
 };
 
 } // namespace slicecast

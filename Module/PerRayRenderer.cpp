@@ -27,7 +27,7 @@ void WalkRays(
   const IntensityProjection& projection = frame.Projection;
   const std::vector<glm::dvec4>& planes = frame.Planes;
   const bool multi = scene.ChannelCount() > 1 && settings.Blend == BlendMode::Composite;
-  const int perSlice = frame.SamplesPerSlice, perSample = frame.SlicesPerSample;
+  const int perSample = frame.SlicesPerSample;
   std::vector<EntryLookup> lookups;
   for (int k = 1; k < scene.ChannelCount(); ++k)
     lookups.emplace_back(scene.ChannelMapping(k));
@@ -54,7 +54,11 @@ void WalkRays(
       {
         split = view.Direction()[a] > 0.0 ? 0 : n;
       }
-      const float units = Perspective ? frame.PixelUnits[std::size_t(t) * view.Width() + s] : 0.0f;
+      const std::size_t p = std::size_t(t) * view.Width() + s;
+      const float units = Perspective ? frame.PixelUnits[p] : 0.0f;
+      // Samples per spacing: the frame's, or this ray's own (perspective).
+      const int perSlice =
+        Perspective && frame.BetweenSlices() ? frame.PixelSamples[p] : frame.SamplesPerSlice;
       glm::vec4& pixel = image.At(s, t);
       RayTally tally;
       RayTally tallies[4]; // several components, maximum or minimum

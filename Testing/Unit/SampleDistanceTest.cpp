@@ -77,6 +77,33 @@ TEST(SampleDistance, ChoosesSamplesPerSliceAndStrides)
   EXPECT_EQ(s.PerSample, 3);
 }
 
+// Perspective rays cross the slices at their own spacing, closest at the image's centre: each
+// takes the samples its spacing needs. The block seen along z with a 60 degree view: the
+// central rays cross 0.5 apart, the corners' about 0.6; at a distance of 0.52 the centre
+// takes one sample per spacing and the corners two.
+TEST(SampleDistance, PerspectiveRaysTakeTheSamplesTheirSpacingNeeds)
+{
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
+  ASSERT_TRUE(block);
+  const Camera cam =
+    MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 12.0, false, 33, 33, 60.0);
+  RenderSettings settings;
+  settings.SampleDistance = 0.52;
+  Frame frame;
+  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
+  frame.ComputePixelUnits(0, cam.Height);
+  EXPECT_GT(frame.LargestSpacing, 0.55);
+  EXPECT_EQ(frame.SamplesPerSlice, 2);
+  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 1);
+  EXPECT_EQ(frame.PixelSamples[0], 2);
+  EXPECT_EQ(frame.PixelSamples[33 * 33 - 1], 2);
+  // Each ray's unit distances are its own spacing over its N.
+  EXPECT_NEAR(frame.PixelUnits[16 * 33 + 16], frame.View.SampleSpacing(16, 16) / 2.0, 1e-6);
+  EXPECT_NEAR(frame.PixelUnits[0], frame.View.SampleSpacing(0, 0) / 2.0 / 2.0, 1e-6);
+  // Both renderers take them so.
+  ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, own samples");
+}
+
 // Independent of the renderer's other paths: the block is 10 slices 0.5 apart along z. With
 // N samples per spacing the first slice takes one sample and each of the other nine N, each
 // for 0.5 / N: (4.5 + 0.5 / N) data units, at 0.2 opacity per 2 units.
