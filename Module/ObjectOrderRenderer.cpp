@@ -33,6 +33,16 @@ const ViewSetup& ObjectOrderRenderer::View() const
   return this->Current->Prepared.View;
 }
 
+int ObjectOrderRenderer::SamplesPerSlice() const
+{
+  return this->Current->Prepared.SamplesPerSlice;
+}
+
+int ObjectOrderRenderer::SlicesPerSample() const
+{
+  return this->Current->Prepared.SlicesPerSample;
+}
+
 bool ObjectOrderRenderer::Render(
   const VolumeScene& scene, const Camera& camera, const RenderSettings& settings, RGBAImage& image)
 {

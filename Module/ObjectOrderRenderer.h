@@ -42,6 +42,9 @@ public:
   const FrameCounters& Counters() const { return this->Count; }
   /// The last frame's view (principal axis, slices).
   const ViewSetup& View() const;
+  /// The last frame's sampling (Frame::SamplesPerSlice and SlicesPerSample).
+  int SamplesPerSlice() const;
+  int SlicesPerSample() const;
 
 private:
   struct State; // the frame, its rays' state, its bands and their threads (Traversal.h)

@@ -525,7 +525,8 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
 }
 
 bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* cam,
-  int width, int height, double aspect, int sliceStride, vtkRenderWindow* abortWindow)
+  int width, int height, double aspect, double sampleDistance, bool midSlices,
+  vtkRenderWindow* abortWindow)
 {
   Internals& in = *this->Internal;
   in.Aborted = false;
@@ -553,8 +554,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.EarlyTermination = this->EarlyRayTermination != 0;
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
-  settings.MidSlices = this->MidSlices != 0 && sliceStride == 1;
-  settings.SliceStride = sliceStride;
+  settings.SampleDistance = sampleDistance;
+  settings.MidSlices = midSlices;
   settings.Light = ToLighting(ren, cam, property);
   for (int k = 1; k < 4; ++k) // independent components' own materials
     settings.ChannelMaterials[k - 1] = glm::dvec4(property->GetAmbient(k), property->GetDiffuse(k),
@@ -632,6 +633,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     }
     return false;
   }
+  this->LastSamplesPerSlice = in.Renderer.SamplesPerSlice();
+  this->LastSliceStride = in.Renderer.SlicesPerSample();
   slicecast::ApplyColorWindowLevel(in.Image, static_cast<float>(this->FinalColorWindow),
     static_cast<float>(this->FinalColorLevel));
   in.Image.ToBytes(in.Bytes);
@@ -647,9 +650,8 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   int width = 0, height = 0;
   ren->GetTiledSize(&width, &height);
   const double distance = this->NextImageSampleDistance(vol, lastTime);
-  this->LastSliceStride = this->IsInteractive(vol)
-    ? std::max(1, static_cast<int>(std::lround(this->InteractiveSampleDistance)))
-    : 1;
+  const bool interactive = this->IsInteractive(vol);
+  const double sampleDistance = this->NextSampleDistance(vol, interactive);
   const int w = std::max(1, static_cast<int>(width / distance));
   const int h = std::max(1, static_cast<int>(height / distance));
   if (width < 1 || height < 1)
@@ -677,8 +679,9 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
-  const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h,
-    ren->GetTiledAspectRatio(), this->LastSliceStride, ren->GetRenderWindow());
+  const bool rendered =
+    this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio(),
+      sampleDistance, this->MidSlices && !interactive, ren->GetRenderWindow());
   limits.clear();
   if (!rendered)
   {
@@ -716,6 +719,25 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }
 
+double vtkSliceCastVolumeMapper::NextSampleDistance(vtkVolume* vol, bool interactive)
+{
+  (void)vol;
+  if (this->LockSampleDistanceToInputSpacing)
+  {
+    // As the fixed-point mapper: from the input's spacing and size, twice it interactively.
+    if (vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput()))
+    {
+      double spacing[3];
+      int extent[6];
+      input->GetSpacing(spacing);
+      input->GetExtent(extent);
+      const double locked = this->SpacingAdjustedSampleDistance(spacing, extent);
+      return interactive ? 2.0 * locked : locked;
+    }
+  }
+  return interactive ? this->InteractiveSampleDistance : this->SampleDistance;
+}
+
 bool vtkSliceCastVolumeMapper::IsInteractive(vtkVolume* vol)
 {
   const double allocated = vol->GetAllocatedRenderTime();
@@ -749,9 +771,8 @@ bool vtkSliceCastVolumeMapper::RenderImage(
     return false;
   }
   this->Timer->StartTimer();
-  this->LastSliceStride = 1;
-  if (!this->RenderFrame(
-        nullptr, vol, camera, width, height, static_cast<double>(width) / height, 1, nullptr))
+  if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height,
+        this->NextSampleDistance(vol, false), this->MidSlices != 0, nullptr))
   {
     return false;
   }
@@ -782,7 +803,11 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "InteractiveSampleDistance: " << this->InteractiveSampleDistance << "\n";
+  os << indent << "LockSampleDistanceToInputSpacing: "
+     << (this->LockSampleDistanceToInputSpacing ? "On" : "Off") << "\n";
+  os << indent << "LastSamplesPerSlice: " << this->LastSamplesPerSlice << "\n";
   os << indent << "LastSliceStride: " << this->LastSliceStride << "\n";
   os << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n";
   os << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n";

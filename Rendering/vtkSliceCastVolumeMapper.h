@@ -54,10 +54,13 @@
  * shading and gradient magnitude are those of its voxels on the slice, interpolated with
  * its own weights. The gradient opacity function is taken over magnitudes [0, range / 4].
  *
- * Sampling: samples lie on the slices, so the spacing along a ray is the distance between
- * slices along it (one slice spacing divided by the cosine of the ray's angle to the
- * principal axis), not SampleDistance; opacity is corrected for it, as the fixed-point
- * mapper corrects for SampleDistance, in the data's coordinates (without the prop's matrix).
+ * Sampling: a ray crosses the slices one slice spacing divided by the cosine of its angle to
+ * the principal axis apart (up to 1.7 voxels). SampleDistance, as the fixed-point mapper's
+ * (default 1, in the data's physical units, without the prop's matrix), is the most its
+ * samples may lie apart: where the slices are further apart along a ray, it also samples
+ * between them; where they are closer than half of it, it samples every k-th slice. Opacity
+ * is corrected for the spacing each sample stands for, as the fixed-point mapper corrects
+ * for its step.
  * The classification tables follow the fixed-point mapper's (one entry per integer value
  * for integer data spanning at most 32768 values, 32768 entries over the data range
  * otherwise), but a sample takes the nearest entry rather than truncating.
@@ -190,14 +193,46 @@ public:
 
   ///@{
   /**
-   * Also sample each ray halfway between consecutive slices, at the mean of its two slice
-   * samples. Off (default): one sample per slice, spaced by the slice spacing over the cosine
-   * of the ray's angle to the principal axis (up to 1.7 voxels). On: twice the samples and
-   * no more voxel reads; less aliasing of steep transfer functions and of thin structures
-   * seen edge-on (on the CT head with opaque bone under translucent skin at 512x512, PSNR
-   * against a fine reference 39.2 dB instead of 32.7, the fixed-point mapper's 37.2), for
-   * about 1.7 times the time per frame. Empty octree leaves next to occupied ones are then
-   * rendered too, since a sample halfway to the occupied leaf may be visible.
+   * The most the samples of a ray lie apart, in the data's physical units (origin, spacing
+   * and direction; not the vtkVolume's matrix), as vtkFixedPointVolumeRayCastMapper's
+   * SampleDistance (default 1): used in still frames (see InteractiveSampleDistance). The
+   * samples lie on the slices, which a ray crosses a slice spacing over the cosine of its
+   * angle to the principal axis apart (up to 1.7 voxels). Where that spacing is more than
+   * SampleDistance, each ray also samples between the slices: N = ceil(spacing /
+   * SampleDistance) samples per spacing (at most 32), at the values and shading interpolated
+   * linearly along the ray between its two slice samples, so with no more voxel reads
+   * (composite blending of one component; the other blend modes and several components take
+   * one sample per slice). Where the slices lie closer than half of it, every k-th slice is
+   * sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper steps over
+   * voxels. Each sample's opacity is corrected for the spacing it stands for. A value of 0 or
+   * less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
+   * and GetLastSliceStride give the N and k of the last frame (for perspective, N is that of
+   * the image's corners; each ray takes the N of its own spacing).
+   */
+  vtkSetMacro(SampleDistance, float);
+  vtkGetMacro(SampleDistance, float);
+  vtkGetMacro(LastSamplesPerSlice, int);
+  vtkGetMacro(LastSliceStride, int);
+  ///@}
+
+  ///@{
+  /**
+   * As vtkFixedPointVolumeRayCastMapper's: the sample distance taken from the input's spacing
+   * and size instead of SampleDistance, half the mean voxel spacing for volumes of a million
+   * voxels or more and down to a hundredth of it for tiny ones (vtkVolumeMapper's
+   * SpacingAdjustedSampleDistance), twice that in interactive frames. Off by default.
+   * SampleDistance and InteractiveSampleDistance keep the values they were given.
+   */
+  vtkSetClampMacro(LockSampleDistanceToInputSpacing, vtkTypeBool, 0, 1);
+  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * At least two samples per slice spacing (the one halfway between slices), whatever
+   * SampleDistance asks for, in still frames; off by default. The samples between slices are
+   * better set with SampleDistance; this stays for programs that set it.
    */
   vtkSetMacro(MidSlices, vtkTypeBool);
   vtkGetMacro(MidSlices, vtkTypeBool);
@@ -237,21 +272,15 @@ public:
 
   ///@{
   /**
-   * Sample distance along the rays in interactive frames, as vtkFixedPointVolumeRayCastMapper's
-   * InteractiveSampleDistance (default 2): used when AutoAdjustSampleDistances is on and the
-   * volume's allocated render time is below one second (the frames whose image sample
-   * distance follows the allocated time); other frames, and every frame with
-   * AutoAdjustSampleDistances off, sample every slice. SliceCast samples on slices, once per
-   * slice where the fixed-point mapper steps by its SampleDistance (default 1), so the
-   * distance counts slices here: an interactive frame samples every k-th slice, k being
-   * InteractiveSampleDistance rounded to a whole number (at least 1; the default 2 halves the
-   * samples, as the fixed-point mapper's default doubles its step), with the opacity
-   * corrected for k slice spacings and without MidSlices. GetLastSliceStride() gives the k of
-   * the last frame (1 for frames that were not interactive and for RenderImage).
+   * The sample distance of interactive frames, as vtkFixedPointVolumeRayCastMapper's
+   * InteractiveSampleDistance (default 2), by SampleDistance's rule: used when
+   * AutoAdjustSampleDistances is on and the volume's allocated render time is below one
+   * second (the frames whose image sample distance follows the allocated time), without
+   * MidSlices; other frames, and every frame with AutoAdjustSampleDistances off, use
+   * SampleDistance.
    */
-  vtkSetClampMacro(InteractiveSampleDistance, double, 0.1, 100.0);
-  vtkGetMacro(InteractiveSampleDistance, double);
-  vtkGetMacro(LastSliceStride, int);
+  vtkSetMacro(InteractiveSampleDistance, float);
+  vtkGetMacro(InteractiveSampleDistance, float);
   ///@}
 
   ///@{
@@ -332,7 +361,10 @@ protected:
   double MinimumImageSampleDistance = 1.0;
   double MaximumImageSampleDistance = 10.0;
   double LastImageSampleDistance = 1.0;
-  double InteractiveSampleDistance = 2.0;
+  float SampleDistance = 1.0f;
+  float InteractiveSampleDistance = 2.0f;
+  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
+  int LastSamplesPerSlice = 1;
   int LastSliceStride = 1;
   double FinalColorWindow = 1.0;
   double FinalColorLevel = 0.5;
@@ -346,12 +378,15 @@ private:
 
   // Checks the input and property and updates the caches (octree, tables, prop matrix).
   bool UpdateScene(vtkVolume* vol);
-  // UpdateScene, then renders into Internal's byte image, sampling every sliceStride-th
-  // slice; `ren` gives the lights (null for RenderImage, which lights with a headlight); with
-  // a window, its abort flag is checked before and during the frame (an aborted frame
-  // returns false with Internal's Aborted set, and no error).
+  // UpdateScene, then renders into Internal's byte image, samples at most `sampleDistance`
+  // apart (with MidSlices where `midSlices`); `ren` gives the lights (null for RenderImage, which
+  // lights with a headlight); with a window, its abort flag is checked before and during the frame
+  // (an aborted frame returns false with Internal's Aborted set, and no error).
   bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* camera, int width, int height,
-    double aspect, int sliceStride, vtkRenderWindow* abortWindow);
+    double aspect, double sampleDistance, bool midSlices, vtkRenderWindow* abortWindow);
+  // The sample distance of the next frame: SampleDistance, or InteractiveSampleDistance for
+  // an interactive frame, or with LockSampleDistanceToInputSpacing the input's.
+  double NextSampleDistance(vtkVolume* vol, bool interactive);
   // Whether the next window frame is interactive: AutoAdjustSampleDistances on and the
   // volume's allocated render time below one second.
   bool IsInteractive(vtkVolume* vol);

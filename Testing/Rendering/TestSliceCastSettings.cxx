@@ -38,16 +38,18 @@ int main()
       m->GetIntermixIntersectingGeometry() == 1 && m->GetImageSampleDistance() == 1.0 &&
       m->GetTerminationOpacity() > 0.99 && m->GetTerminationOpacity() < 1.0 &&
       m->GetAutoAdjustSampleDistances() == 1 && m->GetMinimumImageSampleDistance() == 1.0 &&
-      m->GetMaximumImageSampleDistance() == 10.0 && m->GetInteractiveSampleDistance() == 2.0 &&
-      m->GetLastSliceStride() == 1 && m->GetFinalColorWindow() == 1.0 &&
-      m->GetFinalColorLevel() == 0.5,
+      m->GetMaximumImageSampleDistance() == 10.0 && m->GetInteractiveSampleDistance() == 2.0f &&
+      m->GetSampleDistance() == 1.0f && m->GetLockSampleDistanceToInputSpacing() == 0 &&
+      m->GetLastSliceStride() == 1 && m->GetLastSamplesPerSlice() == 1 &&
+      m->GetFinalColorWindow() == 1.0 && m->GetFinalColorLevel() == 0.5,
     "defaults");
   const std::string defaults = Printed(m);
   for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0",
          "FixedPointNearest: On", "MidSlices: Off", "IntermixIntersectingGeometry: On",
          "ImageSampleDistance: 1", "TerminationOpacity: ", "AutoAdjustSampleDistances: On",
          "MinimumImageSampleDistance: 1", "MaximumImageSampleDistance: 10",
-         "LastImageSampleDistance: 1", "InteractiveSampleDistance: 2", "LastSliceStride: 1",
+         "LastImageSampleDistance: 1", " SampleDistance: 1", "InteractiveSampleDistance: 2",
+         "LockSampleDistanceToInputSpacing: Off", "LastSamplesPerSlice: 1", "LastSliceStride: 1",
          "FinalColorWindow: 1", "FinalColorLevel: 0.5", "LastFrame: " })
     Check(defaults.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
@@ -63,33 +65,37 @@ int main()
   m->SetMinimumImageSampleDistance(2.0);
   m->SetMaximumImageSampleDistance(6.0);
   m->SetInteractiveSampleDistance(3.0);
+  m->SetSampleDistance(0.25);
+  m->LockSampleDistanceToInputSpacingOn();
   m->SetFinalColorWindow(-0.75);
   m->SetFinalColorLevel(0.25);
   Check(m->GetAutoAdjustSampleDistances() == 0 && m->GetMinimumImageSampleDistance() == 2.0 &&
-      m->GetMaximumImageSampleDistance() == 6.0 && m->GetInteractiveSampleDistance() == 3.0 &&
+      m->GetMaximumImageSampleDistance() == 6.0 && m->GetInteractiveSampleDistance() == 3.0f &&
+      m->GetSampleDistance() == 0.25f && m->GetLockSampleDistanceToInputSpacing() == 1 &&
       m->GetFinalColorWindow() == -0.75 && m->GetFinalColorLevel() == 0.25,
-    "set and get, level of detail and window/level");
+    "set and get, level of detail, sample distances and window/level");
   Check(m->GetLeafSize() == 4 && m->GetEarlyRayTermination() == 0 && m->GetNumberOfThreads() == 3 &&
       m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 &&
       m->GetIntermixIntersectingGeometry() == 0 && m->GetImageSampleDistance() == 2.5 &&
       m->GetTerminationOpacity() == 0.9,
     "set and get");
   const std::string set = Printed(m);
-  for (const char* line : { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3",
-         "FixedPointNearest: Off", "MidSlices: On", "IntermixIntersectingGeometry: Off",
-         "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9", "AutoAdjustSampleDistances: Off",
-         "MinimumImageSampleDistance: 2", "MaximumImageSampleDistance: 6",
-         "InteractiveSampleDistance: 3", "FinalColorWindow: -0.75", "FinalColorLevel: 0.25" })
+  for (const char* line :
+    { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3", "FixedPointNearest: Off",
+      "MidSlices: On", "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5",
+      "TerminationOpacity: 0.9", "AutoAdjustSampleDistances: Off", "MinimumImageSampleDistance: 2",
+      "MaximumImageSampleDistance: 6", "InteractiveSampleDistance: 3", " SampleDistance: 0.25",
+      "LockSampleDistanceToInputSpacing: On", "FinalColorWindow: -0.75", "FinalColorLevel: 0.25" })
     Check(set.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
   m->SetNumberOfThreads(1000);
   m->SetImageSampleDistance(0.0);
   m->SetTerminationOpacity(2.0);
   m->SetIntermixIntersectingGeometry(5);
-  m->SetInteractiveSampleDistance(0.0);
+  m->SetLockSampleDistanceToInputSpacing(3);
   Check(m->GetNumberOfThreads() == 256 && m->GetImageSampleDistance() == 0.1 &&
       m->GetTerminationOpacity() == 1.0 && m->GetIntermixIntersectingGeometry() == 1 &&
-      m->GetInteractiveSampleDistance() == 0.1,
+      m->GetLockSampleDistanceToInputSpacing() == 1,
     "clamps");
   return failures == 0 ? 0 : 1;
 }
