@@ -245,6 +245,7 @@ struct vtkSliceCastVolumeMapper::Internals
   slicecast::ObjectOrderRenderer Renderer;
   slicecast::RGBAImage Image;
   std::vector<unsigned char> Bytes;
+  std::vector<unsigned char> DoubledBytes; // the window's texture at ImageSampleDistance 1
   std::vector<float> DepthLimits; // IntermixIntersectingGeometry: NDC depth per image pixel
 
   vtkMTimeType VolumeTime = 0;
@@ -711,10 +712,40 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                   "vtkFixedPointVolumeRayCastMapper.");
     return;
   }
-  int size[2] = { w, h };
+  // The helper draws a linearly filtered texture whose coordinates run from its first texel's
+  // centre to its last over the viewport: screen pixel x samples it (x + 1/2)(N - 1)/N texels
+  // from the first centre, between texels. At the viewport's own size (ImageSampleDistance
+  // 1) the image goes as a texture of twice its size, each pixel a 2 x 2 block: screen pixel
+  // x then samples between texels 2x and 2x + 1 (the offset above is 2x + 1 - (x + 1/2)/w,
+  // within [2x, 2x + 1]), which both hold pixel x, so the window shows the engine's image
+  // texel on pixel (SliceCast.NoGLMatchesWindow). Stretched over a larger viewport, it is
+  // drawn as it is.
   int origin[2] = { 0, 0 };
-  this->ImageDisplayHelper->RenderTexture(
-    vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
+  if (w == width && h == height)
+  {
+    std::vector<unsigned char>& doubled = this->Internal->DoubledBytes;
+    const std::vector<unsigned char>& bytes = this->Internal->Bytes;
+    doubled.resize(bytes.size() * 4);
+    const std::size_t rowBytes = std::size_t(w) * 4;
+    for (int t = 0; t < h; ++t)
+    {
+      const unsigned char* in = bytes.data() + t * rowBytes;
+      unsigned char* out = doubled.data() + 2 * t * 2 * rowBytes;
+      for (int s = 0; s < w; ++s)
+        for (int c = 0; c < 4; ++c)
+          out[8 * s + c] = out[8 * s + 4 + c] = in[4 * s + c];
+      std::copy(out, out + 2 * rowBytes, out + 2 * rowBytes);
+    }
+    int size[2] = { 2 * w, 2 * h };
+    this->ImageDisplayHelper->RenderTexture(
+      vol, ren, size, size, size, origin, ImageDepth(ren, vol), doubled.data());
+  }
+  else
+  {
+    int size[2] = { w, h };
+    this->ImageDisplayHelper->RenderTexture(
+      vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
+  }
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }

@@ -1,6 +1,6 @@
 # A render command run twice: with --no-gl and DISPLAY unset (no window, no OpenGL), then
-# through a VTK window; the two PNGs are compared, the --no-gl one resampled as VTK's
-# display helper resamples the window's (TestSliceCastComparePNG --as-displayed, 50 dB).
+# through a VTK window; the two PNGs must agree to 60 dB (the mapper draws the image texel on
+# pixel in the window).
 # For the slicecast tool (SliceCast.Tool.NoGLMatchesWindow) and the Python example
 # (SliceCast.Python.RenderNoGL).
 #
@@ -21,7 +21,7 @@ foreach (step IN ITEMS nogl window)
     message(FATAL_ERROR "the ${step} render failed: ${rc}")
   endif ()
 endforeach ()
-execute_process(COMMAND ${COMPARE} ${OUT}_nogl.png ${OUT}_window.png 50 --as-displayed
+execute_process(COMMAND ${COMPARE} ${OUT}_nogl.png ${OUT}_window.png 60
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}${err}")
 if (NOT rc EQUAL 0)

@@ -1,20 +1,17 @@
 // Compares two PNG files written by the slicecast tool: PSNR >= a floor, both images lit.
-// With --as-displayed, the first image (a --no-gl render) is first resampled the way VTK's
-// display helper resamples the window path's image (see ImageComparison.h).
 //
-// Usage: TestSliceCastComparePNG A.png B.png MIN_PSNR [--as-displayed]
+// Usage: TestSliceCastComparePNG A.png B.png MIN_PSNR
 #include "ImageComparison.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <vector>
 
 int main(int argc, char* argv[])
 {
   if (argc < 4)
   {
-    std::fprintf(stderr, "usage: %s A.png B.png MIN_PSNR [--as-displayed]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s A.png B.png MIN_PSNR\n", argv[0]);
     return 2;
   }
   std::vector<unsigned char> a, b;
@@ -30,8 +27,6 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "sizes differ: %dx%d and %dx%d\n", wa, ha, wb, hb);
     return 1;
   }
-  if (argc > 4 && std::string(argv[4]) == "--as-displayed")
-    a = slicecast::testing::AsDisplayed(a.data(), 3, wa, ha);
   const double psnr = slicecast::testing::PSNR(a, b, wa, ha);
   long litA = 0, litB = 0;
   for (std::size_t i = 0; i < a.size(); ++i)

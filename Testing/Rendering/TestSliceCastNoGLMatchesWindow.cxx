@@ -1,10 +1,8 @@
 // The GL-free path (vtkSliceCastVolumeMapper::RenderImage, what `slicecast render --no-gl`
-// uses) and the window path give the same image. The window path goes through VTK's
-// vtkOpenGLRayCastImageDisplayHelper, which draws the image as a linearly filtered texture
-// whose coordinates run from the first texel centre to the last: each screen pixel x
-// samples the image at (x + 1/2)(N - 1)/N texels. The test applies the same resampling to
-// the GL-free image and then requires near equality (8-bit rounding in the texture unit),
-// and also prints the raw PSNR.
+// uses) and the window path give the same image: at ImageSampleDistance 1 the mapper draws
+// the engine's image texel on pixel through VTK's display helper (which on its own would
+// resample it between texels), so the two agree to 60 dB or more. At ImageSampleDistance 2
+// the half-size image is stretched over the window, a coarser image of the same head.
 //
 // Usage: TestSliceCastNoGLMatchesWindow COLIN27
 #include "ImageComparison.h"
@@ -57,16 +55,23 @@ int main(int argc, char* argv[])
     for (std::size_t i = 0; i < raw.size() / 3; ++i)
       for (int c = 0; c < 3; ++c)
         raw[i * 3 + c] = rgba[i * 4 + c];
-    const double rawPSNR = slicecast::testing::PSNR(raw, shown, w, h);
-    const double psnr =
-      slicecast::testing::PSNR(slicecast::testing::AsDisplayed(rgba, 4, w, h), shown, w, h);
+    const double psnr = slicecast::testing::PSNR(raw, shown, w, h);
     long lit = 0;
     for (unsigned char c : shown)
       lit += c > 8;
-    const bool ok = psnr >= 50.0 && lit > long(w) * h / 10;
-    std::printf("azimuth %.0f: window vs GL-free %.2f dB raw, %.2f dB after the display "
-                "helper's resampling (floor 50), %ld lit channels: %s\n",
-      azimuth, rawPSNR, psnr, lit, ok ? "ok" : "FAIL");
+    bool ok = psnr >= 60.0 && lit > long(w) * h / 10;
+    std::printf("azimuth %.0f: window vs GL-free %.2f dB (floor 60), %ld lit channels: %s\n",
+      azimuth, psnr, lit, ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+    mapper->SetImageSampleDistance(2.0);
+    mapper->AutoAdjustSampleDistancesOff();
+    window->Render();
+    const double coarse = slicecast::testing::PSNR(shown, slicecast::ReadPixels(window), w, h);
+    mapper->SetImageSampleDistance(1.0);
+    mapper->AutoAdjustSampleDistancesOn();
+    ok = coarse > 25.0 && coarse < 50.0;
+    std::printf("azimuth %.0f: ImageSampleDistance 2, stretched: %.2f dB against it: %s\n", azimuth,
+      coarse, ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;
