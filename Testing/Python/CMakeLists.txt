@@ -14,6 +14,8 @@ slicecast_python_test(SliceCast.Python.Mapper ${CMAKE_CURRENT_SOURCE_DIR}/test_m
   ${SLICECAST_COLIN27})
 slicecast_python_test(SliceCast.Python.SwapMapper ${CMAKE_CURRENT_SOURCE_DIR}/test_swap_mapper.py
   ${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py ${CMAKE_CURRENT_BINARY_DIR}/Temporary)
+# VTK's fixed-point grid, in its spirit: the same script with either mapper class.
+slicecast_python_test(SliceCast.Python.FixedPointGrid ${CMAKE_CURRENT_SOURCE_DIR}/test_fixed_point_grid.py)
 # The interactive example in its smoke mode: a window, a drag sent through the interactor.
 slicecast_python_test(SliceCast.Python.View ${PROJECT_SOURCE_DIR}/Examples/Python/view_head.py
   ${SLICECAST_COLIN27} --smoke --size 301)
