@@ -23,7 +23,8 @@ namespace slicecast
 bool ParsePreset(const std::string& name, Preset& preset)
 {
   for (Preset p : { Preset::MRISkin, Preset::CTSkin, Preset::CTBone, Preset::CTBoneSkin,
-         Preset::PhantomBone, Preset::PhantomSkin })
+         Preset::PhantomBone, Preset::PhantomSkin, Preset::MRISteep, Preset::CTBoneSteep,
+         Preset::Plates, Preset::PlatesGradient })
   {
     if (name == PresetName(p))
     {
@@ -44,6 +45,10 @@ const char* PresetName(Preset preset)
     case Preset::CTBoneSkin: return "ct-boneskin";
     case Preset::PhantomBone: return "phantom-bone";
     case Preset::PhantomSkin: return "phantom-skin";
+    case Preset::MRISteep: return "mri-steep";
+    case Preset::CTBoneSteep: return "ct-bone-steep";
+    case Preset::Plates: return "plates";
+    case Preset::PlatesGradient: return "plates-gradient";
   }
   return "mri-skin";
 }
@@ -136,12 +141,53 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(Preset preset, bool linear)
       color->AddRGBPoint(1000, 0.95, 0.7, 0.55);
       color->AddRGBPoint(2400, 1.0, 1.0, 0.95);
       break;
+    case Preset::MRISteep: // 255 levels: 0 to 0.8 over 5 (2 %), at the scalp
+      opacity->AddPoint(0, 0.0);
+      opacity->AddPoint(60, 0.0);
+      opacity->AddPoint(65, 0.8);
+      opacity->AddPoint(255, 0.8);
+      color->AddRGBPoint(0, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(60, 0.85, 0.6, 0.45);
+      color->AddRGBPoint(255, 1.0, 0.95, 0.9);
+      break;
+    case Preset::CTBoneSteep: // the CT head's 4000 HU: 0 to 0.9 over 80 (2 %)
+      opacity->AddPoint(-1024, 0.0);
+      opacity->AddPoint(400, 0.0);
+      opacity->AddPoint(480, 0.9);
+      opacity->AddPoint(3071, 0.9);
+      color->AddRGBPoint(-1024, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(400, 0.9, 0.8, 0.65);
+      color->AddRGBPoint(3071, 1.0, 1.0, 1.0);
+      break;
+    case Preset::Plates:
+    case Preset::PlatesGradient:
+      opacity->AddPoint(0, 0.0);
+      opacity->AddPoint(20, 0.0);
+      opacity->AddPoint(200, 0.5);
+      opacity->AddPoint(255, 0.5);
+      color->AddRGBPoint(0, 0.0, 0.0, 0.0);
+      color->AddRGBPoint(100, 0.9, 0.5, 0.2);
+      color->AddRGBPoint(200, 1.0, 0.9, 0.6);
+      color->AddRGBPoint(255, 1.0, 0.9, 0.6);
+      break;
   }
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
   property->ShadeOff();
+  if (preset == Preset::PlatesGradient)
+  {
+    // The edges of the plates: gradient opacity from nothing at flat values to full at a
+    // magnitude of a quarter of the range over a voxel.
+    auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    gradient->AddPoint(0, 0.0);
+    gradient->AddPoint(10, 0.0);
+    gradient->AddPoint(60, 1.0);
+    gradient->AddPoint(255, 1.0);
+    property->SetGradientOpacity(gradient);
+    property->ShadeOn();
+  }
   return property;
 }
 
@@ -192,6 +238,39 @@ void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, doubl
   camera->OrthogonalizeViewUp();
   camera->Zoom(zoom);
   renderer->ResetCameraClippingRange(bounds);
+}
+
+vtkSmartPointer<vtkImageData> MakePlates()
+{
+  constexpr int n = 128;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  // A structure of one voxel's thickness at signed distance d from its middle: 200 over
+  // |d| <= 0.5, falling linearly to 0 at |d| = 1.5 (an ideal one-voxel slab, sampled with
+  // the voxels' own footprint).
+  auto slab = [](double d) {
+    d = std::abs(d);
+    return d <= 0.5 ? 1.0 : (d < 1.5 ? 1.5 - d : 0.0);
+  };
+  const double c = (n - 1) / 2.0, inv3 = 1.0 / std::sqrt(3.0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = i - c, y = j - c, z = k - c;
+        double w = 0.0;
+        w = std::max(w, slab(z - 20.0));                                // perpendicular to z
+        w = std::max(w, slab((x + y + z) * inv3 + 25.0));               // oblique
+        w = std::max(w, slab(x - 40.0));                                // perpendicular to x
+        w = std::max(w, slab(std::sqrt(x * x + y * y + z * z) - 30.0)); // a shell
+        const bool inside = std::abs(x) < 55 && std::abs(y) < 55 && std::abs(z) < 55;
+        v[(std::size_t(k) * n + j) * n + i] =
+          inside ? static_cast<unsigned char>(200.0 * w + 0.5) : 0;
+      }
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> MakePhantom(int shrink)

@@ -28,7 +28,12 @@ enum class Preset
   CTBone,
   CTBoneSkin,  // opaque bone under translucent skin (the paper's BONESKIN)
   PhantomBone, // the Visible-Human-sized phantom's bone (VHBONE)
-  PhantomSkin  // the phantom's skin (VHSKIN)
+  PhantomSkin, // the phantom's skin (VHSKIN)
+  // What slice sampling aliases (the quality cases of the benchmark):
+  MRISteep,      // T1 MRI: a ramp over 2 % of the range, from nothing to nearly opaque
+  CTBoneSteep,   // Hounsfield units: bone by a ramp over 2 % of the range
+  Plates,        // MakePlates: its one-voxel plates and shells, translucent
+  PlatesGradient // the same, shaded, with gradient opacity (edges only)
 };
 bool ParsePreset(const std::string& name, Preset& preset);
 const char* PresetName(Preset preset);
@@ -36,7 +41,8 @@ const char* PresetName(Preset preset);
 /// (Hounsfield units), MRI skin otherwise.
 Preset DefaultPreset(vtkImageData* image);
 
-/// A property for `preset`, with linear or nearest interpolation, unshaded.
+/// A property for `preset`, with linear or nearest interpolation; unshaded but for
+/// PlatesGradient.
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(Preset preset, bool linear);
 
 enum class MapperKind
@@ -61,6 +67,12 @@ void SetupCamera(vtkRenderer* renderer, vtkVolume* volume, double azimuth, doubl
 /// fat, soft tissue) along z, a skull, a spine, ribs and two leg bones, with noise. Values:
 /// air 0, skin about 950, tissue about 1050, bone 1500 to 2300.
 vtkSmartPointer<vtkImageData> MakePhantom(int shrink = 1);
+
+/// One-voxel-thick structures, 128^3 unsigned char at 1 mm: a plate perpendicular to z, an
+/// oblique plate (normal (1, 1, 1)), a plate perpendicular to x, and a spherical shell of
+/// radius 30, all of value 200 on 0, with their edges blurred over a voxel (trilinear
+/// footprints of ideal planes). What samples taken only on slices miss or alias.
+vtkSmartPointer<vtkImageData> MakePlates();
 
 /// A render window of the given size (offscreen when asked) with one renderer, black
 /// background, holding `volume`.

@@ -52,6 +52,7 @@ struct BenchCase
   std::string Name, Data, Description;
   Preset TransferFunction;
   std::vector<std::array<int, 2>> Sizes; // empty: the options' square sizes
+  double Elevation = 15.0;               // of the orbit, degrees
 };
 
 std::vector<BenchCase> AllCases(const BenchOptions& o)
@@ -68,6 +69,13 @@ std::vector<BenchCase> AllCases(const BenchOptions& o)
     { "ENGINE", ct, "CT head, bone alone (dense, opaque)", Preset::CTBone, {} },
     { "VHBONE", "phantom", "Visible-Human-sized phantom, bone", Preset::PhantomBone, vh },
     { "VHSKIN", "phantom", "Visible-Human-sized phantom, skin", Preset::PhantomSkin, vh },
+    // What samples taken only on slices miss (issue 13): steep ramps, one-voxel structures,
+    // gradient opacity, views oblique in two axes.
+    { "STEEP", colin, "MRI head, a ramp over 2 % of the range", Preset::MRISteep, {}, 35.0 },
+    { "CTSTEEP", ct, "CT head (16-bit), bone by a ramp over 2 %", Preset::CTBoneSteep, {}, 35.0 },
+    { "PLATES", "plates", "one-voxel plates and a shell, translucent", Preset::Plates, {}, 35.0 },
+    { "GOPLATES", "plates", "the plates shaded, gradient opacity", Preset::PlatesGradient, {},
+      35.0 },
   };
 }
 
@@ -132,7 +140,43 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
 }
 
 const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid",
-  "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
+  "slicecast-sd0.5", "slicecast-sd0.25", "fixedpoint", "octree3d", "volpack-dynamic",
+  "volpack-classified" };
+
+// The SampleDistance of a RenderImage renderer's name ("slicecast-sd0.5"); 0 for the others.
+double NamedSampleDistance(const std::string& name)
+{
+  const std::string prefix = "slicecast-sd";
+  return name.rfind(prefix, 0) == 0 ? std::stod(name.substr(prefix.size())) : 0.0;
+}
+
+// Whether the engine's fine reference (RenderReference, unshaded) can stand for the case's
+// property; shaded cases and gradient opacity are compared with the fixed-point mapper at
+// SampleDistance 0.1 instead.
+bool EngineReferenceFits(vtkVolumeProperty* property)
+{
+  if (property->GetShade())
+  {
+    return false;
+  }
+  // The fixed-point mapper's GetGradientOpacity stores a default function of constant 1,
+  // which is no gradient opacity at all.
+  vtkPiecewiseFunction* gradient = property->GetStoredGradientOpacity();
+  if (property->GetDisableGradientOpacity() || !gradient)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < gradient->GetSize(); ++i)
+  {
+    gradient->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -164,9 +208,12 @@ bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height,
 {
   std::string error;
   ProgressBar loading("loading " + bc.Name);
-  c.Image = bc.Data == "phantom"
-    ? MakePhantom(o.PhantomShrink)
-    : ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
+  if (bc.Data == "phantom")
+    c.Image = MakePhantom(o.PhantomShrink);
+  else if (bc.Data == "plates")
+    c.Image = MakePlates();
+  else
+    c.Image = ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
   loading.Clear();
   if (!c.Image)
   {
@@ -210,24 +257,41 @@ struct SizeSetup
 };
 
 // The renderer's camera for view `view` of the orbit.
-vtkCamera* OrbitCamera(const CaseSetup& c, const BenchOptions& o, int view)
+vtkCamera* OrbitCamera(const CaseSetup& c, const BenchCase& bc, const BenchOptions& o, int view)
 {
-  SetupCamera(c.Renderer, c.Volume, view * 360.0 / o.Views, 15.0, true);
+  SetupCamera(c.Renderer, c.Volume, view * 360.0 / o.Views, bc.Elevation, true);
   return c.Renderer->GetActiveCamera();
 }
 
-void RenderReferences(const CaseSetup& c, const BenchOptions& o, SizeSetup& size)
+void RenderReferences(
+  const CaseSetup& c, const BenchCase& bc, const BenchOptions& o, SizeSetup& size)
 {
+  const bool engine = EngineReferenceFits(c.Volume->GetProperty());
   for (int view = 0; view < std::min(o.ReferenceViews, o.Views); ++view)
   {
-    const Camera camera = vtkSliceCastEngineAccess::ToEngineCamera(
-      OrbitCamera(c, o, view), size.Width, size.Height, double(size.Width) / size.Height);
-    RGBAImage reference;
+    vtkCamera* cam = OrbitCamera(c, bc, o, view);
     const auto start = std::chrono::steady_clock::now();
-    RenderReference(*size.Scene, camera, reference, 0.1, 0);
-    size.References.push_back(ToRGB(reference));
-    std::printf("   reference %s view %d: %.1f s\n", size.Text.c_str(), view,
-      MillisecondsSince(start) / 1000.0);
+    if (engine)
+    {
+      const Camera camera = vtkSliceCastEngineAccess::ToEngineCamera(
+        cam, size.Width, size.Height, double(size.Width) / size.Height);
+      RGBAImage reference;
+      RenderReference(*size.Scene, camera, reference, 0.1, 0);
+      size.References.push_back(ToRGB(reference));
+    }
+    else
+    {
+      const float sd = c.Fixed->GetSampleDistance();
+      c.Volume->SetMapper(c.Fixed);
+      c.Fixed->SetSampleDistance(0.1f);
+      c.Window->Render();
+      size.References.push_back(ReadPixels(c.Window));
+      c.Fixed->SetSampleDistance(sd);
+      c.Volume->SetMapper(c.Ours);
+    }
+    std::printf("   reference (%s) %s view %d: %.1f s\n",
+      engine ? "engine, 0.1 voxel" : "fixed-point mapper, SampleDistance 0.1", size.Text.c_str(),
+      view, MillisecondsSince(start) / 1000.0);
     std::fflush(stdout);
   }
 }
@@ -254,12 +318,16 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
     if (keepImage)
       rgb = ReadPixels(c.Window);
   }
-  else if (name == "slicecast-nogl" || name == "slicecast-mid")
+  else if (name == "slicecast-nogl" || name == "slicecast-mid" || NamedSampleDistance(name) > 0)
   {
     auto out = vtkSmartPointer<vtkImageData>::New();
+    const float sd = c.Ours->GetSampleDistance();
     c.Ours->SetMidSlices(name == "slicecast-mid");
+    if (NamedSampleDistance(name) > 0)
+      c.Ours->SetSampleDistance(static_cast<float>(NamedSampleDistance(name)));
     c.Ours->RenderImage(c.Volume, cam, w, h, out);
     c.Ours->SetMidSlices(false);
+    c.Ours->SetSampleDistance(sd);
     result.Milliseconds = MillisecondsSince(start);
     if (keepImage)
     {
@@ -343,7 +411,7 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
         {
           const bool referenced = view >= 0 && view < int(size.References.size());
           const TimedView frame = RenderView(
-            c, size, name, threads, OrbitCamera(c, o, std::max(view, 0)), referenced, octree3d);
+            c, size, name, threads, OrbitCamera(c, bc, o, std::max(view, 0)), referenced, octree3d);
           bar.Update(double(++framesDone) / frames,
             name + ", round " + std::to_string(round + 1) + "/" + std::to_string(o.Rounds));
           if (view < 0)
@@ -438,7 +506,12 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
   c.footer(
     "renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-mid (RenderImage, "
     "MidSlices on),\n"
-    "fixedpoint, octree3d, volpack-dynamic, volpack-classified.\n"
+    "slicecast-sd0.5 and slicecast-sd0.25 (RenderImage, SampleDistance 0.5 or 0.25), fixedpoint, "
+    "octree3d,\n"
+    "volpack-dynamic, volpack-classified.\n"
+    "The reference is the engine's fine ray caster (0.1 voxel steps) for unshaded cases and the "
+    "fixed-point\n"
+    "mapper at SampleDistance 0.1 for shaded ones or with gradient opacity.\n"
     "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
     "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
     "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"
@@ -473,7 +546,7 @@ int RunBench(const BenchOptions& o)
       size.Scene = vtkSliceCastEngineAccess::PrepareScene(c.Ours, c.Volume);
       if (!size.Scene)
         return 1;
-      RenderReferences(c, o, size);
+      RenderReferences(c, bc, o, size);
       for (const BenchRow& r : MeasureSize(c, size, bc, o, renderers))
       {
         rows.push_back(r);

@@ -15,7 +15,8 @@ foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
   endif ()
 endforeach ()
 file(STRINGS ${OUT}/bench.jsonl lines)
-foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-mid fixedpoint octree3d volpack-dynamic volpack-classified)
+foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-mid slicecast-sd0.5 slicecast-sd0.25
+    fixedpoint octree3d volpack-dynamic volpack-classified)
   set(found FALSE)
   foreach (line IN LISTS lines)
     if (line MATCHES "\"renderer\":\"${renderer}\".*\"median_ms\":[0-9.]+.*\"psnr\":[0-9.]+")
@@ -46,4 +47,24 @@ if (NOT count EQUAL 1)
 endif ()
 if (NOT lines MATCHES "\"renderer\":\"slicecast-nogl\".*\"psnr\":null")
   message(FATAL_ERROR "expected slicecast-nogl without a PSNR: ${lines}")
+endif ()
+
+# The synthetic quality cases: the unshaded plates are compared with the engine's fine
+# reference (the fixed-point mapper's stored default gradient opacity of constant 1 is no
+# gradient opacity), the shaded ones with gradient opacity with the fixed-point mapper.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases PLATES GOPLATES --sizes 64 --threads 1
+    --views 1 --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "slicecast bench --cases PLATES GOPLATES failed: ${rc}\n${out}${err}")
+endif ()
+if (NOT out MATCHES "== PLATES[^\n]*\n   reference \\(engine" OR
+    NOT out MATCHES "== GOPLATES[^\n]*\n   reference \\(fixed-point mapper")
+  message(FATAL_ERROR "wrong references:\n${out}")
+endif ()
+file(STRINGS ${OUT}/bench.jsonl lines)
+list(LENGTH lines count)
+if (NOT count EQUAL 4 OR NOT lines MATCHES "\"case\":\"GOPLATES\".*\"psnr\":[0-9.]+")
+  message(FATAL_ERROR "expected four compared lines: ${lines}")
 endif ()
