@@ -164,8 +164,8 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   }
 
   // 3. The other blend modes.
-  this->Projection = IntensityProjection(
-    settings.Blend, scene.Transfer(), scene.Mapping(), settings.AverageLo, settings.AverageHi);
+  this->Projection = IntensityProjection(settings.Blend, scene.Transfer(), scene.Mapping(),
+    settings.AverageLo - scene.ChannelOffset(0), settings.AverageHi - scene.ChannelOffset(0));
   this->Extremes =
     channels > 1 && extreme ? std::make_unique<ChannelExtremes>(scene, settings.Blend) : nullptr;
 

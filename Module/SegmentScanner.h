@@ -33,8 +33,9 @@ namespace slicecast
 /// hold for every pixel and are left out.
 /// VTK's cropping regions in index space: two planes per axis, Planes[2a] <= Planes[2a + 1],
 /// cut the volume into 27 regions, region (i, j, k) (i along x) drawn when bit i + 3j + 9k of
-/// Flags is set. Along an axis, region 0 is below the first plane, 1 from it up to the second,
-/// 2 from the second on, half-open like the slice segments, so that a point belongs to one.
+/// Flags is set. Along an axis, region 0 is below the first plane, 1 from it up to and with
+/// the second, [lo, hi] (as the fixed-point mapper keeps it: the voxel slices on both planes
+/// belong to the middle), 2 beyond the second, so that a point belongs to one.
 struct Cropping
 {
   bool On = false;
@@ -44,15 +45,23 @@ struct Cropping
   bool Drawn(int i, int j, int k) const { return (this->Flags >> (i + 3 * j + 9 * k)) & 1; }
   int Region(int axis, double x) const
   {
-    return x < this->Planes[2 * axis] ? 0 : (x < this->Planes[2 * axis + 1] ? 1 : 2);
+    return x < this->Planes[2 * axis] ? 0 : (x <= this->Planes[2 * axis + 1] ? 1 : 2);
   }
-  /// Region r of an axis, [lo, hi), clipped to [from, to).
+  /// The boundary between regions p and p + 1 of an axis as the start of a half-open
+  /// interval: the lower plane, or the next number above the upper one (region 1 ends with
+  /// it), so that the slices of region 1 are those from ceil(lo) to ceil(Bound(a, 1)).
+  double Bound(int axis, int p) const
+  {
+    const double x = this->Planes[2 * axis + p];
+    return p == 0 ? x : std::nextafter(x, HUGE_VAL);
+  }
+  /// Region r of an axis, [Bound(r - 1), Bound(r)), clipped to [from, to).
   void Clip(int axis, int r, double& from, double& to) const
   {
     if (r > 0)
-      from = std::max(from, this->Planes[2 * axis + r - 1]);
+      from = std::max(from, this->Bound(axis, r - 1));
     if (r < 2)
-      to = std::min(to, this->Planes[2 * axis + r]);
+      to = std::min(to, this->Bound(axis, r));
   }
 };
 

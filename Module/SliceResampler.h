@@ -118,7 +118,9 @@ public:
     , Last(m.TableSize - 1)
   {
   }
-  /// Clamps before converting (the AVX2 kernel does the same with min and max).
+  /// Clamps before converting (the AVX2 kernel does the same with min and max). An x that is
+  /// NaN although the value is not (an infinity times a scale of zero) takes entry 0, as
+  /// _mm256_max_ps(x, 0) gives 0: std::max(0, x) returns its first argument when x is NaN.
   template <class T>
   int operator()(float value) const
   {
@@ -127,7 +129,7 @@ public:
       return -1;
     }
     const float x = value * this->Scale + this->Bias;
-    return static_cast<int>(std::min(std::max(x, 0.0f), static_cast<float>(this->Last)));
+    return static_cast<int>(std::min(std::max(0.0f, x), static_cast<float>(this->Last)));
   }
 
   float ScaleOf() const { return this->Scale; }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace slicecast
 {
@@ -85,10 +86,32 @@ enum class ComponentMode
   RGBA
 };
 
-/// The smallest and largest non-NaN scalar of the volume's component; {0, 0} when it has none.
+/// The smallest and largest finite scalar of the volume's component (NaN and infinities left
+/// out); {0, 0} when it has none.
 std::array<double, 2> ScalarRange(const Volume& volume);
 
-/// Number of NaN voxels (always 0 for integer types). Samples that touch them are transparent.
-std::size_t CountNaN(const Volume& volume);
+/// The voxels of the volume's component that are not finite (always none for integer types).
+struct NonFiniteCount
+{
+  std::size_t NaN = 0;      // samples that touch them are transparent
+  std::size_t Infinite = 0; // +Inf and -Inf: they take the classification table's ends
+};
+NonFiniteCount CountNonFinite(const Volume& volume);
+
+/// A copy of a floating-point volume's scalars, every component's +Inf and -Inf replaced by
+/// the component's largest and smallest finite value (0 when it has none), so that
+/// interpolation next to them stays finite; returns the volume over the copy. A volume with
+/// no infinities is returned as it is and `storage` left empty.
+Volume WithoutInfinities(const Volume& volume, std::vector<unsigned char>& storage);
+
+/// Samples are interpolated in float32, which cannot tell apart values of the wide types
+/// that lie far from zero (1e9 + [0, 200] as double or int32, uint32 above 4e9, int64 above
+/// 1e12). For such a volume: a float32 copy of every component less its smallest value
+/// (`offsets`, in the data's units), whose values float32 holds to the table's precision;
+/// returns the volume over the copy. Any other volume is returned as it is, with `storage`
+/// left empty and offsets of 0. A component needs it when its integers exceed 2^24 in
+/// magnitude, or when double values lie more than 256 of their ranges from zero.
+Volume RelativeToSmallest(
+  const Volume& volume, std::vector<unsigned char>& storage, std::array<double, 4>& offsets);
 
 } // namespace slicecast

@@ -27,6 +27,8 @@ bool VolumeScene::SetVolume(
       *why = reason;
     }
     this->Data = Volume{};
+    this->FiniteCopy.clear();
+    this->RelativeCopy.clear();
     return false;
   };
   if (!volume.Scalars)
@@ -56,19 +58,28 @@ bool VolumeScene::SetVolume(
   // Channel 0 (the component whose opacity decides), then the others.
   const int first =
     mode == ComponentMode::ColorAndOpacity ? 1 : (mode == ComponentMode::RGBA ? 3 : 0);
-  this->Data = volume.OfComponent(first);
+  // Infinities counted in the caller's volume, then replaced in a private copy.
+  const Volume finite = WithoutInfinities(volume, this->FiniteCopy);
+  // Wide types far from zero: a float copy relative to each component's smallest value.
+  std::array<double, 4> offsets;
+  const Volume source = RelativeToSmallest(finite, this->RelativeCopy, offsets);
+  this->Data = source.OfComponent(first);
+  this->Offset = offsets[first];
   const std::array<double, 2> range = ScalarRange(this->Data);
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
-  this->NaNs = CountNaN(this->Data);
+  this->NonFinite = CountNonFinite(volume.OfComponent(first));
   this->Tree.Build(this->Data, this->Map, leafSize);
   for (int k = 1; k < volume.Components; ++k)
   {
     Channel c;
     // Independent: components 1, 2, 3; ColorAndOpacity: component 0; RGBA: components 0, 1, 2.
-    c.View = volume.OfComponent(mode == ComponentMode::Independent ? k : k - 1);
+    c.View = source.OfComponent(mode == ComponentMode::Independent ? k : k - 1);
+    c.Offset = offsets[c.View.Component];
     const std::array<double, 2> r = ScalarRange(c.View);
     c.Map = ScalarMapping::ForRange(volume.Type, r[0], r[1]);
-    this->NaNs += CountNaN(c.View);
+    const NonFiniteCount other = CountNonFinite(volume.OfComponent(c.View.Component));
+    this->NonFinite.NaN += other.NaN;
+    this->NonFinite.Infinite += other.Infinite;
     if (mode == ComponentMode::Independent)
       c.Tree.Build(c.View, c.Map, leafSize);
     this->Extra.push_back(std::move(c));
@@ -97,7 +108,15 @@ const GradientField& VolumeScene::ChannelGradients(int k, int threads) const
   GradientField& field = this->ChannelFields[k - 1];
   if (!field.IsBuilt() && this->Extra[k - 1].View.IsRenderable())
   {
-    field.Build(this->Extra[k - 1].View, threads);
+    try
+    {
+      field.Build(this->Extra[k - 1].View, threads);
+    }
+    catch (...)
+    {
+      field = GradientField{};
+      throw;
+    }
   }
   return field;
 }
@@ -107,9 +126,24 @@ const GradientField& VolumeScene::Gradients(int threads) const
   const std::lock_guard<std::mutex> lock(this->GradientLock);
   if (!this->Field.IsBuilt() && this->Data.IsRenderable())
   {
-    this->Field.Build(this->Data, threads);
+    try
+    {
+      this->Field.Build(this->Data, threads);
+    }
+    catch (...)
+    {
+      this->Field = GradientField{}; // not half built: the next frame tries again
+      throw;
+    }
   }
   return this->Field;
+}
+
+void VolumeScene::ReleaseGradients()
+{
+  const std::lock_guard<std::mutex> lock(this->GradientLock);
+  this->Field = GradientField{};
+  this->ChannelFields = {};
 }
 
 bool VolumeScene::SetTransferFunctions(

@@ -58,6 +58,18 @@ public:
   {
     return k == 0 ? this->Map : this->Extra[k - 1].Map;
   }
+  /// What the scene's values of channel k lie below the data's: 0, or for wide types far
+  /// from zero the component's smallest value (RelativeToSmallest). A sample's value plus it
+  /// is the data's value; the channel's mapping spans the values less it.
+  double ChannelOffset(int k) const { return k == 0 ? this->Offset : this->Extra[k - 1].Offset; }
+  /// Channel k's mapping in the data's units (the transfer function is sampled over it).
+  ScalarMapping ChannelMappingInData(int k) const
+  {
+    ScalarMapping m = this->ChannelMapping(k);
+    m.Minimum += this->ChannelOffset(k);
+    m.Maximum += this->ChannelOffset(k);
+    return m;
+  }
   /// Channel k's transfer function and weight (independent components).
   const TransferFunction& ChannelTransfer(int k) const
   {
@@ -79,7 +91,11 @@ public:
   const Volume& GetVolume() const { return this->Data; }
   const ScalarMapping& Mapping() const { return this->Map; }
   /// NaN voxels of the volume; their samples are transparent.
-  std::size_t NaNVoxels() const { return this->NaNs; }
+  std::size_t NaNVoxels() const { return this->NonFinite.NaN; }
+  /// Infinite voxels of the volume: the tables span the finite range, and +Inf and -Inf take
+  /// their ends (the scene renders a copy of the scalars with each component's infinities
+  /// replaced by its finite extremes: WithoutInfinities).
+  std::size_t InfiniteVoxels() const { return this->NonFinite.Infinite; }
   const MinMaxOctree& Octree() const { return this->Tree; }
   /// The octree whose leaves also cover one voxel around their boxes, and so the samples
   /// halfway to neighbouring slices, for RenderSettings::MidSlices. Built on first use (a
@@ -89,6 +105,8 @@ public:
   /// The gradients of the volume, for shading and gradient opacity: built on first use (with
   /// `threads` threads), under a lock, and kept until the volume changes.
   const GradientField& Gradients(int threads = 1) const;
+  /// Frees the gradients (after an allocation failed, say); the next use builds them again.
+  void ReleaseGradients();
   /// Channel k's gradients (channel 0's are Gradients()), likewise built on first use.
   const GradientField& ChannelGradients(int k, int threads = 1) const;
   const TransferFunction& Transfer() const { return this->Function; }
@@ -97,8 +115,11 @@ public:
 
 private:
   Volume Data;
+  std::vector<unsigned char> FiniteCopy;   // the scalars without infinities, when they had some
+  std::vector<unsigned char> RelativeCopy; // float, less Offset (RelativeToSmallest), or empty
+  double Offset = 0.0;
   ScalarMapping Map;
-  std::size_t NaNs = 0;
+  NonFiniteCount NonFinite;
   MinMaxOctree Tree;
   int LeafSize = DefaultLeafSize;
   mutable std::mutex WideLock;
@@ -113,6 +134,7 @@ private:
   struct Channel
   {
     Volume View;
+    double Offset = 0.0;
     ScalarMapping Map;
     MinMaxOctree Tree;
     TransferFunction Function;

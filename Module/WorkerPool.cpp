@@ -71,6 +71,13 @@ void WorkerPool::Run(
     this->Done.wait(lock, allDone);
   }
   this->Task = nullptr;
+  if (this->Failure)
+  {
+    std::exception_ptr failure = nullptr;
+    std::swap(failure, this->Failure);
+    lock.unlock();
+    std::rethrow_exception(failure);
+  }
 }
 
 // Takes tasks until none is left.
@@ -87,7 +94,19 @@ void WorkerPool::Drain(int thread)
       }
       index = this->Next++;
     }
-    (*this->Task)(index, thread);
+    try
+    {
+      (*this->Task)(index, thread);
+    }
+    catch (...)
+    {
+      // The first failure is kept for Run to rethrow; no further task starts.
+      std::lock_guard<std::mutex> guard(this->Lock);
+      if (!this->Failure)
+        this->Failure = std::current_exception();
+      this->Next = this->Tasks;
+      return;
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -32,7 +33,9 @@ public:
 
   /// task(index, thread): thread is 0 for the caller, 1 .. ThreadCount() - 1 for workers.
   /// `waiting`, when given, is called on the calling thread about every two milliseconds
-  /// once no task is left for it while workers still run theirs.
+  /// once no task is left for it while workers still run theirs. A task that throws (say
+  /// std::bad_alloc) stops the tasks not yet started; once the others have finished, Run
+  /// rethrows the first exception on the calling thread.
   void Run(int tasks, const std::function<void(int, int)>& task,
     const std::function<void()>& waiting = nullptr);
 
@@ -45,6 +48,7 @@ private:
   std::condition_variable Wake, Done;
   const std::function<void(int, int)>* Task = nullptr;
   int Tasks = 0, Next = 0, Busy = 0;
+  std::exception_ptr Failure;
   unsigned Generation = 0;
   bool Stop = false;
 };

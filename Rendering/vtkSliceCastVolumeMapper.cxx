@@ -8,6 +8,7 @@
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -25,7 +26,10 @@
 #include "Renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -33,6 +37,9 @@ vtkStandardNewMacro(vtkSliceCastVolumeMapper);
 
 namespace
 {
+
+// The largest image RenderImage makes: vtkImageData counts its points in int.
+constexpr long long MaximumImagePixels = std::numeric_limits<int>::max();
 
 bool ToScalarType(int vtkType, slicecast::ScalarType& type)
 {
@@ -81,6 +88,18 @@ slicecast::Camera EngineCamera(vtkCamera* cam, int width, int height, double asp
 
 // True when a gradient opacity function has no effect: absent, or 1 everywhere (the
 // default that vtkVolumeProperty creates on first use).
+// A clipping plane the engine can use: a finite, non-zero normal through a finite origin.
+bool UsablePlane(vtkPlane* plane)
+{
+  double n[3], o[3];
+  plane->GetNormal(n);
+  plane->GetOrigin(o);
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(n[i]) || !std::isfinite(o[i]))
+      return false;
+  return n[0] != 0.0 || n[1] != 0.0 || n[2] != 0.0;
+}
+
 bool IsConstantOne(vtkPiecewiseFunction* f)
 {
   if (!f)
@@ -125,6 +144,13 @@ slicecast::TransferFunction SampleTransferFunction(vtkVolumeProperty* property, 
   {
     property->GetRGBTransferFunction(index)->GetTable(lo, hi, n, &tf.Color[0].x);
   }
+  // Functions may hold values outside [0, 1] (a colour of 1.5); VTK's mappers clamp them, so
+  // that the premultiplied colour never exceeds the opacity.
+  for (int i = 0; i < n; ++i)
+  {
+    tf.Color[i] = glm::clamp(tf.Color[i], 0.0f, 1.0f);
+    tf.Opacity[i] = std::clamp(tf.Opacity[i], 0.0f, 1.0f);
+  }
   tf.UnitDistance = property->GetScalarOpacityUnitDistance(index);
   // Gradient opacity, when on, over magnitudes [0, range / 4] in 256 entries, as the
   // fixed-point mapper samples it (GradientField's magnitude codes).
@@ -139,6 +165,8 @@ slicecast::TransferFunction SampleTransferFunction(vtkVolumeProperty* property, 
     else
       std::fill(tf.GradientOpacity.begin(), tf.GradientOpacity.end(),
         static_cast<float>(go->GetValue(0.0)));
+    for (float& g : tf.GradientOpacity)
+      g = std::clamp(g, 0.0f, 1.0f);
   }
   return tf;
 }
@@ -260,6 +288,7 @@ struct vtkSliceCastVolumeMapper::Internals
   int OctreeBuilds = 0;
   int TransferFunctionBuilds = 0;
   bool Aborted = false; // the last RenderFrame was stopped by the render window's abort flag
+  std::atomic<bool> AbortRequested{ false }; // AbortRender, until the frame stops
 };
 
 vtkSliceCastVolumeMapper::vtkSliceCastVolumeMapper()
@@ -400,6 +429,13 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
       << " is not supported: composite, maximum, minimum, additive and average intensity are.");
     return false;
   }
+  if (blend == slicecast::BlendMode::Average &&
+    (std::isnan(this->AverageIPScalarRange[0]) || std::isnan(this->AverageIPScalarRange[1])))
+  {
+    vtkErrorMacro("The average blend mode needs an AverageIPScalarRange of numbers; it is ("
+      << this->AverageIPScalarRange[0] << ", " << this->AverageIPScalarRange[1] << ").");
+    return false;
+  }
   if (components > 1 &&
     (blend == slicecast::BlendMode::Additive || blend == slicecast::BlendMode::Average))
   {
@@ -420,10 +456,37 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
   int voxels[3];
   for (int a = 0; a < 3; ++a)
     voxels[a] = cellFlag ? std::max(dims[a] - 1, 1) : dims[a];
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 ||
-    scalars->GetNumberOfTuples() < vtkIdType(voxels[0]) * voxels[1] * voxels[2])
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
   {
     vtkErrorMacro("The input's extent is empty.");
+    return false;
+  }
+  const vtkIdType needed = vtkIdType(voxels[0]) * voxels[1] * voxels[2];
+  if (scalars->GetNumberOfTuples() < needed)
+  {
+    vtkErrorMacro("The input's scalar array is too short: "
+      << scalars->GetNumberOfTuples() << " tuples for " << voxels[0] << " x " << voxels[1] << " x "
+      << voxels[2] << (cellFlag ? " cells." : " points."));
+    return false;
+  }
+  double spacing[3];
+  input->GetSpacing(spacing);
+  if (!std::isfinite(spacing[0]) || !std::isfinite(spacing[1]) || !std::isfinite(spacing[2]) ||
+    spacing[0] == 0.0 || spacing[1] == 0.0 || spacing[2] == 0.0)
+  {
+    vtkErrorMacro("The input's spacing (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+                                          << ") is invalid: each must be finite and non-zero.");
+    return false;
+  }
+  const double* origin = input->GetOrigin();
+  const double* direction = input->GetDirectionMatrix()->GetData();
+  bool finite = std::isfinite(origin[0]) && std::isfinite(origin[1]) && std::isfinite(origin[2]);
+  for (int i = 0; i < 9; ++i)
+    finite = finite && std::isfinite(direction[i]);
+  if (!finite || !(std::abs(input->GetDirectionMatrix()->Determinant()) > 1e-12))
+  {
+    vtkErrorMacro("The input's origin or direction matrix is invalid: the origin must be finite "
+                  "and the direction matrix invertible.");
     return false;
   }
   if (cellFlag && (dims[0] < 3 || dims[1] < 3 || dims[2] < 3))
@@ -464,21 +527,60 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     {
       vtkErrorMacro("Cannot render this volume: " << why << ".");
     }
-    else if (in.Scene.NaNVoxels() > 0)
+    else
     {
-      vtkWarningMacro("The input has " << in.Scene.NaNVoxels()
-                                       << " NaN scalars; samples that touch them are transparent.");
+      if (in.Scene.NaNVoxels() > 0)
+      {
+        vtkWarningMacro("The input has "
+          << in.Scene.NaNVoxels() << " NaN scalars; samples that touch them are transparent.");
+      }
+      if (in.Scene.InfiniteVoxels() > 0)
+      {
+        vtkWarningMacro("The input has "
+          << in.Scene.InfiniteVoxels()
+          << " infinite scalars; the transfer functions' tables span the finite range "
+             "and infinities take their ends.");
+      }
     }
   }
   if (!in.VolumeValid)
   {
     return false;
   }
-  // Warnings about the settings, once per change of the property or the mapper.
-  const vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
+  // Warnings about the settings, once per change of the property, the mapper or a clipping
+  // plane.
+  vtkMTimeType settingsTime = std::max(property->GetMTime(), this->GetMTime());
+  if (this->ClippingPlanes)
+  {
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+      settingsTime = std::max(settingsTime, plane->GetMTime());
+  }
   if (settingsTime != in.WarnedPropertyTime)
   {
     in.WarnedPropertyTime = settingsTime;
+    if (this->ClippingPlanes)
+    {
+      vtkCollectionSimpleIterator it;
+      this->ClippingPlanes->InitTraversal(it);
+      int index = 0;
+      while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+      {
+        if (!UsablePlane(plane))
+        {
+          double n[3], o[3];
+          plane->GetNormal(n);
+          plane->GetOrigin(o);
+          vtkWarningMacro("Clipping plane " << index << " (normal " << n[0] << ", " << n[1] << ", "
+                                            << n[2] << ", origin " << o[0] << ", " << o[1] << ", "
+                                            << o[2]
+                                            << ") is ignored: its normal must be finite "
+                                               "and non-zero, its origin finite.");
+        }
+        ++index;
+      }
+    }
     if (this->ClippingPlanes &&
       this->ClippingPlanes->GetNumberOfItems() > slicecast::MaximumClipPlanes)
     {
@@ -499,16 +601,16 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
     if (mode == slicecast::ComponentMode::Independent)
       for (int k = 0; k < components; ++k)
       {
-        functions.push_back(SampleTransferFunction(property, k, scene.ChannelMapping(k)));
+        functions.push_back(SampleTransferFunction(property, k, scene.ChannelMappingInData(k)));
         weights.push_back(static_cast<float>(property->GetComponentWeight(k)));
       }
     else
     {
       functions.push_back(
-        SampleTransferFunction(property, 0, scene.ChannelMapping(0), false, true));
+        SampleTransferFunction(property, 0, scene.ChannelMappingInData(0), false, true));
       if (mode == slicecast::ComponentMode::ColorAndOpacity)
         functions.push_back(
-          SampleTransferFunction(property, 0, scene.ChannelMapping(1), true, false));
+          SampleTransferFunction(property, 0, scene.ChannelMappingInData(1), true, false));
     }
     if (components == 1)
       weights.clear(); // as the fixed-point mapper, which weighs one component by 1
@@ -531,6 +633,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
 {
   Internals& in = *this->Internal;
   in.Aborted = false;
+  in.AbortRequested = false;
   if (!this->UpdateScene(vol))
   {
     return false;
@@ -599,6 +702,8 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     this->ClippingPlanes->InitTraversal(it);
     while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
     {
+      if (!UsablePlane(plane))
+        continue; // UpdateScene has warned
       double n[3], o[3];
       plane->GetNormal(n);
       plane->GetOrigin(o);
@@ -614,13 +719,13 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
     vtkRenderWindow* Window;
     double Last;
   } progress{ this, abortWindow, 0.0 };
-  settings.Progress = [&progress](double fraction) {
+  settings.Progress = [&progress, &in](double fraction) {
     if (fraction > progress.Last)
     {
       progress.Last = fraction;
       progress.Mapper->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     }
-    return !(progress.Window && progress.Window->CheckAbortStatus());
+    return !in.AbortRequested && !(progress.Window && progress.Window->CheckAbortStatus());
   };
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   const bool rendered = in.Renderer.Render(in.Scene, camera, settings, in.Image);
@@ -643,6 +748,35 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
 }
 
 void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  try
+  {
+    this->RenderToWindow(ren, vol);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->ReportOutOfMemory();
+  }
+}
+
+void vtkSliceCastVolumeMapper::ReportOutOfMemory()
+{
+  Internals& in = *this->Internal;
+  // Whatever was being built is dropped, and rebuilt by the next frame that has the memory.
+  in.Scene.ReleaseGradients();
+  in.VolumeValid = false; // the octree may be half built: rebuilt by the next frame
+  in.PropertyUsed = nullptr;
+  in.Image = slicecast::RGBAImage{};
+  in.Bytes = std::vector<unsigned char>{};
+  in.DoubledBytes = std::vector<unsigned char>{};
+  in.DepthLimits = std::vector<float>{};
+  vtkErrorMacro("Out of memory: the frame is not drawn. SliceCast needs, besides the volume, "
+                "about 1/10 byte per voxel for its octree, 3 bytes per voxel for the gradients "
+                "of shading or gradient opacity (per component), and about 60 bytes per image "
+                "pixel.");
+}
+
+void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
 {
   this->Timer->StartTimer();
   const double lastTime = this->TimeToDraw;
@@ -750,6 +884,40 @@ void vtkSliceCastVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
 }
 
+float vtkSliceCastVolumeMapper::ComputeRequiredImageSampleDistance(
+  float desiredTime, vtkRenderer* ren)
+{
+  return this->ComputeRequiredImageSampleDistance(desiredTime, ren, nullptr);
+}
+
+float vtkSliceCastVolumeMapper::ComputeRequiredImageSampleDistance(
+  float desiredTime, vtkRenderer*, vtkVolume*)
+{
+  const double lo = std::min(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
+  const double hi = std::max(this->MinimumImageSampleDistance, this->MaximumImageSampleDistance);
+  if (!(this->TimeToDraw > 0.0) || !(desiredTime > 0.0f))
+  {
+    return 1.0f;
+  }
+  const double wanted = this->LastImageSampleDistance * std::sqrt(this->TimeToDraw / desiredTime);
+  return static_cast<float>(std::clamp(wanted, lo, hi));
+}
+
+float vtkSliceCastVolumeMapper::GetEstimatedRenderTime(vtkRenderer*, vtkVolume*)
+{
+  return static_cast<float>(this->TimeToDraw);
+}
+
+float vtkSliceCastVolumeMapper::GetEstimatedRenderTime(vtkRenderer* ren)
+{
+  return this->GetEstimatedRenderTime(ren, nullptr);
+}
+
+void vtkSliceCastVolumeMapper::AbortRender()
+{
+  this->Internal->AbortRequested = true;
+}
+
 double vtkSliceCastVolumeMapper::NextSampleDistance(vtkVolume* vol, bool interactive)
 {
   (void)vol;
@@ -801,15 +969,35 @@ bool vtkSliceCastVolumeMapper::RenderImage(
       "RenderImage needs a volume, a camera, an output image and a size of at least 1x1.");
     return false;
   }
-  this->Timer->StartTimer();
-  if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height,
-        this->NextSampleDistance(vol, false), this->MidSlices != 0, nullptr))
+  if (std::size_t(width) * std::size_t(height) > std::size_t(MaximumImagePixels))
   {
+    vtkErrorMacro("RenderImage of " << width << " x " << height << " is too large: at most "
+                                    << MaximumImagePixels << " pixels.");
     return false;
   }
-  output->SetDimensions(width, height, 1);
-  output->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  this->Timer->StartTimer();
+  try
+  {
+    if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height,
+          this->NextSampleDistance(vol, false), this->MidSlices != 0, nullptr))
+    {
+      return false;
+    }
+    output->SetDimensions(width, height, 1);
+    output->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->ReportOutOfMemory();
+    return false;
+  }
   auto* out = static_cast<unsigned char*>(output->GetScalarPointer());
+  if (!out)
+  {
+    // vtkDataArray reports a failed allocation itself and leaves the array empty.
+    this->ReportOutOfMemory();
+    return false;
+  }
   std::copy(this->Internal->Bytes.begin(), this->Internal->Bytes.end(), out);
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);

@@ -260,7 +260,7 @@ public:
    * frames (a still render) use ImageSampleDistance, at full quality. Off: always
    * ImageSampleDistance. GetLastImageSampleDistance() gives what the last frame used.
    */
-  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkSetClampMacro(AutoAdjustSampleDistances, vtkTypeBool, 0, 1);
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
@@ -269,6 +269,36 @@ public:
   vtkGetMacro(MaximumImageSampleDistance, double);
   vtkGetMacro(LastImageSampleDistance, double);
   ///@}
+
+  ///@{
+  /**
+   * As vtkFixedPointVolumeRayCastMapper's: the image sample distance that would make the
+   * next frame take `desiredTime` seconds, from the last frame's time (its time scales with
+   * the pixels, 1 / distance^2), within [MinimumImageSampleDistance,
+   * MaximumImageSampleDistance]; 1 before the first frame. The mapper keeps one time, of its
+   * last frame, whichever renderer and volume it drew (the fixed-point mapper keeps one per
+   * renderer and volume; use one mapper per volume, as it asks of the renderer-only form).
+   */
+  float ComputeRequiredImageSampleDistance(float desiredTime, vtkRenderer* ren);
+  float ComputeRequiredImageSampleDistance(float desiredTime, vtkRenderer* ren, vtkVolume* vol);
+  ///@}
+
+  ///@{
+  /**
+   * The time in seconds of the last frame, as vtkFixedPointVolumeRayCastMapper's estimate of
+   * the next (good while the view changes little); 0 before the first frame.
+   */
+  float GetEstimatedRenderTime(vtkRenderer* ren, vtkVolume* vol);
+  float GetEstimatedRenderTime(vtkRenderer* ren);
+  ///@}
+
+  /**
+   * Stops the frame being rendered at its next progress report (about every hundredth of the
+   * frame), as the render window's abort flag does: the frame draws nothing and the next one
+   * is the frame it would have been. For an observer of VolumeMapperRenderProgressEvent, or
+   * another thread; a call between frames is forgotten when the next frame starts.
+   */
+  void AbortRender();
 
   ///@{
   /**
@@ -378,6 +408,11 @@ private:
 
   // Checks the input and property and updates the caches (octree, tables, prop matrix).
   bool UpdateScene(vtkVolume* vol);
+  // Render's work; Render turns a std::bad_alloc from it into ReportOutOfMemory.
+  void RenderToWindow(vtkRenderer* ren, vtkVolume* vol);
+  // After a failed allocation: frees the frame's buffers and the gradients, and says so with
+  // a VTK error and what SliceCast needs.
+  void ReportOutOfMemory();
   // UpdateScene, then renders into Internal's byte image, samples at most `sampleDistance`
   // apart (with MidSlices where `midSlices`); `ren` gives the lights (null for RenderImage, which
   // lights with a headlight); with a window, its abort flag is checked before and during the frame

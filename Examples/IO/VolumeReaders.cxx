@@ -218,6 +218,12 @@ vtkSmartPointer<vtkImageData> ReadVolume(
   {
     return done(ReadDICOMFolder(path, error, progress));
   }
+  // A FIFO, a device or a socket would block the reader or never end.
+  if (!std::filesystem::is_regular_file(path, status))
+  {
+    error = path + ": not a regular file or a folder";
+    return nullptr;
+  }
 
   std::string name = std::filesystem::path(path).filename().string();
   std::transform(name.begin(), name.end(), name.begin(),

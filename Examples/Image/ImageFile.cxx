@@ -1,7 +1,10 @@
 #include "ImageFile.h"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <cstddef>
+#include <filesystem>
 #include <memory>
 
 #ifdef SLICECAST_USE_OPENIMAGEIO
@@ -60,8 +63,8 @@ bool EndsWithPNG(const std::string& path)
 
 #ifdef SLICECAST_USE_OPENIMAGEIO
 
-bool WriteImageFile(const std::string& path, const unsigned char* pixels, int width, int height,
-  int channels, std::string& error)
+static bool WriteInPlace(const std::string& path, const unsigned char* pixels, int width,
+  int height, int channels, std::string& error)
 {
   const std::vector<unsigned char> rgb = FirstThree(pixels, std::size_t(width) * height, channels);
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
@@ -145,11 +148,9 @@ bool CanWriteImageFile(const std::string& path, std::string& error)
   return true;
 }
 
-bool WriteImageFile(const std::string& path, const unsigned char* pixels, int width, int height,
-  int channels, std::string& error)
+static bool WriteInPlace(const std::string& path, const unsigned char* pixels, int width,
+  int height, int channels, std::string& error)
 {
-  if (!CanWriteImageFile(path, error))
-    return false;
   const std::vector<unsigned char> rgb = FirstThree(pixels, std::size_t(width) * height, channels);
   vtkNew<vtkImageData> image;
   image->SetDimensions(width, height, 1);
@@ -213,5 +214,38 @@ const char* ImageFileBackend()
 }
 
 #endif
+
+bool WriteImageFile(const std::string& path, const unsigned char* pixels, int width, int height,
+  int channels, std::string& error)
+{
+  namespace fs = std::filesystem;
+  if (!CanWriteImageFile(path, error))
+    return false;
+  // A temporary file beside the target, of the same extension (which picks the format),
+  // renamed into place once it reads back whole: a write that fails midway (a full disk, a
+  // file-size limit) leaves no truncated image and no old one replaced.
+  const fs::path target(path);
+  const fs::path temporary = target.parent_path() /
+    ("." + target.stem().string() + ".partial-" + std::to_string(::getpid()) +
+      target.extension().string());
+  std::error_code ignored;
+  auto fail = [&](const std::string& why) {
+    fs::remove(temporary, ignored);
+    error = why;
+    return false;
+  };
+  if (!WriteInPlace(temporary.string(), pixels, width, height, channels, error))
+    return fail(error);
+  std::vector<unsigned char> back;
+  int w = 0, h = 0;
+  std::string readError;
+  if (!ReadImageFile(temporary.string(), back, w, h, readError) || w != width || h != height)
+    return fail("the file was not written whole" + (readError.empty() ? "" : ": " + readError));
+  std::error_code renamed;
+  fs::rename(temporary, target, renamed);
+  if (renamed)
+    return fail("cannot move the written file into place: " + renamed.message());
+  return true;
+}
 
 } // namespace slicecast

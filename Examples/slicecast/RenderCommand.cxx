@@ -11,6 +11,9 @@
 #include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -134,6 +137,46 @@ bool CheckRenderOptions(const RenderOptions& o, std::string& error)
   return error.empty();
 }
 
+namespace
+{
+
+// Counts the errors that VTK objects report to the output window (every vtkErrorMacro of an
+// object without an ErrorEvent observer), and shows them as the output window would.
+class CountingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CountingOutputWindow* New();
+  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override
+  {
+    ++this->Count;
+    this->Superclass::DisplayErrorText(text);
+  }
+  int Count = 0;
+};
+vtkStandardNewMacro(CountingOutputWindow);
+
+// Installs a CountingOutputWindow for its lifetime.
+class ErrorCounter
+{
+public:
+  ErrorCounter()
+    : Previous(vtkOutputWindow::GetInstance())
+  {
+    vtkOutputWindow::SetInstance(this->Window);
+  }
+  ~ErrorCounter() { vtkOutputWindow::SetInstance(this->Previous); }
+  ErrorCounter(const ErrorCounter&) = delete;
+  ErrorCounter& operator=(const ErrorCounter&) = delete;
+  int Errors() const { return this->Window->Count; }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkNew<CountingOutputWindow> Window;
+};
+
+} // namespace
+
 int RunRender(const RenderOptions& o)
 {
   std::string error;
@@ -190,6 +233,9 @@ int RunRender(const RenderOptions& o)
     window = MakeWindow(volume, o.Width, o.Height, true);
     renderer = window->GetRenderers()->GetFirstRenderer();
   }
+  // Any VTK error while rendering (the mapper refusing the volume, the window failing) fails
+  // the command: VTK prints it, the exit status is 1 and no image is written.
+  const ErrorCounter counter;
   ProgressBar orbit("rendering");
   for (int f = 0; f < o.Frames; ++f)
   {
@@ -203,13 +249,20 @@ int RunRender(const RenderOptions& o)
       if (!vtkSliceCastVolumeMapper::SafeDownCast(mapper)->RenderImage(
             volume, renderer->GetActiveCamera(), o.Width, o.Height, output))
       {
-        std::fprintf(stderr, "slicecast: rendering failed\n");
+        orbit.Clear();
+        std::fprintf(stderr, "slicecast: rendering failed; nothing written\n");
         return 1;
       }
     }
     else
     {
       window->Render();
+    }
+    if (counter.Errors() > 0)
+    {
+      orbit.Clear();
+      std::fprintf(stderr, "slicecast: rendering failed; nothing written\n");
+      return 1;
     }
     const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
+#include <new>
 #include <string>
 
 int main(int argc, char* argv[])
@@ -47,15 +49,26 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "%s: %s (try %s --help)\n", name.c_str(), e.what(), name.c_str());
     return 2;
   }
-  if (benchCommand->parsed())
+  // A write past a file-size limit (ulimit -f) fails with EFBIG instead of killing us, so
+  // that the image writer can say so and leave no truncated file.
+  std::signal(SIGXFSZ, SIG_IGN);
+  try
   {
-    return slicecast::RunBench(bench);
+    if (benchCommand->parsed())
+    {
+      return slicecast::RunBench(bench);
+    }
+    std::string error;
+    if (!slicecast::CheckRenderOptions(render, error))
+    {
+      std::fprintf(stderr, "slicecast render: %s (try slicecast render --help)\n", error.c_str());
+      return 2;
+    }
+    return slicecast::RunRender(render);
   }
-  std::string error;
-  if (!slicecast::CheckRenderOptions(render, error))
+  catch (const std::bad_alloc&)
   {
-    std::fprintf(stderr, "slicecast render: %s (try slicecast render --help)\n", error.c_str());
-    return 2;
+    std::fprintf(stderr, "slicecast: out of memory\n");
+    return 1;
   }
-  return slicecast::RunRender(render);
 }

@@ -18,6 +18,7 @@ endfunction()
 
 slicecast_image_test(TestSliceCastMatchesFixedPoint)
 slicecast_image_test(TestSliceCastBadInput)
+slicecast_image_test(TestSliceCastOutOfMemory)
 slicecast_image_test(TestSliceCastBaseline)
 slicecast_image_test(TestSliceCastNoGLMatchesWindow)
 slicecast_image_test(TestSliceCastGeometry)
@@ -80,6 +81,7 @@ foreach (case IN LISTS cases)
 endforeach ()
 
 add_test(NAME SliceCast.BadInput COMMAND TestSliceCastBadInput ${SLICECAST_COLIN27})
+add_test(NAME SliceCast.OutOfMemory COMMAND TestSliceCastOutOfMemory)
 add_test(NAME SliceCast.Geometry COMMAND TestSliceCastGeometry ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Clipping COMMAND TestSliceCastClipping ${SLICECAST_COLIN27})
 add_test(NAME SliceCast.Cropping COMMAND TestSliceCastCropping ${SLICECAST_COLIN27})
@@ -176,6 +178,10 @@ if (TARGET slicecast)
       COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> "-DARGS=${arguments}" -DRC=${rc}
         "-DTEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
   endforeach ()
+  add_test(NAME SliceCast.Tool.Failures
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DDATA=${SLICECAST_COLIN27}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/tool-failures
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ToolFailures.cmake)
   # The scenes that Debian's VTK and the OSMesa VTK must render alike (BuildScenes.cmake).
   # Each build renders them; with SLICECAST_PEER_SCENES, the folder where the other build's
   # SliceCast.Tool.BuildScenes wrote its images (scripts/test.sh passes it to the OSMesa

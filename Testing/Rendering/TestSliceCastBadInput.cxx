@@ -1,7 +1,7 @@
 // Bad input gives a clear VTK error or a correct image, never a crash: no input, an empty
 // extent, a volume one voxel thick, cell scalars (drawn) and cell scalars too thin, NaN
-// scalars, three dependent and five components, the isosurface blend mode, a 1x1 viewport, a
-// zero-sized viewport and a camera inside the volume.
+// scalars, infinite scalars in every blend mode, three dependent and five components, the
+// isosurface blend mode, a 1x1 viewport, a zero-sized viewport and a camera inside the volume.
 //
 // Usage: TestSliceCastBadInput COLIN27
 #include "ImageComparison.h"
@@ -12,6 +12,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -30,6 +31,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -229,6 +231,85 @@ int main(int argc, char* argv[])
     },
     [&] { mapper->RemoveAllClippingPlanes(); });
 
+  // A clipping plane with a zero or NaN normal, or a NaN origin: a warning, and the plane
+  // ignored (the image without it). A NaN normal used to blank the image silently.
+  {
+    const bool plainOk = renderImage(32, 32);
+    const std::vector<unsigned char> plain = Pixels(output);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double planes[3][6] = { { 0, 0, 0, 12, 12, 12 }, { nan, 1, 0, 12, 12, 12 },
+      { 1, 0, 0, nan, 12, 12 } };
+    const char* names[3] = { "zero normal", "NaN normal", "NaN origin" };
+    for (int i = 0; i < 3; ++i)
+    {
+      auto plane = vtkSmartPointer<vtkPlane>::New();
+      plane->SetNormal(planes[i][0], planes[i][1], planes[i][2]);
+      plane->SetOrigin(planes[i][3], planes[i][4], planes[i][5]);
+      mapper->AddClippingPlane(plane);
+      const bool clippedOk = renderImage(32, 32);
+      Check(plainOk && clippedOk && messages.WarningHas("is ignored") && messages.Errors.empty() &&
+          Pixels(output) == plain,
+        std::string("clipping plane with a ") + names[i] + ": warning, the image without it");
+      mapper->RemoveAllClippingPlanes();
+    }
+  }
+
+  // The average blend mode with a NaN AverageIPScalarRange: an error (it blanked silently).
+  mapper->SetBlendModeToAverageIntensity();
+  mapper->SetAverageIPScalarRange(std::numeric_limits<double>::quiet_NaN(), 100.0);
+  Check(!renderImage(32, 32) && messages.ErrorHas("AverageIPScalarRange"),
+    "average with a NaN AverageIPScalarRange: error");
+  mapper->SetAverageIPScalarRange(-1e30, 1e30);
+  Check(renderImage(32, 32) && messages.Errors.empty(), "average with a range of numbers: drawn");
+  mapper->SetBlendModeToComposite();
+
+  // Colour transfer functions above 1 (and below 0) are clamped as VTK clamps them: no
+  // premultiplied colour exceeds its opacity (401 pixels did).
+  {
+    vtkSmartPointer<vtkVolumeProperty> bright =
+      slicecast::MakeProperty(slicecast::Preset::MRISkin, true);
+    bright->GetRGBTransferFunction()->RemoveAllPoints();
+    bright->GetRGBTransferFunction()->AddRGBPoint(0.0, -0.5, 0.2, 1.8);
+    bright->GetRGBTransferFunction()->AddRGBPoint(200.0, 2.5, 1.5, -1.0);
+    vtkSmartPointer<vtkVolumeProperty> kept = volume->GetProperty();
+    volume->SetProperty(bright);
+    const bool ok = renderImage(32, 32);
+    const std::vector<unsigned char> p = Pixels(output);
+    long above = 0, lit = 0;
+    for (std::size_t i = 0; i < p.size(); i += 4)
+    {
+      lit += p[i + 3] > 0;
+      for (int c = 0; c < 3; ++c)
+        above += p[i + c] > p[i + 3];
+    }
+    Check(ok && lit > 100 && above == 0,
+      "colours outside [0, 1]: no colour above its opacity (" + std::to_string(above) + " of " +
+        std::to_string(lit) + " pixels)");
+    volume->SetProperty(kept);
+  }
+
+  // Bad geometry: an array shorter than the extent, and a spacing of 0 or NaN.
+  {
+    auto shortArray = vtkSmartPointer<vtkImageData>::New();
+    shortArray->SetDimensions(20, 20, 20);
+    auto values = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    values->SetNumberOfTuples(100);
+    values->Fill(100);
+    shortArray->GetPointData()->SetScalars(values);
+    mapper->SetInputData(shortArray);
+    Check(!renderImage(32, 32) && messages.ErrorHas("too short"), "array too short: error");
+    for (double bad : { 0.0, std::numeric_limits<double>::quiet_NaN() })
+    {
+      vtkSmartPointer<vtkImageData> flat = Sphere(16, VTK_UNSIGNED_CHAR, 1);
+      flat->SetSpacing(1.0, bad, 1.0);
+      mapper->SetInputData(flat);
+      Check(!renderImage(32, 32) && messages.ErrorHas("spacing"),
+        "spacing " + std::to_string(bad) + ": error 'spacing ... is invalid'");
+      window->Render();
+    }
+    mapper->SetInputData(Sphere(24, VTK_UNSIGNED_CHAR, 1));
+  }
+
   // NaN scalars in an empty corner: a warning, and the same image as zeros there.
   vtkSmartPointer<vtkImageData> clean = Sphere(40, VTK_FLOAT, 1);
   vtkSmartPointer<vtkImageData> withNaN = Sphere(40, VTK_FLOAT, 1);
@@ -250,6 +331,62 @@ int main(int argc, char* argv[])
   for (unsigned char c : cleanPixels)
     lit += c > 0;
   Check(lit > 1000, "NaN scalars: the sphere is visible");
+
+  // Infinite scalars: the tables span the finite range and infinities take their ends, with
+  // a warning. A +Inf voxel crashed maximum intensity (Inf times the zero scale of an
+  // infinite range: a NaN used as a table index) and blanked the other modes. A block of
+  // +Inf in one corner and of -Inf in another render as the sphere's maximum and minimum there, in
+  // every blend mode.
+  auto corners = [&](float high, float low) {
+    vtkSmartPointer<vtkImageData> image = Sphere(40, VTK_FLOAT, 1);
+    auto* g = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+        {
+          g->SetValue((k * 40 + j) * 40 + i, high);
+          g->SetValue(((39 - k) * 40 + j) * 40 + i, low);
+        }
+    return image;
+  };
+  const float infinity = std::numeric_limits<float>::infinity();
+  // The sphere's own extremes, which the infinities take.
+  double extremes[2];
+  Sphere(40, VTK_FLOAT, 1)->GetPointData()->GetScalars()->GetRange(extremes);
+  vtkSmartPointer<vtkImageData> finiteCorners =
+    corners(static_cast<float>(extremes[1]), static_cast<float>(extremes[0]));
+  vtkSmartPointer<vtkImageData> infiniteCorners = corners(infinity, -infinity);
+  const std::pair<int, const char*> blends[] = { { vtkVolumeMapper::COMPOSITE_BLEND, "composite" },
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, "maximum" },
+    { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, "minimum" },
+    { vtkVolumeMapper::ADDITIVE_BLEND, "additive" },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, "average" } };
+  slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
+  for (int interpolation : { VTK_LINEAR_INTERPOLATION, VTK_NEAREST_INTERPOLATION })
+    for (const auto& blend : blends)
+    {
+      volume->GetProperty()->SetInterpolationType(interpolation);
+      mapper->SetBlendMode(blend.first);
+      mapper->SetInputData(finiteCorners);
+      const bool finiteOk = renderImage(64, 64);
+      const std::vector<unsigned char> finitePixels = Pixels(output);
+      mapper->SetInputData(infiniteCorners);
+      const bool infOk = renderImage(64, 64);
+      long shown = 0;
+      for (std::size_t p = 3; p < finitePixels.size(); p += 4)
+        shown += finitePixels[p] > 0;
+      const std::string name = std::string("infinite scalars, ") + blend.second +
+        (interpolation == VTK_LINEAR_INTERPOLATION ? ", linear" : ", nearest");
+      Check(finiteOk && infOk && messages.WarningHas("infinite") && messages.Errors.empty(),
+        name + ": warning, no error");
+      // The minimum of the sphere is its empty background everywhere: nothing to show.
+      Check(Pixels(output) == finitePixels &&
+          (blend.first == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND || shown > 500),
+        name + ": the image of the finite extremes in their place (" + std::to_string(shown) +
+          " pixels shown)");
+    }
+  volume->GetProperty()->SetInterpolationTypeToLinear();
+  mapper->SetBlendModeToComposite();
 
   // A 1x1 image: its one ray is the centre ray of an odd-sized image of the same view.
   vtkSmartPointer<vtkImageData> sphere = Sphere(40, VTK_UNSIGNED_CHAR, 1);

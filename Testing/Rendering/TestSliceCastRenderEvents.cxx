@@ -19,6 +19,7 @@
 #include <vtkVolume.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -46,6 +47,7 @@ struct Log
   std::thread::id Main = std::this_thread::get_id();
   vtkRenderWindow* Window = nullptr;
   double AbortAt = -1.0;
+  vtkSliceCastVolumeMapper* AbortMapper = nullptr; // set: abort with its AbortRender
 
   void Clear()
   {
@@ -68,7 +70,12 @@ void Observe(vtkObject*, unsigned long event, void* client, void* call)
     log.Events += 'P';
     log.Fractions.push_back(fraction);
     if (log.AbortAt >= 0.0 && fraction >= log.AbortAt)
-      log.Window->SetAbortRender(1);
+    {
+      if (log.AbortMapper)
+        log.AbortMapper->AbortRender();
+      else
+        log.Window->SetAbortRender(1);
+    }
   }
 }
 
@@ -126,40 +133,56 @@ int main(int argc, char* argv[])
     "default threads: S, " + std::to_string(log.Fractions.size()) +
       " progress events ending at 1, E; same image");
 
+  // The fixed-point mapper's estimates: the last frame's time, and the image sample distance
+  // that would take a quarter of it (twice the last, 1).
+  Check(mapper->GetEstimatedRenderTime(renderer, head.Volume) > 0.0f &&
+      mapper->GetEstimatedRenderTime(renderer) == static_cast<float>(mapper->GetTimeToDraw()),
+    "GetEstimatedRenderTime: the last frame's time");
+  const float quarter = static_cast<float>(mapper->GetTimeToDraw() / 4.0);
+  Check(std::abs(mapper->ComputeRequiredImageSampleDistance(quarter, renderer, head.Volume) -
+          2.0f) < 1e-3f &&
+      mapper->ComputeRequiredImageSampleDistance(1e9f, renderer) == 1.0f,
+    "ComputeRequiredImageSampleDistance: 2 for a quarter of the time, 1 (the least) for ample");
+
   // 2. Aborted from the first progress event, then from one half way, with one thread and
-  // with the default count: the frame stops there and draws no volume.
+  // with the default count, by the window's abort flag and by the mapper's AbortRender: the
+  // frame stops there and draws no volume.
   for (int threads : { 1, 0 })
     for (double at : { 0.0, 0.5 })
-    {
-      const std::string what = std::string(threads == 1 ? "one thread" : "default threads") +
-        ", abort at " + std::to_string(at).substr(0, 3);
-      mapper->SetNumberOfThreads(threads);
-      log.Clear();
-      log.AbortAt = at;
-      const double distance = mapper->GetLastImageSampleDistance();
-      const double time = mapper->GetTimeToDraw();
-      window->Render();
-      log.AbortAt = -1.0;
-      const std::vector<unsigned char> aborted = slicecast::ReadPixels(window);
-      const std::size_t reports = log.Fractions.size();
-      // With several threads the calling thread may, if the scheduler starves it, report
-      // nothing before the last report, 1, which an abort then stops as well.
-      const bool stoppedAtIt = reports >= 1 && log.Fractions.back() >= at &&
-        (reports == 1 || log.Fractions[reports - 2] < at) &&
-        (threads != 1 || log.Fractions.back() < 1.0);
-      Check(log.Events == "S" + std::string(reports, 'P') + "E" && stoppedAtIt,
-        what + ": S, progress up to the abort (" + std::to_string(reports) + " events, last " +
-          std::to_string(reports ? log.Fractions.back() : -1.0) + "), E");
-      Check(Lit(aborted) == 0, what + ": nothing of the volume drawn");
-      Check(mapper->GetLastSampleCount() == 0 && mapper->GetLastImageSampleDistance() == distance &&
-          mapper->GetTimeToDraw() == time,
-        what + ": counters zero, LastImageSampleDistance and TimeToDraw as before");
+      for (bool byMapper : { false, true })
+      {
+        const std::string what = std::string(threads == 1 ? "one thread" : "default threads") +
+          ", abort at " + std::to_string(at).substr(0, 3) +
+          (byMapper ? " by AbortRender" : " by the window");
+        mapper->SetNumberOfThreads(threads);
+        log.Clear();
+        log.AbortAt = at;
+        log.AbortMapper = byMapper ? mapper : nullptr;
+        const double distance = mapper->GetLastImageSampleDistance();
+        const double time = mapper->GetTimeToDraw();
+        window->Render();
+        log.AbortAt = -1.0;
+        log.AbortMapper = nullptr;
+        const std::vector<unsigned char> aborted = slicecast::ReadPixels(window);
+        const std::size_t reports = log.Fractions.size();
+        // With several threads the calling thread may, if the scheduler starves it, report
+        // nothing before the last report, 1, which an abort then stops as well.
+        const bool stoppedAtIt = reports >= 1 && log.Fractions.back() >= at &&
+          (reports == 1 || log.Fractions[reports - 2] < at) &&
+          (threads != 1 || log.Fractions.back() < 1.0);
+        Check(log.Events == "S" + std::string(reports, 'P') + "E" && stoppedAtIt,
+          what + ": S, progress up to the abort (" + std::to_string(reports) + " events, last " +
+            std::to_string(reports ? log.Fractions.back() : -1.0) + "), E");
+        Check(Lit(aborted) == 0, what + ": nothing of the volume drawn");
+        Check(mapper->GetLastSampleCount() == 0 &&
+            mapper->GetLastImageSampleDistance() == distance && mapper->GetTimeToDraw() == time,
+          what + ": counters zero, LastImageSampleDistance and TimeToDraw as before");
 
-      log.Clear();
-      window->Render();
-      Check(CompleteFrame(log, 1) && slicecast::ReadPixels(window) == normal,
-        what + ": the next frame is complete and equals the frame before the abort");
-    }
+        log.Clear();
+        window->Render();
+        Check(CompleteFrame(log, 1) && slicecast::ReadPixels(window) == normal,
+          what + ": the next frame is complete and equals the frame before the abort");
+      }
 
   // 3. Aborted in an interactive frame: its image sample distance is not kept.
   mapper->SetNumberOfThreads(1);

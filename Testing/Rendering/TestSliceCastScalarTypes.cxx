@@ -2,7 +2,8 @@
 // Colin27 head halved (0-127, so that it fits char) and cast to each type, against the
 // unsigned char original. Integer types classify exactly alike (one table entry per
 // value); float and double use 32768 entries over the range, so their images differ by
-// rounding in the classification only.
+// rounding in the classification only. Then the wide types (int, unsigned int, 64-bit,
+// double) at offsets of 1e9 to 1e13, with the functions moved with them.
 //
 // Usage: TestSliceCastScalarTypes COLIN27
 #include "ImageComparison.h"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 int main(int argc, char* argv[])
@@ -56,15 +58,44 @@ int main(int argc, char* argv[])
   renderer->AddVolume(volume);
   renderer->SetAspect(200.0 / 180.0, 1.0);
 
-  auto render = [&](int type, std::vector<unsigned char>& rgba) {
+  // The same functions `offset` higher, for the data cast `offset` higher.
+  auto shifted = [&](double offset) {
+    auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+    p->DeepCopy(property);
+    auto o = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    auto c = vtkSmartPointer<vtkColorTransferFunction>::New();
+    double node[6];
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      opacity->GetNodeValue(i, node);
+      o->AddPoint(node[0] + offset, node[1]);
+    }
+    for (int i = 0; i < color->GetSize(); ++i)
+    {
+      color->GetNodeValue(i, node);
+      c->AddRGBPoint(node[0] + offset, node[1], node[2], node[3]);
+    }
+    p->SetScalarOpacity(o);
+    p->SetColor(c);
+    return p;
+  };
+  auto render = [&](int type, std::vector<unsigned char>& rgba, double offset = 0.0) {
+    volume->SetProperty(offset == 0.0 ? property : shifted(offset));
     auto cast = vtkSmartPointer<vtkImageShiftScale>::New();
     cast->SetInputData(head);
     cast->SetShift(0.0);
     cast->SetScale(0.5);
     cast->SetOutputScalarType(type);
     cast->ClampOverflowOn();
+    // Then the offset, added to the halved integers (which a shift before the halving would
+    // round toward zero where it is negative).
+    auto raise = vtkSmartPointer<vtkImageShiftScale>::New();
+    raise->SetInputConnection(cast->GetOutputPort());
+    raise->SetShift(offset);
+    raise->SetScale(1.0);
+    raise->SetOutputScalarType(type);
     auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
-    mapper->SetInputConnection(cast->GetOutputPort());
+    mapper->SetInputConnection(raise->GetOutputPort());
     volume->SetMapper(mapper);
     slicecast::SetupCamera(renderer, volume, 30.0, 20.0, false);
     auto out = vtkSmartPointer<vtkImageData>::New();
@@ -107,6 +138,25 @@ int main(int argc, char* argv[])
     const bool ok = rendered && psnr >= floor;
     std::printf("%s: PSNR %.2f dB against unsigned char (floor %s): %s\n",
       vtkImageScalarTypeNameMacro(type), psnr, floating ? "45" : "identical", ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
+  // The wide types far from zero, where float32 cannot tell the values apart (they rendered
+  // as a flat, mottled disc or nothing): sampled relative to the smallest value, they render
+  // the same picture (integers: identical).
+  const std::pair<int, double> offsets[] = { { VTK_INT, 1e9 }, { VTK_UNSIGNED_INT, 4.0e9 },
+    { VTK_LONG_LONG, 1e12 }, { VTK_UNSIGNED_LONG_LONG, 1e13 }, { VTK_ID_TYPE, -1e12 },
+    { VTK_DOUBLE, 1e9 }, { VTK_DOUBLE, -3.5e12 } };
+  for (const auto& o : offsets)
+  {
+    std::vector<unsigned char> image;
+    const bool rendered = render(o.first, image, o.second);
+    const bool floating = o.first == VTK_DOUBLE;
+    const double psnr =
+      rendered ? slicecast::testing::PSNR(rgb(reference), rgb(image), 200, 180) : 0.0;
+    const bool ok = rendered && psnr >= (floating ? 45.0 : INFINITY);
+    std::printf("%s at an offset of %g: PSNR %.2f dB against unsigned char (floor %s): %s\n",
+      vtkImageScalarTypeNameMacro(o.first), o.second, psnr, floating ? "45" : "identical",
+      ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;

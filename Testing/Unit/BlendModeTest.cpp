@@ -267,3 +267,64 @@ TEST(ObjectOrderRenderer, ExtremeIntensityClosesRaysAtATransparentEnd)
     }
   }
 }
+
+// Cropping keeps the voxel slices that lie on either plane, [lo, hi], as the fixed-point
+// mapper does: a volume whose value is ten times the index along one axis, cropped to
+// [5, 17] along it and seen along it from either side, has a maximum of 170 and a minimum of
+// 50 on every ray (before, the slice on the upper plane was dropped: 160).
+TEST(IntensityProjection, CroppingKeepsTheSlicesOnBothPlanes)
+{
+  const int n = 24;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    std::vector<std::uint8_t> data(n * n * n);
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+        {
+          const int index[3] = { i, j, k };
+          data[(k * n + j) * n + i] = static_cast<std::uint8_t>(10 * index[axis]);
+        }
+    Volume v;
+    v.Scalars = data.data();
+    v.Dimensions = { n, n, n };
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(v, 4));
+    const ScalarMapping& m = scene.Mapping();
+    TransferFunction tf;
+    tf.Color.resize(m.TableSize);
+    tf.Opacity.assign(m.TableSize, 1.0f);
+    for (int e = 0; e < m.TableSize; ++e)
+      tf.Color[e] = glm::vec3(static_cast<float>(e) / (m.TableSize - 1));
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    for (double sign : { -1.0, 1.0 })
+      for (Interpolation interpolation : { Interpolation::Nearest, Interpolation::Linear })
+      {
+        glm::dvec3 from(0.0);
+        from[axis] = sign;
+        const Camera cam = MakeCamera(glm::dvec3(0.5 * (n - 1)), from, 60.0, true, 15, 15);
+        RenderSettings settings;
+        settings.Interpolate = interpolation;
+        settings.Crop.On = true;
+        settings.Crop.Planes = { -1.0, n + 1.0, -1.0, n + 1.0, -1.0, n + 1.0 };
+        settings.Crop.Planes[2 * axis] = 5.0;
+        settings.Crop.Planes[2 * axis + 1] = 17.0;
+        const std::string what = "axis " + std::to_string(axis) + (sign > 0 ? "+" : "-") +
+          (interpolation == Interpolation::Nearest ? " nearest" : " linear");
+        for (BlendMode mode : { BlendMode::Maximum, BlendMode::Minimum })
+        {
+          settings.Blend = mode;
+          RGBAImage image;
+          ObjectOrderRenderer renderer;
+          ASSERT_TRUE(renderer.Render(scene, cam, settings, image)) << what;
+          const float expected =
+            static_cast<float>(m.IndexOf(mode == BlendMode::Maximum ? 170 : 50)) /
+            (m.TableSize - 1);
+          EXPECT_NEAR(image.At(7, 7).r, expected, 1e-6f) << what;
+          RGBAImage perRay;
+          ASSERT_TRUE(RenderPerRay(scene, cam, settings, perRay)) << what;
+          EXPECT_NEAR(perRay.At(7, 7).r, expected, 1e-6f) << what;
+        }
+      }
+  }
+}

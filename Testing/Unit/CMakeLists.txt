@@ -13,7 +13,8 @@ add_executable(SliceCastEngineTests
   SampleDistanceTest.cpp
   ScanlineSamplerTest.cpp
   ShadingTest.cpp
-  ViewSetupTest.cpp)
+  ViewSetupTest.cpp
+  WorkerPoolTest.cpp)
 target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine SliceCastOracles GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 # Labelled, for the sanitizer run of scripts/test.sh (ctest -L sanitized).
