@@ -8,10 +8,14 @@
 // say where the data is; everything else is left to the VTK reader.
 #include "VolumeReadersPrivate.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace slicecast
 {
@@ -58,7 +62,170 @@ bool Complete(const std::string& header, const fs::path& data, std::uint64_t off
   }
   return true;
 }
+// Bytes of one MetaImage element type; 0 when unknown.
+int MetaElementBytes(const std::string& type)
+{
+  if (type == "MET_CHAR" || type == "MET_UCHAR")
+    return 1;
+  if (type == "MET_SHORT" || type == "MET_USHORT")
+    return 2;
+  if (type == "MET_INT" || type == "MET_UINT" || type == "MET_FLOAT" || type == "MET_LONG" ||
+    type == "MET_ULONG")
+    return 4;
+  if (type == "MET_DOUBLE" || type == "MET_LONG_LONG" || type == "MET_ULONG_LONG")
+    return 8;
+  return 0;
+}
+
+// Deflate compresses at most about 1032 to 1: a zlib stream of n bytes holds at most this.
+std::uint64_t MostInflated(std::uint64_t n)
+{
+  return n * 1032 + 1024;
+}
+
 } // namespace
+
+bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
+{
+  std::ifstream in(header, std::ios::binary);
+  std::string line, dataFile, elementType;
+  int dimensions = 0, channels = 1;
+  std::vector<long long> sizes;
+  bool compressed = false;
+  long long headerSize = 0;
+  while (dataFile.empty() && std::getline(in, line))
+  {
+    const auto equals = line.find('=');
+    if (equals == std::string::npos)
+      continue;
+    const std::string key = Trim(line.substr(0, equals));
+    const std::string value = Trim(line.substr(equals + 1));
+    if (key == "NDims")
+      dimensions = std::atoi(value.c_str());
+    else if (key == "DimSize")
+    {
+      std::istringstream values(value);
+      long long n;
+      while (values >> n)
+        sizes.push_back(n);
+    }
+    else if (key == "ElementNumberOfChannels")
+      channels = std::atoi(value.c_str());
+    else if (key == "ElementType")
+      elementType = value;
+    else if (key == "CompressedData")
+      compressed = value == "True" || value == "true";
+    else if (key == "HeaderSize")
+      headerSize = std::strtoll(value.c_str(), nullptr, 10);
+    else if (key == "ElementDataFile")
+      dataFile = value.empty() ? "?" : value;
+  }
+  if (dimensions == 0 && sizes.empty())
+    return true; // not a header VTK's reader will take: it says so itself
+  // VTK 9.1's MetaIO reader crashes ("free(): invalid pointer") on NDims 4.
+  if (dimensions < 2 || dimensions > 3)
+  {
+    error = header + ": NDims = " + std::to_string(dimensions) + " (2 or 3 are read)";
+    return false;
+  }
+  if (static_cast<int>(sizes.size()) != dimensions)
+  {
+    error = header + ": DimSize has " + std::to_string(sizes.size()) +
+      " values for NDims = " + std::to_string(dimensions);
+    return false;
+  }
+  std::uint64_t needed =
+    std::uint64_t(channels > 0 ? channels : 0) * std::uint64_t(MetaElementBytes(elementType));
+  for (long long n : sizes)
+  {
+    if (n < 1 || n > 2147483647)
+    {
+      error = header + ": DimSize " + std::to_string(n) + " is not a size";
+      return false;
+    }
+    needed = needed > (std::uint64_t(1) << 62) / std::uint64_t(n) ? std::uint64_t(1) << 62
+                                                                  : needed * std::uint64_t(n);
+  }
+  if (channels < 1 || needed == 0 || dataFile.empty() || headerSize < 0 || dataFile == "LIST" ||
+    dataFile.find(' ') != std::string::npos || dataFile.find('%') != std::string::npos)
+    return true; // unknown types, slice lists, file patterns: left to the reader
+  // The file that holds the data, and where in it the data starts.
+  const fs::path data = dataFile == "LOCAL" ? fs::path(header) : DataFile(header, dataFile);
+  const std::uint64_t start =
+    dataFile == "LOCAL" ? static_cast<std::uint64_t>(in.tellg()) : std::uint64_t(headerSize);
+  std::uint64_t size = 0;
+  if (!SizeOf(data, size))
+    return true; // the reader reports the missing file
+  const std::uint64_t available = size > start ? size - start : 0;
+  const std::uint64_t most = compressed ? MostInflated(available) : available;
+  if (needed > most)
+  {
+    error = header + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
+      " bytes of image do not fit in " + std::to_string(available) +
+      (compressed ? " compressed" : "") + " bytes of " + data.filename().string() + ")";
+    return false;
+  }
+  return true;
+}
+
+bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
+{
+  // The NIfTI-1 header: sizeof_hdr (348, or byte-swapped), dim[8] at 40, bitpix at 72,
+  // vox_offset at 108. Only uncompressed .nii: a .nii.gz's header is inside the stream.
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[348];
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h))
+    return true; // too short for a header: the reader says so
+  auto u32 = [&](int at, bool swap) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+      v |= std::uint32_t(h[at + (swap ? 3 - i : i)]) << (8 * i);
+    return v;
+  };
+  auto i16 = [&](int at, bool swap) {
+    return static_cast<std::int16_t>(swap ? (h[at] << 8) | h[at + 1] : h[at] | (h[at + 1] << 8));
+  };
+  bool swap = false;
+  if (u32(0, false) != 348)
+  {
+    if (u32(0, true) != 348)
+      return true; // NIfTI-2 or not NIfTI: left to the reader
+    swap = true;
+  }
+  const int dimensions = i16(40, swap);
+  if (dimensions < 1 || dimensions > 7)
+  {
+    error = path + ": dim[0] = " + std::to_string(dimensions) + " (1 to 7)";
+    return false;
+  }
+  const int bitpix = i16(72, swap);
+  std::uint64_t needed = bitpix > 0 ? std::uint64_t(bitpix) / 8 : 0;
+  for (int d = 1; d <= dimensions; ++d)
+  {
+    const int n = i16(40 + 2 * d, swap);
+    if (n < 1)
+    {
+      error = path + ": dim[" + std::to_string(d) + "] = " + std::to_string(n) + " is not a size";
+      return false;
+    }
+    needed *= std::uint64_t(n);
+  }
+  const std::uint32_t offsetBits = u32(108, swap);
+  float offset;
+  std::memcpy(&offset, &offsetBits, sizeof offset);
+  std::uint64_t size = 0;
+  if (!(offset >= 0.0f && offset < 1e12f) || !SizeOf(path, size))
+    return true;
+  const std::uint64_t start = std::max<std::uint64_t>(352, std::uint64_t(offset));
+  const std::uint64_t available = size > start ? size - start : 0;
+  if (needed > available)
+  {
+    error = path + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
+      " bytes of image do not fit in " + std::to_string(available) + " bytes of the file)";
+    return false;
+  }
+  return true;
+}
 
 bool MetaImagePayloadIsComplete(
   const std::string& header, std::uint64_t imageBytes, std::string& error)

@@ -166,6 +166,24 @@ vtkSmartPointer<vtkImageData> ReadDICOMFolder(
   return volume;
 }
 
+// A header check, then the reader.
+template <bool (*HeaderIsSupported)(const std::string&, std::string&),
+  vtkSmartPointer<vtkImageData> (*Read)(const std::string&, std::string&, const ReadProgress&)>
+vtkSmartPointer<vtkImageData> ReadChecked(
+  const std::string& path, std::string& error, const ReadProgress& progress)
+{
+  if (!HeaderIsSupported(path, error))
+    return nullptr;
+  return Read(path, error, progress);
+}
+
+// Uncompressed NIfTI only: a .nii.gz's header lies inside its stream.
+bool NiftiFileIsSupported(const std::string& path, std::string& error)
+{
+  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  return gz || NiftiHeaderIsSupported(path, error);
+}
+
 //------------------------------------------------------------------------------
 // The one list of formats: ReadVolume dispatches on it, --help prints it.
 struct Format
@@ -177,9 +195,10 @@ struct Format
 
 const Format Formats[] = {
   { { ".nii", ".nii.gz" }, "NIfTI-1 (origin 0, spacing from pixdim, qform not applied)",
-    ReadFile<vtkNIFTIImageReader> },
+    ReadChecked<NiftiFileIsSupported, ReadFile<vtkNIFTIImageReader>> },
   { { ".mhd", ".mha" }, "MetaImage",
-    ReadCheckedFile<vtkMetaImageReader, MetaImagePayloadIsComplete> },
+    ReadChecked<MetaImageHeaderIsSupported,
+      ReadCheckedFile<vtkMetaImageReader, MetaImagePayloadIsComplete>> },
   { { ".vti", nullptr }, "VTK XML image data", ReadFile<vtkXMLImageDataReader> },
   { { ".nrrd", ".nhdr" }, "NRRD (raw, ascii or gzip encoding)",
     ReadCheckedFile<vtkNrrdReader, NrrdPayloadIsComplete> },

@@ -50,6 +50,14 @@ bool MetaImagePayloadIsComplete(
   const std::string& header, std::uint64_t imageBytes, std::string& error);
 bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, std::string& error);
 
+// Checks made before VTK's reader sees the file (PayloadCheck.cxx), which trusts the header:
+// it allocates what the header claims, and VTK 9.1's MetaIO crashes on NDims 4. A MetaImage
+// header of 2 or 3 dimensions, sizes of at least 1, and image bytes that fit in its data
+// (raw, or at deflate's largest ratio for compressed data); an uncompressed NIfTI-1 file's
+// positive dims and image bytes within the file. False, with `error` set, when not.
+bool MetaImageHeaderIsSupported(const std::string& header, std::string& error);
+bool NiftiHeaderIsSupported(const std::string& path, std::string& error);
+
 } // namespace slicecast
 
 #endif

@@ -878,6 +878,53 @@ TEST_F(ReadVolume, CorruptVTKFormatsFail)
   }
 }
 
+// Headers that claim more than their files hold, or what VTK's readers cannot take, fail
+// before the reader allocates anything (a 352-byte NIfTI claiming 32767^3 aborted with
+// std::bad_alloc) or crashes (MetaIO with NDims 4).
+TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
+{
+  auto nifti = [&](const char* name, std::int16_t size, std::int16_t bitpix) {
+    std::string h(352, '\0');
+    auto put16 = [&](int at, std::int16_t v) { std::memcpy(&h[at], &v, 2); };
+    const std::int32_t header = 348;
+    std::memcpy(&h[0], &header, 4);
+    put16(40, 3);
+    for (int d = 1; d <= 3; ++d)
+      put16(40 + 2 * d, size);
+    put16(70, bitpix == 8 ? 2 : 4); // uint8 or int16
+    put16(72, bitpix);
+    const float pixdim[4] = { 1, 1, 1, 1 }, offset = 352.0f;
+    std::memcpy(&h[76], pixdim, sizeof pixdim);
+    std::memcpy(&h[108], &offset, 4);
+    std::memcpy(&h[344], "n+1\0", 4);
+    WriteFile(this->Dir / name, h);
+    return this->Dir / name;
+  };
+  ExpectFailure(nifti("huge.nii", 32767, 8), "do not fit");
+  ExpectFailure(nifti("negative.nii", -5, 16), "is not a size");
+
+  const std::string raw(64, 'x');
+  WriteFile(this->Dir / "small.raw", raw);
+  auto meta = [&](const char* name, const std::string& fields) {
+    WriteFile(this->Dir / name,
+      "ObjectType = Image\n" + fields + "ElementType = MET_UCHAR\nElementDataFile = small.raw\n");
+    return this->Dir / name;
+  };
+  ExpectFailure(meta("four.mhd", "NDims = 4\nDimSize = 4 4 2 2\n"), "NDims = 4");
+  ExpectFailure(meta("huge.mhd", "NDims = 3\nDimSize = 32767 32767 32767\n"), "do not fit");
+  ExpectFailure(meta("negative.mhd", "NDims = 3\nDimSize = 4 -4 4\n"), "not a size");
+  ExpectFailure(meta("short.mhd", "NDims = 3\nDimSize = 4 4\n"), "DimSize has");
+  ExpectFailure(
+    meta("huge-zlib.mhd", "NDims = 3\nDimSize = 32767 32767 32767\nCompressedData = True\n"),
+    "compressed");
+  // What fits is read as before: 4 x 4 x 4 bytes.
+  std::string error;
+  vtkSmartPointer<vtkImageData> fits =
+    slicecast::ReadVolume(meta("fits.mhd", "NDims = 3\nDimSize = 4 4 4\n").string(), error);
+  ASSERT_NE(fits, nullptr) << error;
+  EXPECT_EQ(fits->GetNumberOfPoints(), 64);
+}
+
 // A folder is read as a DICOM series; one without DICOM files is an error.
 TEST_F(ReadVolume, FolderWithoutDICOMFails)
 {
