@@ -14,6 +14,7 @@
 class vtkCamera;
 class vtkSliceCastVolumeMapper;
 class vtkVolume;
+class vtkVolumeProperty;
 namespace slicecast
 {
 struct Camera;
@@ -41,6 +42,12 @@ public:
    * The counters of the mapper's last frame.
    */
   static const slicecast::FrameCounters& LastCounters(vtkSliceCastVolumeMapper* mapper);
+  /**
+   * Whether the mapper applies the property's gradient opacity to `component`: it is on,
+   * and not the function of constant 1 that the fixed-point mapper's GetGradientOpacity
+   * stores by default.
+   */
+  static bool UsesGradientOpacity(vtkVolumeProperty* property, int component = 0);
 };
 
 #endif

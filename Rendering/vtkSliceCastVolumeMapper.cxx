@@ -154,8 +154,7 @@ slicecast::TransferFunction SampleTransferFunction(vtkVolumeProperty* property, 
   tf.UnitDistance = property->GetScalarOpacityUnitDistance(index);
   // Gradient opacity, when on, over magnitudes [0, range / 4] in 256 entries, as the
   // fixed-point mapper samples it (GradientField's magnitude codes).
-  if (opacity && !property->GetDisableGradientOpacity(index) &&
-    !IsConstantOne(property->GetStoredGradientOpacity(index)))
+  if (opacity && vtkSliceCastEngineAccess::UsesGradientOpacity(property, index))
   {
     vtkPiecewiseFunction* go = property->GetStoredGradientOpacity(index);
     tf.GradientOpacity.resize(256);
@@ -346,6 +345,12 @@ slicecast::Camera vtkSliceCastEngineAccess::ToEngineCamera(
   vtkCamera* cam, int width, int height, double aspect)
 {
   return EngineCamera(cam, width, height, aspect);
+}
+
+bool vtkSliceCastEngineAccess::UsesGradientOpacity(vtkVolumeProperty* property, int component)
+{
+  return !property->GetDisableGradientOpacity(component) &&
+    !IsConstantOne(property->GetStoredGradientOpacity(component));
 }
 
 const slicecast::FrameCounters& vtkSliceCastEngineAccess::LastCounters(

@@ -83,17 +83,25 @@ std::uint64_t MostInflated(std::uint64_t n)
   return n * 1032 + 1024;
 }
 
-} // namespace
-
-bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
+// The fields of a MetaImage header that say what the image is and where its data lies:
+// "Key = Value" lines up to ElementDataFile, the last one (LOCAL data follows it).
+struct MetaHeader
 {
-  std::ifstream in(header, std::ios::binary);
-  std::string line, dataFile, elementType;
-  int dimensions = 0, channels = 1;
-  std::vector<long long> sizes;
-  bool compressed = false;
-  long long headerSize = 0;
-  while (dataFile.empty() && std::getline(in, line))
+  int Dimensions = 0, Channels = 1;
+  std::vector<long long> Sizes;
+  std::string ElementType, DataFile;
+  bool Compressed = false;
+  std::uint64_t CompressedBytes = 0;
+  long long HeaderSize = 0;
+  std::uint64_t End = 0; // where the header's text ends: LOCAL data starts there
+};
+
+MetaHeader ReadMetaHeader(const std::string& path)
+{
+  MetaHeader h;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (h.DataFile.empty() && std::getline(in, line))
   {
     const auto equals = line.find('=');
     if (equals == std::string::npos)
@@ -101,25 +109,46 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
     const std::string key = Trim(line.substr(0, equals));
     const std::string value = Trim(line.substr(equals + 1));
     if (key == "NDims")
-      dimensions = std::atoi(value.c_str());
+      h.Dimensions = std::atoi(value.c_str());
     else if (key == "DimSize")
     {
       std::istringstream values(value);
       long long n;
       while (values >> n)
-        sizes.push_back(n);
+        h.Sizes.push_back(n);
     }
     else if (key == "ElementNumberOfChannels")
-      channels = std::atoi(value.c_str());
+      h.Channels = std::atoi(value.c_str());
     else if (key == "ElementType")
-      elementType = value;
+      h.ElementType = value;
     else if (key == "CompressedData")
-      compressed = value == "True" || value == "true";
+      h.Compressed = value == "True" || value == "true";
+    else if (key == "CompressedDataSize")
+      h.CompressedBytes = std::strtoull(value.c_str(), nullptr, 10);
     else if (key == "HeaderSize")
-      headerSize = std::strtoll(value.c_str(), nullptr, 10);
+      h.HeaderSize = std::strtoll(value.c_str(), nullptr, 10);
     else if (key == "ElementDataFile")
-      dataFile = value.empty() ? "?" : value;
+      h.DataFile = value.empty() ? "?" : value;
   }
+  h.End = in ? static_cast<std::uint64_t>(in.tellg()) : 0;
+  return h;
+}
+
+// Slice lists, file patterns and "data at the end" (HeaderSize -1), which are not checked.
+bool IsOneDataFile(const MetaHeader& h)
+{
+  return !h.DataFile.empty() && h.HeaderSize >= 0 && h.DataFile != "LIST" &&
+    h.DataFile.find(' ') == std::string::npos && h.DataFile.find('%') == std::string::npos;
+}
+
+} // namespace
+
+bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
+{
+  const MetaHeader h = ReadMetaHeader(header);
+  const int dimensions = h.Dimensions;
+  const std::vector<long long>& sizes = h.Sizes;
+  const int channels = h.Channels;
   if (dimensions == 0 && sizes.empty())
     return true; // not a header VTK's reader will take: it says so itself
   // VTK 9.1's MetaIO reader crashes ("free(): invalid pointer") on NDims 4.
@@ -135,7 +164,7 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
     return false;
   }
   std::uint64_t needed =
-    std::uint64_t(channels > 0 ? channels : 0) * std::uint64_t(MetaElementBytes(elementType));
+    std::uint64_t(channels > 0 ? channels : 0) * std::uint64_t(MetaElementBytes(h.ElementType));
   for (long long n : sizes)
   {
     if (n < 1 || n > 2147483647)
@@ -146,13 +175,13 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
     needed = needed > (std::uint64_t(1) << 62) / std::uint64_t(n) ? std::uint64_t(1) << 62
                                                                   : needed * std::uint64_t(n);
   }
-  if (channels < 1 || needed == 0 || dataFile.empty() || headerSize < 0 || dataFile == "LIST" ||
-    dataFile.find(' ') != std::string::npos || dataFile.find('%') != std::string::npos)
+  if (channels < 1 || needed == 0 || !IsOneDataFile(h))
     return true; // unknown types, slice lists, file patterns: left to the reader
   // The file that holds the data, and where in it the data starts.
-  const fs::path data = dataFile == "LOCAL" ? fs::path(header) : DataFile(header, dataFile);
-  const std::uint64_t start =
-    dataFile == "LOCAL" ? static_cast<std::uint64_t>(in.tellg()) : std::uint64_t(headerSize);
+  const bool local = h.DataFile == "LOCAL";
+  const fs::path data = local ? fs::path(header) : DataFile(header, h.DataFile);
+  const std::uint64_t start = local ? h.End : std::uint64_t(h.HeaderSize);
+  const bool compressed = h.Compressed;
   std::uint64_t size = 0;
   if (!SizeOf(data, size))
     return true; // the reader reports the missing file
@@ -230,49 +259,17 @@ bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
 bool MetaImagePayloadIsComplete(
   const std::string& header, std::uint64_t imageBytes, std::string& error)
 {
-  // "Key = Value" lines; ElementDataFile is the last one, LOCAL data follows it.
-  std::ifstream in(header, std::ios::binary);
-  std::string line, dataFile;
-  bool compressed = false;
-  std::uint64_t compressedBytes = 0;
-  long long headerSize = 0;
-  while (dataFile.empty() && std::getline(in, line))
+  const MetaHeader h = ReadMetaHeader(header);
+  const std::uint64_t needed = h.Compressed ? h.CompressedBytes : imageBytes;
+  if (needed == 0 || !IsOneDataFile(h))
   {
-    const auto equals = line.find('=');
-    if (equals == std::string::npos)
-    {
-      continue;
-    }
-    const std::string key = Trim(line.substr(0, equals));
-    const std::string value = Trim(line.substr(equals + 1));
-    if (key == "CompressedData")
-    {
-      compressed = value == "True" || value == "true";
-    }
-    else if (key == "CompressedDataSize")
-    {
-      compressedBytes = std::strtoull(value.c_str(), nullptr, 10);
-    }
-    else if (key == "HeaderSize")
-    {
-      headerSize = std::strtoll(value.c_str(), nullptr, 10);
-    }
-    else if (key == "ElementDataFile")
-    {
-      dataFile = value.empty() ? "?" : value;
-    }
+    return true;
   }
-  const std::uint64_t needed = compressed ? compressedBytes : imageBytes;
-  if (dataFile.empty() || needed == 0 || headerSize < 0 || dataFile == "LIST" ||
-    dataFile.find(' ') != std::string::npos || dataFile.find('%') != std::string::npos)
+  if (h.DataFile == "LOCAL")
   {
-    return true; // slice lists, file patterns, "data at the end": not checked
+    return Complete(header, header, h.End, needed, error);
   }
-  if (dataFile == "LOCAL")
-  {
-    return Complete(header, header, static_cast<std::uint64_t>(in.tellg()), needed, error);
-  }
-  return Complete(header, DataFile(header, dataFile), headerSize, needed, error);
+  return Complete(header, DataFile(header, h.DataFile), h.HeaderSize, needed, error);
 }
 
 bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, std::string& error)

@@ -155,27 +155,7 @@ double NamedSampleDistance(const std::string& name)
 // SampleDistance 0.1 instead.
 bool EngineReferenceFits(vtkVolumeProperty* property)
 {
-  if (property->GetShade())
-  {
-    return false;
-  }
-  // The fixed-point mapper's GetGradientOpacity stores a default function of constant 1,
-  // which is no gradient opacity at all.
-  vtkPiecewiseFunction* gradient = property->GetStoredGradientOpacity();
-  if (property->GetDisableGradientOpacity() || !gradient)
-  {
-    return true;
-  }
-  double node[4];
-  for (int i = 0; i < gradient->GetSize(); ++i)
-  {
-    gradient->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
-  }
-  return true;
+  return !property->GetShade() && !vtkSliceCastEngineAccess::UsesGradientOpacity(property);
 }
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)

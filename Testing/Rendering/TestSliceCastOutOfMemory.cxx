@@ -5,6 +5,7 @@
 //
 // The limits come from setrlimit(RLIMIT_AS), which the sanitizers' shadow memory does not
 // survive: under ASan the test says so and passes the size check only.
+#include "Sanitizers.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkCallbackCommand.h>
@@ -27,14 +28,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define SLICECAST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SLICECAST_ASAN 1
-#endif
-#endif
 
 namespace
 {

@@ -5,6 +5,7 @@
 // than 8 MB (not judged under ASan, whose quarantine holds freed memory). No window.
 //
 // Usage: TestSliceCastSoak [FRAMES]
+#include "Sanitizers.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkCamera.h>
@@ -17,14 +18,6 @@
 #include <vtkVolumeProperty.h>
 
 #include <unistd.h>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define SLICECAST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SLICECAST_ASAN 1
-#endif
-#endif
 
 #include <cmath>
 #include <cstdio>
