@@ -33,6 +33,7 @@ endif ()
 
 option(SLICECAST_BUILD_TESTING "Build the unit and image tests" ON)
 option(SLICECAST_BUILD_EXAMPLES "Build the slicecast command-line tool" ON)
+option(SLICECAST_BUILD_FUZZERS "Build the libFuzzer targets of Testing/Fuzz (Clang; scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 find_package(glm REQUIRED)
@@ -151,7 +152,7 @@ install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/SliceCastConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SliceCast")
 
-if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING)
+if (SLICECAST_BUILD_EXAMPLES OR SLICECAST_BUILD_TESTING OR SLICECAST_BUILD_FUZZERS)
   if (SLICECAST_USE_OPENIMAGEIO)
     find_package(PkgConfig REQUIRED)
     # OpenImageIO's own CMake config is unreliable on Debian 12; its pkg-config module is not.
@@ -170,6 +171,10 @@ endif ()
 if (SLICECAST_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+if (SLICECAST_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 # A Debian package of everything installed (library, headers, CMake package, Python module,

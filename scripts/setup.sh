@@ -18,14 +18,15 @@ set -euo pipefail
 # python3-vtk9 (VTK's Python, which the module is wrapped for) and python3-numpy serve the
 # Python tests and examples. The tool's options come from CLI11, the benchmark's JSON from
 # nlohmann-json, InVesalius projects are read with libarchive; clang-format-14 checks the
-# tree's format (a test).
+# tree's format (a test); clang-14 and its libFuzzer runtime build the fuzz targets
+# (scripts/fuzz.sh).
 SLICECAST_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libvtk9-dev libglm-dev libopenimageio-dev openimageio-tools python3-imath
   python3-vtk9 python3-numpy
   libgtest-dev zlib1g-dev
   libcli11-dev nlohmann-json3-dev libarchive-dev
-  clang-format-14
+  clang-format-14 clang-14 libclang-rt-14-dev
   xvfb xauth
   libvolpack1-dev
   mricron-data invesalius-examples

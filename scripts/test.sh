@@ -6,7 +6,9 @@
 #   2. the VTK for OSMesa of scripts/build-osmesa-vtk.sh (built once, then cached): the same
 #      tests with no DISPLAY and no X server, plus the headless checks (no X library in any
 #      program or in a rendering process) and the comparison of the two builds' images;
-#      then SliceCast built as a remote module inside that VTK (scripts/check-remote-module.sh).
+#      then SliceCast built as a remote module inside that VTK (scripts/check-remote-module.sh);
+#   3. the readers' libFuzzer targets, built with Clang: their corpus, then a minute of
+#      fuzzing each (scripts/fuzz.sh; SLICECAST_FUZZ_SECONDS sets the minute).
 #
 #   scripts/test.sh [ctest options...]     e.g. scripts/test.sh -R Downstream
 #
@@ -182,6 +184,18 @@ check_remote_module() {
   fi
 }
 
+# The readers' fuzz targets (scripts/fuzz.sh): their corpus, then SLICECAST_FUZZ_SECONDS (60)
+# of fuzzing each; a crash fails the run, as a failed test does. SLICECAST_FUZZ_SECONDS=0
+# runs the corpus only.
+run_fuzz() {
+  if bash scripts/fuzz.sh "${SLICECAST_FUZZ_SECONDS:-60}"; then
+    echo "fuzz: passed"
+  else
+    echo "fuzz: FAILED"
+    tests_status=1
+  fi
+}
+
 timed install install_packages_if_needed
 timed configure configure_if_needed
 timed build build
@@ -202,6 +216,7 @@ if [[ "${SLICECAST_HEADLESS:-1}" != 0 ]]; then
 else
   echo "== SLICECAST_HEADLESS=0: the OSMesa build and its tests are skipped"
 fi
+timed fuzz run_fuzz
 # A closing line that any reader of the log understands, beside ctest's own summaries.
 echo "ctest: $tests_passed passed, $tests_failed failed"
 if [[ "$tests_passed" -eq 0 ]]; then

@@ -18,6 +18,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 
 namespace slicecast
@@ -100,7 +101,17 @@ vtkSmartPointer<vtkImageData> ReadDen(
     return nullptr;
   }
 
-  // 2. Densities, straight into the scalar array.
+  // 2. Densities, straight into the scalar array, once the file is known to hold them (a
+  // header may claim up to 2 GB).
+  std::error_code status;
+  const std::uintmax_t size = std::filesystem::file_size(path, status);
+  if (status || size < std::uintmax_t(HeaderBytes) + std::uintmax_t(count))
+  {
+    error = path + ": truncated .den data (" +
+      std::to_string(status || size < HeaderBytes ? 0 : size - HeaderBytes) + " of " +
+      std::to_string(count) + " bytes)";
+    return nullptr;
+  }
   vtkNew<vtkUnsignedCharArray> densities;
   densities->SetName("Density");
   densities->SetNumberOfValues(count);

@@ -9,12 +9,15 @@
 #include "VolumeReadersPrivate.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace slicecast
@@ -141,7 +144,198 @@ bool IsOneDataFile(const MetaHeader& h)
     h.DataFile.find(' ') == std::string::npos && h.DataFile.find('%') == std::string::npos;
 }
 
+// What a DICOM file's header says of its image, as far as it could be walked.
+struct DICOMImage
+{
+  enum Kind
+  {
+    NotDICOM,  // no "DICM" and no DICOM group at the start
+    Unchecked, // a transfer syntax or an element this walk does not follow
+    Checked,   // Rows, Columns, BitsAllocated, SamplesPerPixel and the pixel data found
+    Corrupt    // an element runs past the end of the file, or no pixel data
+  } What = NotDICOM;
+  int Rows = -1, Columns = -1, Bits = -1, Samples = 1;
+  std::uint64_t PixelBytes = 0; // declared
+  std::string Why;              // for Corrupt
+};
+
+// Walks a DICOM Part 10 file (or a bare data set) up to its pixel data: explicit or
+// implicit VR little endian, elements of defined length. Anything else is Unchecked, and
+// left to vtkDICOMImageReader.
+DICOMImage WalkDICOM(const fs::path& file)
+{
+  DICOMImage image;
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t size = bytes.size();
+  auto u16 = [&](std::size_t at) {
+    return unsigned(static_cast<unsigned char>(bytes[at])) |
+      (unsigned(static_cast<unsigned char>(bytes[at + 1])) << 8);
+  };
+  auto u32 = [&](std::size_t at) {
+    return std::uint32_t(u16(at)) | (std::uint32_t(u16(at + 2)) << 16);
+  };
+  std::size_t at = 0;
+  if (size >= 132 && bytes.compare(128, 4, "DICM") == 0)
+    at = 132;
+  else if (size < 8 || (u16(0) != 0x0002 && u16(0) != 0x0008))
+    return image; // NotDICOM
+  bool explicitVR = false;
+  image.What = DICOMImage::Unchecked;
+  while (at + 8 <= size)
+  {
+    const unsigned group = u16(at), element = u16(at + 2);
+    const bool meta = group == 0x0002;
+    std::uint64_t length;
+    std::size_t value;
+    if (meta || explicitVR)
+    {
+      const std::string vr = bytes.substr(at + 4, 2);
+      const bool longForm = vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" ||
+        vr == "UN" || vr == "OD" || vr == "OL" || vr == "UC" || vr == "UR" || vr == "OV" ||
+        vr == "SV" || vr == "UV";
+      if (longForm)
+      {
+        if (at + 12 > size)
+          break;
+        length = u32(at + 8);
+        value = at + 12;
+      }
+      else
+      {
+        length = u16(at + 6);
+        value = at + 8;
+      }
+    }
+    else
+    {
+      length = u32(at + 4);
+      value = at + 8;
+    }
+    if (length == 0xFFFFFFFFu)
+      return image; // sequences or encapsulated pixels of undefined length: Unchecked
+    if (group == 0x7FE0 && element == 0x0010)
+    {
+      image.PixelBytes = length;
+      if (value + length > size)
+      {
+        image.What = DICOMImage::Corrupt;
+        image.Why = "its pixel data is cut short (" + std::to_string(size - value) + " of " +
+          std::to_string(length) + " bytes)";
+        return image;
+      }
+      if (image.Rows < 0 || image.Columns < 0 || image.Bits < 0)
+        return image; // no image attributes before the pixels: Unchecked
+      image.What = DICOMImage::Checked;
+      return image;
+    }
+    if (value + length > size)
+    {
+      image.What = DICOMImage::Corrupt;
+      image.Why = "an element runs past the end of the file";
+      return image;
+    }
+    if (group == 0x0002 && element == 0x0010)
+    {
+      std::string syntax = bytes.substr(value, length);
+      while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' '))
+        syntax.pop_back();
+      if (syntax == "1.2.840.10008.1.2.1")
+        explicitVR = true;
+      else if (syntax != "1.2.840.10008.1.2")
+        return image; // big endian or compressed: Unchecked
+    }
+    if (group == 0x0028 && length == 2)
+    {
+      const int v = static_cast<int>(u16(value));
+      if (element == 0x0010)
+        image.Rows = v;
+      else if (element == 0x0011)
+        image.Columns = v;
+      else if (element == 0x0100)
+        image.Bits = v;
+      else if (element == 0x0002)
+        image.Samples = v;
+    }
+    at = value + length;
+  }
+  // No pixel data: a DICOMDIR or some other object, unless it began an image.
+  if (image.Rows >= 0 || image.Columns >= 0)
+  {
+    image.What = DICOMImage::Corrupt;
+    image.Why = "it ends before its pixel data";
+  }
+  return image;
+}
+
+// The names that slices of a series go by: no extension, or .dcm / .ima (any case).
+bool LooksLikeSlice(const fs::path& file)
+{
+  std::string extension = file.extension().string();
+  for (char& c : extension)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension.empty() || extension == ".dcm" || extension == ".ima";
+}
+
 } // namespace
+
+bool DICOMFolderIsConsistent(const std::string& folder, std::string& error)
+{
+  std::vector<fs::path> files;
+  std::error_code status;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, status))
+    if (entry.is_regular_file(status) && entry.path().filename().string()[0] != '.')
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<std::pair<fs::path, DICOMImage>> images;
+  bool anyDICOM = false;
+  for (const fs::path& file : files)
+  {
+    images.emplace_back(file, WalkDICOM(file));
+    anyDICOM = anyDICOM || images.back().second.What != DICOMImage::NotDICOM;
+  }
+  if (!anyDICOM)
+    return true; // the reader says that it found no series
+  const DICOMImage* first = nullptr;
+  for (const auto& [file, image] : images)
+  {
+    const std::string name = file.filename().string();
+    if (image.What == DICOMImage::NotDICOM && LooksLikeSlice(file))
+    {
+      error = folder + ": " + name + " is not a DICOM file (empty or corrupt), among DICOM slices";
+      return false;
+    }
+    if (image.What == DICOMImage::Corrupt)
+    {
+      error = folder + ": slice " + name + " is corrupt: " + image.Why;
+      return false;
+    }
+    if (image.What != DICOMImage::Checked)
+      continue;
+    const std::uint64_t needed = std::uint64_t(std::max(image.Rows, 0)) *
+      std::uint64_t(std::max(image.Columns, 0)) * std::uint64_t(std::max(image.Samples, 1)) *
+      std::uint64_t((std::max(image.Bits, 0) + 7) / 8);
+    if (image.Rows < 1 || image.Columns < 1 || image.PixelBytes < needed)
+    {
+      error = folder + ": slice " + name + " holds " + std::to_string(image.PixelBytes) +
+        " bytes of pixels for " + std::to_string(image.Rows) + " rows of " +
+        std::to_string(image.Columns) + " columns";
+      return false;
+    }
+    if (!first)
+      first = &image;
+    else if (image.Rows != first->Rows || image.Columns != first->Columns ||
+      image.Bits != first->Bits || image.Samples != first->Samples)
+    {
+      error = folder + ": slice " + name + " is " + std::to_string(image.Columns) + " x " +
+        std::to_string(image.Rows) + " (" + std::to_string(image.Bits) +
+        "-bit) where the others are " + std::to_string(first->Columns) + " x " +
+        std::to_string(first->Rows) + " (" + std::to_string(first->Bits) + "-bit)";
+      return false;
+    }
+  }
+  return true;
+}
 
 bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
 {

@@ -153,6 +153,10 @@ vtkSmartPointer<vtkImageData> ReadCheckedFile(
 vtkSmartPointer<vtkImageData> ReadDICOMFolder(
   const std::string& path, std::string& error, const ReadProgress& progress)
 {
+  if (!DICOMFolderIsConsistent(path, error))
+  {
+    return nullptr;
+  }
   vtkNew<vtkDICOMImageReader> reader;
   reader->SetDirectoryName(path.c_str());
   vtkSmartPointer<vtkImageData> volume = RunReader(reader, path, error, progress);

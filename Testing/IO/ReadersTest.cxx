@@ -750,6 +750,10 @@ TEST_F(ReadVolume, CorruptDenFails)
   ExpectFailure(this->Dir / "length.den", "map_length");
   WriteFile(this->Dir / "truncated.den", good.substr(0, good.size() - 100));
   ExpectFailure(this->Dir / "truncated.den", "truncated");
+  // A header claiming 1.8 GB over a few bytes fails before anything is allocated (it was
+  // allocated, then read short; the fuzzer found it slow).
+  WriteFile(this->Dir / "huge.den", DenFile(30000, 30000, 2, "0123", false));
+  ExpectFailure(this->Dir / "huge.den", "truncated .den data (4 of 1800000000 bytes)");
 }
 
 // Raw garbage, gzip of garbage, a cut archive, a missing matrix, a matrix
@@ -923,6 +927,66 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
     slicecast::ReadVolume(meta("fits.mhd", "NDims = 3\nDimSize = 4 4 4\n").string(), error);
   ASSERT_NE(fits, nullptr) << error;
   EXPECT_EQ(fits->GetNumberOfPoints(), 64);
+}
+
+// A DICOM folder with one bad slice is an error that names it, before vtkDICOMImageReader
+// sees the folder: it crashed on a slice of another size or with lying Rows, and dropped a
+// corrupt, empty or truncated slice without a word. A folder that also holds notes, or a
+// DICOMDIR-like object without pixels, still reads.
+TEST_F(ReadVolume, DICOMFolderWithABadSliceFails)
+{
+  auto volume = MakeVolume(VTK_SHORT);
+  auto other = vtkSmartPointer<vtkImageData>::New();
+  other->SetDimensions(Dims[0] + 3, Dims[1], 1);
+  other->AllocateScalars(VTK_SHORT, 1);
+  other->GetPointData()->GetScalars()->Fill(7);
+  auto series = [&](const std::string& folder) {
+    const fs::path dir = this->Dir / folder;
+    fs::create_directories(dir);
+    for (int k = 0; k < Dims[2]; ++k)
+      WriteFile(dir / ("IM" + std::to_string(k) + ".dcm"), DICOMSlice(volume, k));
+    return dir;
+  };
+  {
+    const fs::path dir = series("cut");
+    const std::string bytes = ReadFileBytes(dir / "IM3.dcm");
+    WriteFile(dir / "IM3.dcm", bytes.substr(0, bytes.size() - 50));
+    ExpectFailure(dir, "IM3.dcm");
+  }
+  {
+    const fs::path dir = series("empty");
+    WriteFile(dir / "IM3.dcm", "");
+    ExpectFailure(dir, "IM3.dcm");
+  }
+  {
+    const fs::path dir = series("garbage");
+    WriteFile(dir / "IM4.dcm", std::string(300, '\x5a'));
+    ExpectFailure(dir, "IM4.dcm");
+  }
+  {
+    const fs::path dir = series("size");
+    WriteFile(dir / "IM2.dcm", DICOMSlice(other, 0));
+    ExpectFailure(dir, "IM2.dcm");
+  }
+  {
+    // Rows that claim more than the pixel data holds.
+    const fs::path dir = series("rows");
+    std::string bytes = ReadFileBytes(dir / "IM1.dcm");
+    const std::string rows = std::string("\x28\x00\x10\x00US\x02\x00", 8);
+    const std::size_t at = bytes.find(rows);
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 8] = static_cast<char>(0xff);
+    WriteFile(dir / "IM1.dcm", bytes);
+    ExpectFailure(dir, "IM1.dcm");
+  }
+  {
+    const fs::path dir = series("notes");
+    WriteFile(dir / "notes.txt", "the scan of a test volume");
+    std::string error;
+    vtkSmartPointer<vtkImageData> read = slicecast::ReadVolume(dir.string(), error);
+    ASSERT_NE(read, nullptr) << error;
+    EXPECT_EQ(read->GetDimensions()[2], Dims[2]);
+  }
 }
 
 // A folder is read as a DICOM series; one without DICOM files is an error.
