@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -333,6 +334,28 @@ bool DICOMFolderIsConsistent(const std::string& folder, std::string& error)
         std::to_string(first->Rows) + " (" + std::to_string(first->Bits) + "-bit)";
       return false;
     }
+  }
+  return true;
+}
+
+bool VTIHeaderIsSupported(const std::string& path, std::string& error)
+{
+  // The XML before any appended data (at most the first 16 MB of inline ASCII or base64).
+  std::ifstream in(path, std::ios::binary);
+  std::string text(16 << 20, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t appended = text.find("<AppendedData");
+  if (appended != std::string::npos)
+    text.resize(appended);
+  // VTK 9.1's vtkXMLImageDataReader crashes in ReadPieceData on a String array beside
+  // numeric ones.
+  static const std::regex stringArray(
+    "<DataArray[^>]*\\btype\\s*=\\s*[\"']String[\"']", std::regex::icase);
+  if (std::regex_search(text, stringArray))
+  {
+    error = path + ": holds a String array, which VTK 9.1's .vti reader cannot read";
+    return false;
   }
   return true;
 }

@@ -57,6 +57,8 @@ bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, 
 // positive dims and image bytes within the file. False, with `error` set, when not.
 bool MetaImageHeaderIsSupported(const std::string& header, std::string& error);
 bool NiftiHeaderIsSupported(const std::string& path, std::string& error);
+// A .vti without String arrays, on which VTK 9.1's reader crashes.
+bool VTIHeaderIsSupported(const std::string& path, std::string& error);
 // Whether the DICOM slices of a folder can be stacked: every file named as a slice (no
 // extension, .dcm, .ima) is DICOM, none is cut short, and all have the rows, columns, bits
 // and samples of the first (VTK 9.1's vtkDICOMImageReader crashes on a slice of another

@@ -1,9 +1,8 @@
 // libFuzzer target for the checks in front of VTK's readers (Examples/IO/PayloadCheck.cxx):
-// the first byte of the input picks the format ('m' MetaImage, 'n' NIfTI, 'r' NRRD, 'd' a
-// DICOM slice in a folder of its own, else all four), the rest is written to a file of that
-// extension, and each check must return
-// an answer (with a reason of one line when it refuses), never crash or hang. VTK's readers
-// themselves are not run.
+// the first byte of the input picks the format ('m' MetaImage, 'n' NIfTI, 'r' NRRD, 'v' VTK
+// XML, 'd' a DICOM slice in a folder of its own, else all five), the rest is written to a file of
+// that extension, and each check must return an answer (with a reason of one line when it refuses),
+// never crash or hang. VTK's readers themselves are not run.
 #include "VolumeReadersPrivate.h"
 
 #include <sys/stat.h>
@@ -51,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t* body = size > 0 ? data + 1 : data;
   const std::size_t length = size > 0 ? size - 1 : 0;
   std::string error;
-  const bool any = kind != 'm' && kind != 'n' && kind != 'r' && kind != 'd';
+  const bool any = kind != 'm' && kind != 'n' && kind != 'r' && kind != 'v' && kind != 'd';
   if (kind == 'm' || any)
   {
     const std::string path = Write(".mhd", body, length);
@@ -71,6 +70,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string path = Write(".nrrd", body, length);
     error.clear();
     Expect(slicecast::NrrdPayloadIsComplete(path, length, error), error);
+  }
+  if (kind == 'v' || any)
+  {
+    const std::string path = Write(".vti", body, length);
+    error.clear();
+    Expect(slicecast::VTIHeaderIsSupported(path, error), error);
   }
   if (kind == 'd' || any)
   {

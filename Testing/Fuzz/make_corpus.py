@@ -97,6 +97,10 @@ def main():
     nii[344:348] = b"n+1\0"
     write("headers", "volume.nii", b"n" + bytes(nii) + cube)
     write("headers", "slice.dcm", b"d" + dicom_slice(6, 5, cube))
+    write("headers", "image.vti", b"v" + b'<?xml version="1.0"?>\n<VTKFile type="ImageData">'
+          b'<ImageData WholeExtent="0 1 0 1 0 1"><Piece Extent="0 1 0 1 0 1"><PointData>'
+          b'<DataArray type="UInt8" Name="a" format="ascii">1 2 3 4 5 6 7 8</DataArray>'
+          b"</PointData></Piece></ImageData></VTKFile>\n")
     nrrd = b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 6 5 4\nencoding: raw\n\n" + cube
     write("headers", "attached.nrrd", b"r" + nrrd)
 

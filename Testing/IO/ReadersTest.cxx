@@ -921,6 +921,16 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
   ExpectFailure(
     meta("huge-zlib.mhd", "NDims = 3\nDimSize = 32767 32767 32767\nCompressedData = True\n"),
     "compressed");
+  // A .vti with a String array beside its scalars crashed VTK 9.1's reader.
+  WriteFile(this->Dir / "strings.vti",
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
+    "byte_order=\"LittleEndian\">\n<ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" "
+    "Spacing=\"1 1 1\">\n<Piece Extent=\"0 1 0 1 0 1\">\n<PointData Scalars=\"a\">\n"
+    "<DataArray type=\"String\" Name=\"n\" format=\"ascii\">61 0 62 0</DataArray>\n"
+    "<DataArray type=\"UInt8\" Name=\"a\" format=\"ascii\">1 2 3 4 5 6 7 8</DataArray>\n"
+    "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
+  ExpectFailure(this->Dir / "strings.vti", "String array");
+
   // What fits is read as before: 4 x 4 x 4 bytes.
   std::string error;
   vtkSmartPointer<vtkImageData> fits =
