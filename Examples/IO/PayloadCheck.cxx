@@ -489,44 +489,132 @@ bool MetaImagePayloadIsComplete(
   return Complete(header, DataFile(header, h.DataFile), h.HeaderSize, needed, error);
 }
 
-bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, std::string& error)
+namespace
 {
-  // "field: description" lines up to the first empty one; attached data follows it.
-  std::ifstream in(header, std::ios::binary);
-  std::string line, encoding = "raw", dataFile;
-  std::uint64_t headerBytes = 0;
+
+// The fields of a NRRD header that say what the image is and where its data lies: "field:
+// description" lines up to the first empty one (attached data follows it).
+struct NrrdHeader
+{
+  std::string Encoding = "raw", DataFile, Type;
+  int Dimension = 0;
+  std::vector<long long> Sizes;
+  std::uint64_t Bytes = 0; // of the header, with its empty line
+};
+
+NrrdHeader ReadNrrdHeader(const std::string& path)
+{
+  NrrdHeader h;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
   while (std::getline(in, line))
   {
-    headerBytes += line.size() + 1;
+    h.Bytes += line.size() + 1;
     if (Trim(line).empty())
-    {
       break;
-    }
     const auto colon = line.find(": ");
     if (colon == std::string::npos || line[0] == '#')
-    {
       continue;
-    }
     const std::string field = line.substr(0, colon);
     const std::string value = Trim(line.substr(colon + 2));
     if (field == "encoding")
-    {
-      encoding = value;
-    }
+      h.Encoding = value;
     else if (field == "data file" || field == "datafile")
+      h.DataFile = value;
+    else if (field == "type")
+      h.Type = value;
+    else if (field == "dimension")
+      h.Dimension = std::atoi(value.c_str());
+    else if (field == "sizes")
     {
-      dataFile = value;
+      std::istringstream values(value);
+      long long n;
+      while (values >> n)
+        h.Sizes.push_back(n);
     }
   }
-  if (encoding != "raw" || dataFile.find(' ') != std::string::npos || dataFile.find("LIST") == 0)
+  return h;
+}
+
+// Bytes of one NRRD type; 0 when unknown.
+int NrrdTypeBytes(const std::string& type)
+{
+  static const std::pair<const char*, int> types[] = { { "char", 1 }, { "signed char", 1 },
+    { "int8", 1 }, { "int8_t", 1 }, { "uchar", 1 }, { "unsigned char", 1 }, { "uint8", 1 },
+    { "uint8_t", 1 }, { "short", 2 }, { "short int", 2 }, { "signed short", 2 },
+    { "signed short int", 2 }, { "int16", 2 }, { "int16_t", 2 }, { "ushort", 2 },
+    { "unsigned short", 2 }, { "unsigned short int", 2 }, { "uint16", 2 }, { "uint16_t", 2 },
+    { "int", 4 }, { "signed int", 4 }, { "int32", 4 }, { "int32_t", 4 }, { "uint", 4 },
+    { "unsigned int", 4 }, { "uint32", 4 }, { "uint32_t", 4 }, { "longlong", 8 },
+    { "long long", 8 }, { "int64", 8 }, { "int64_t", 8 }, { "ulonglong", 8 },
+    { "unsigned long long", 8 }, { "uint64", 8 }, { "uint64_t", 8 }, { "float", 4 },
+    { "double", 8 } };
+  for (const auto& [name, bytes] : types)
+    if (type == name)
+      return bytes;
+  return 0;
+}
+
+bool IsOneDataFile(const NrrdHeader& h)
+{
+  return h.DataFile.find(' ') == std::string::npos && h.DataFile.find("LIST") != 0;
+}
+
+} // namespace
+
+bool NrrdHeaderIsSupported(const std::string& header, std::string& error)
+{
+  const NrrdHeader h = ReadNrrdHeader(header);
+  if (h.Dimension == 0 && h.Sizes.empty())
+    return true; // not a header VTK's reader will take: it says so itself
+  if (static_cast<int>(h.Sizes.size()) != h.Dimension)
+  {
+    error = header + ": sizes has " + std::to_string(h.Sizes.size()) + " values for dimension " +
+      std::to_string(h.Dimension);
+    return false;
+  }
+  std::uint64_t needed = std::uint64_t(NrrdTypeBytes(h.Type));
+  for (long long n : h.Sizes)
+  {
+    if (n < 1 || n > 2147483647)
+    {
+      error = header + ": size " + std::to_string(n) + " is not a size";
+      return false;
+    }
+    needed = needed > (std::uint64_t(1) << 62) / std::uint64_t(n) ? std::uint64_t(1) << 62
+                                                                  : needed * std::uint64_t(n);
+  }
+  const bool gzip = h.Encoding == "gzip" || h.Encoding == "gz";
+  if (needed == 0 || (h.Encoding != "raw" && !gzip) || !IsOneDataFile(h))
+    return true; // ascii, hex or bzip2 data, slice lists, file patterns: left to the reader
+  const fs::path data = h.DataFile.empty() ? fs::path(header) : DataFile(header, h.DataFile);
+  const std::uint64_t start = h.DataFile.empty() ? h.Bytes : 0;
+  std::uint64_t size = 0;
+  if (!SizeOf(data, size))
+    return true; // the reader reports the missing file
+  const std::uint64_t available = size > start ? size - start : 0;
+  if (needed > (gzip ? MostInflated(available) : available))
+  {
+    error = header + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
+      " bytes of image do not fit in " + std::to_string(available) + (gzip ? " compressed" : "") +
+      " bytes of " + data.filename().string() + ")";
+    return false;
+  }
+  return true;
+}
+
+bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, std::string& error)
+{
+  const NrrdHeader h = ReadNrrdHeader(header);
+  if (h.Encoding != "raw" || !IsOneDataFile(h))
   {
     return true; // compressed data (VTK checks it), slice lists, file patterns
   }
-  if (dataFile.empty())
+  if (h.DataFile.empty())
   {
-    return Complete(header, header, headerBytes, imageBytes, error);
+    return Complete(header, header, h.Bytes, imageBytes, error);
   }
-  return Complete(header, DataFile(header, dataFile), 0, imageBytes, error);
+  return Complete(header, DataFile(header, h.DataFile), 0, imageBytes, error);
 }
 
 } // namespace slicecast

@@ -206,7 +206,7 @@ const Format Formats[] = {
   { { ".vti", nullptr }, "VTK XML image data",
     ReadChecked<VTIHeaderIsSupported, ReadFile<vtkXMLImageDataReader>> },
   { { ".nrrd", ".nhdr" }, "NRRD (raw, ascii or gzip encoding)",
-    ReadCheckedFile<vtkNrrdReader, NrrdPayloadIsComplete> },
+    ReadChecked<NrrdHeaderIsSupported, ReadCheckedFile<vtkNrrdReader, NrrdPayloadIsComplete>> },
   { { ".den", nullptr }, "VolPack density file (uint8, voxel units)", ReadDen },
   { { ".inv3", nullptr }, "InVesalius 3 project (matrix.dat of the gzipped tar)", ReadInVesalius },
 };

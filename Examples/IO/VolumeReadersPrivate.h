@@ -57,6 +57,9 @@ bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, 
 // positive dims and image bytes within the file. False, with `error` set, when not.
 bool MetaImageHeaderIsSupported(const std::string& header, std::string& error);
 bool NiftiHeaderIsSupported(const std::string& path, std::string& error);
+// A NRRD header whose sizes match its dimension and whose image bytes fit in its data (raw,
+// or at deflate's largest ratio for gzip).
+bool NrrdHeaderIsSupported(const std::string& header, std::string& error);
 // A .vti without String arrays, on which VTK 9.1's reader crashes.
 bool VTIHeaderIsSupported(const std::string& path, std::string& error);
 // Whether the DICOM slices of a folder can be stacked: every file named as a slice (no

@@ -69,6 +69,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     const std::string path = Write(".nrrd", body, length);
     error.clear();
+    Expect(slicecast::NrrdHeaderIsSupported(path, error), error);
+    error.clear();
     Expect(slicecast::NrrdPayloadIsComplete(path, length, error), error);
   }
   if (kind == 'v' || any)

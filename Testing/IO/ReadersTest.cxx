@@ -921,6 +921,18 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
   ExpectFailure(
     meta("huge-zlib.mhd", "NDims = 3\nDimSize = 32767 32767 32767\nCompressedData = True\n"),
     "compressed");
+  // NRRD: sizes that do not fit the data, raw or gzip, and sizes that do not match the
+  // dimension.
+  WriteFile(this->Dir / "huge.nrrd",
+    "NRRD0004\ntype: short\ndimension: 3\nsizes: 32767 32767 32767\nencoding: raw\n\n" + raw);
+  ExpectFailure(this->Dir / "huge.nrrd", "do not fit");
+  WriteFile(this->Dir / "huge-gzip.nrrd",
+    "NRRD0004\ntype: short\ndimension: 3\nsizes: 32767 32767 32767\nencoding: gzip\n\n" + raw);
+  ExpectFailure(this->Dir / "huge-gzip.nrrd", "compressed");
+  WriteFile(this->Dir / "sizes.nrrd",
+    "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 4\nencoding: raw\n\n" + raw);
+  ExpectFailure(this->Dir / "sizes.nrrd", "sizes has 2 values");
+
   // A .vti with a String array beside its scalars crashed VTK 9.1's reader.
   WriteFile(this->Dir / "strings.vti",
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
