@@ -1,6 +1,7 @@
 # SliceCastIO: slicecast::ReadVolume and the format readers behind it.
-# The parent project has already found VTK and libarchive (Debian: libarchive-dev), which
-# reads InVesalius projects (gzipped tar).
+# The parent project has already found VTK, libarchive (Debian: libarchive-dev), which
+# reads InVesalius projects (gzipped tar), and zlib, with which the MetaImage check inflates
+# compressed data before VTK's reader does.
 
 add_library(SliceCastIO STATIC
   VolumeReaders.cxx
@@ -22,4 +23,5 @@ target_link_libraries(SliceCastIO
     VTK::IOXML
     VTK::IOXMLParser
     LibArchive::LibArchive
+    ZLIB::ZLIB
 )

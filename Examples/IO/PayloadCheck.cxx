@@ -8,6 +8,8 @@
 // say where the data is; everything else is left to the VTK reader.
 #include "VolumeReadersPrivate.h"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -85,6 +87,48 @@ int MetaElementBytes(const std::string& type)
 std::uint64_t MostInflated(std::uint64_t n)
 {
   return n * 1032 + 1024;
+}
+
+// Whether the zlib stream of `file` from `start` inflates, without an error, to at least
+// `needed` bytes (the output is counted, not kept). False, with `why`, when it does not.
+bool InflatesTo(const fs::path& file, std::uint64_t start, std::uint64_t needed, std::string& why)
+{
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(start));
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK)
+    return true; // no decoder: left to the reader
+  std::vector<unsigned char> input(1 << 16), output(1 << 16);
+  std::uint64_t produced = 0;
+  int status = Z_OK;
+  while (status == Z_OK && produced < needed)
+  {
+    if (z.avail_in == 0)
+    {
+      in.read(reinterpret_cast<char*>(input.data()), static_cast<std::streamsize>(input.size()));
+      z.next_in = input.data();
+      z.avail_in = static_cast<uInt>(in.gcount());
+      if (z.avail_in == 0)
+        break; // the stream ends before its end marker
+    }
+    z.next_out = output.data();
+    z.avail_out = static_cast<uInt>(output.size());
+    status = inflate(&z, Z_NO_FLUSH);
+    produced += output.size() - z.avail_out;
+  }
+  inflateEnd(&z);
+  if (status != Z_OK && status != Z_STREAM_END)
+  {
+    why = "corrupt compressed data (" + std::string(z.msg ? z.msg : "zlib error") + ")";
+    return false;
+  }
+  if (produced < needed)
+  {
+    why = "truncated compressed data (it inflates to " + std::to_string(produced) + " of " +
+      std::to_string(needed) + " bytes)";
+    return false;
+  }
+  return true;
 }
 
 // The fields of a MetaImage header that say what the image is and where its data lies:
@@ -411,6 +455,14 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
       (compressed ? " compressed" : "") + " bytes of " + data.filename().string() + ")";
     return false;
   }
+  // MetaIO renders what it could not inflate as whatever memory held (it only prints "data
+  // not read completely").
+  std::string why;
+  if (compressed && !InflatesTo(data, start, needed, why))
+  {
+    error = header + ": " + why + " in " + data.filename().string();
+    return false;
+  }
   return true;
 }
 
@@ -585,10 +637,29 @@ bool NrrdHeaderIsSupported(const std::string& header, std::string& error)
                                                                   : needed * std::uint64_t(n);
   }
   const bool gzip = h.Encoding == "gzip" || h.Encoding == "gz";
-  if (needed == 0 || (h.Encoding != "raw" && !gzip) || !IsOneDataFile(h))
-    return true; // ascii, hex or bzip2 data, slice lists, file patterns: left to the reader
+  const bool ascii = h.Encoding == "ascii" || h.Encoding == "text" || h.Encoding == "txt";
+  if (needed == 0 || (h.Encoding != "raw" && !gzip && !ascii) || !IsOneDataFile(h))
+    return true; // hex or bzip2 data, slice lists, file patterns: left to the reader
   const fs::path data = h.DataFile.empty() ? fs::path(header) : DataFile(header, h.DataFile);
   const std::uint64_t start = h.DataFile.empty() ? h.Bytes : 0;
+  if (ascii)
+  {
+    // vtkNrrdReader leaves what too few values do not fill as it was.
+    std::ifstream in(data, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(start));
+    const std::uint64_t values = needed / std::uint64_t(NrrdTypeBytes(h.Type));
+    std::uint64_t count = 0;
+    std::string token;
+    while (count < values && in >> token)
+      ++count;
+    if (count < values)
+    {
+      error = header + ": " + std::to_string(count) + " of the header's " + std::to_string(values) +
+        " values in " + data.filename().string();
+      return false;
+    }
+    return true;
+  }
   std::uint64_t size = 0;
   if (!SizeOf(data, size))
     return true; // the reader reports the missing file

@@ -933,6 +933,17 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
     "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 4\nencoding: raw\n\n" + raw);
   ExpectFailure(this->Dir / "sizes.nrrd", "sizes has 2 values");
 
+  // Data that VTK's readers leave partly unwritten (the image then differed between runs): a
+  // .mha whose zlib data is garbage, and an ASCII NRRD with too few values.
+  WriteFile(this->Dir / "garbage-zlib.mha",
+    "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+    "CompressedData = True\nCompressedDataSize = 64\nElementDataFile = LOCAL\n" +
+      std::string(64, '\x3c'));
+  ExpectFailure(this->Dir / "garbage-zlib.mha", "corrupt compressed data");
+  WriteFile(this->Dir / "few.nrrd",
+    "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: ascii\n\n1 2 3 4 5\n");
+  ExpectFailure(this->Dir / "few.nrrd", "5 of the header's 64 values");
+
   // A .vti with a String array beside its scalars crashed VTK 9.1's reader.
   WriteFile(this->Dir / "strings.vti",
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
