@@ -106,7 +106,8 @@ run_ctest() {
   fi
 }
 
-# Every test once more, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# Every test once more, built with AddressSanitizer and UndefinedBehaviorSanitizer, with
+# float-cast-overflow too (a NaN or an out-of-range float converted to an integer)
 # (CMakePresets.json's asan: unoptimised, which compiles the engine's many template instances
 # in a minute where -O2 takes ten; no Python wrapping, which would need the sanitizers' runtime
 # in Debian's Python). The engine and reader tests (ctest label "sanitized") with leaks
