@@ -469,10 +469,15 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
 bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
 {
   // The NIfTI-1 header: sizeof_hdr (348, or byte-swapped), dim[8] at 40, bitpix at 72,
-  // vox_offset at 108. Only uncompressed .nii: a .nii.gz's header is inside the stream.
-  std::ifstream in(path, std::ios::binary);
+  // vox_offset at 108; through zlib, which reads a .nii.gz's stream and a .nii as it is.
   unsigned char h[348];
-  if (!in.read(reinterpret_cast<char*>(h), sizeof h))
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (!in)
+    return true; // the reader says it cannot open it
+  const int got = gzread(in, h, sizeof h);
+  const bool compressed = gzdirect(in) == 0;
+  gzclose(in);
+  if (got != static_cast<int>(sizeof h))
     return true; // too short for a header: the reader says so
   auto u32 = [&](int at, bool swap) {
     std::uint32_t v = 0;
@@ -515,11 +520,15 @@ bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
   if (!(offset >= 0.0f && offset < 1e12f) || !SizeOf(path, size))
     return true;
   const std::uint64_t start = std::max<std::uint64_t>(352, std::uint64_t(offset));
-  const std::uint64_t available = size > start ? size - start : 0;
+  // Compressed, the stream holds at most deflate's largest ratio of its size.
+  const std::uint64_t most = compressed ? MostInflated(size) : size;
+  const std::uint64_t available = most > start ? most - start : 0;
   if (needed > available)
   {
     error = path + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
-      " bytes of image do not fit in " + std::to_string(available) + " bytes of the file)";
+      " bytes of image do not fit in " + (compressed ? "the most that " : "") +
+      std::to_string(compressed ? size : available) + (compressed ? " compressed" : "") +
+      " bytes of the file" + (compressed ? " can hold)" : ")");
     return false;
   }
   return true;

@@ -181,13 +181,6 @@ vtkSmartPointer<vtkImageData> ReadChecked(
   return Read(path, error, progress);
 }
 
-// Uncompressed NIfTI only: a .nii.gz's header lies inside its stream.
-bool NiftiFileIsSupported(const std::string& path, std::string& error)
-{
-  const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-  return gz || NiftiHeaderIsSupported(path, error);
-}
-
 //------------------------------------------------------------------------------
 // The one list of formats: ReadVolume dispatches on it, --help prints it.
 struct Format
@@ -199,7 +192,7 @@ struct Format
 
 const Format Formats[] = {
   { { ".nii", ".nii.gz" }, "NIfTI-1 (origin 0, spacing from pixdim, qform not applied)",
-    ReadChecked<NiftiFileIsSupported, ReadFile<vtkNIFTIImageReader>> },
+    ReadChecked<NiftiHeaderIsSupported, ReadFile<vtkNIFTIImageReader>> },
   { { ".mhd", ".mha" }, "MetaImage",
     ReadChecked<MetaImageHeaderIsSupported,
       ReadCheckedFile<vtkMetaImageReader, MetaImagePayloadIsComplete>> },

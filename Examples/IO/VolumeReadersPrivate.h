@@ -53,8 +53,10 @@ bool NrrdPayloadIsComplete(const std::string& header, std::uint64_t imageBytes, 
 // Checks made before VTK's reader sees the file (PayloadCheck.cxx), which trusts the header:
 // it allocates what the header claims, and VTK 9.1's MetaIO crashes on NDims 4. A MetaImage
 // header of 2 or 3 dimensions, sizes of at least 1, and image bytes that fit in its data
-// (raw, or at deflate's largest ratio for compressed data); an uncompressed NIfTI-1 file's
-// positive dims and image bytes within the file. False, with `error` set, when not.
+// (raw, or at deflate's largest ratio for compressed data, which must also inflate); a
+// NIfTI-1 file's positive dims and image bytes within the file (for a .nii.gz, within
+// deflate's largest ratio of its size).
+// False, with `error` set, when not.
 bool MetaImageHeaderIsSupported(const std::string& header, std::string& error);
 bool NiftiHeaderIsSupported(const std::string& path, std::string& error);
 // A NRRD header whose sizes match its dimension and whose image bytes fit in its data (raw,

@@ -906,6 +906,9 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
   };
   ExpectFailure(nifti("huge.nii", 32767, 8), "do not fit");
   ExpectFailure(nifti("negative.nii", -5, 16), "is not a size");
+  // The same header gzipped: the claim does not fit what 352 compressed bytes can hold.
+  WriteGzip(this->Dir / "huge.nii.gz", ReadFileBytes(nifti("huge2.nii", 32767, 8)));
+  ExpectFailure(this->Dir / "huge.nii.gz", "can hold");
 
   const std::string raw(64, 'x');
   WriteFile(this->Dir / "small.raw", raw);
