@@ -385,8 +385,11 @@ bool DICOMFolderIsConsistent(const std::string& folder, std::string& error)
 bool VTIHeaderIsSupported(const std::string& path, std::string& error)
 {
   // The XML before any appended data (at most the first 16 MB of inline ASCII or base64).
+  std::uint64_t size = 0;
+  if (!SizeOf(path, size))
+    return true;
   std::ifstream in(path, std::ios::binary);
-  std::string text(16 << 20, '\0');
+  std::string text(static_cast<std::size_t>(std::min<std::uint64_t>(size, 16 << 20)), '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   const std::size_t appended = text.find("<AppendedData");

@@ -213,10 +213,12 @@ bool EndsWith(const std::string& text, const char* suffix)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> ReadVolume(
+namespace
+{
+
+vtkSmartPointer<vtkImageData> ReadVolumeOrSayWhy(
   const std::string& path, std::string& error, const ReadProgress& progress)
 {
-  error.clear();
   std::error_code status;
   if (path.empty() || !std::filesystem::exists(path, status))
   {
@@ -268,6 +270,21 @@ vtkSmartPointer<vtkImageData> ReadVolume(
     (dot == std::string::npos ? std::string(" (no extension)") : " '" + name.substr(dot) + "'") +
     "; supported:" + known + " or a DICOM folder";
   return nullptr;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const std::string& path, std::string& error, const ReadProgress& progress)
+{
+  error.clear();
+  vtkSmartPointer<vtkImageData> image = ReadVolumeOrSayWhy(path, error, progress);
+  // One line, whatever a file's name or an archive's member names hold (the fuzzer found a
+  // member name with a line break in an error).
+  for (char& c : error)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      c = '?';
+  return image;
 }
 
 std::string SupportedVolumeFormats()

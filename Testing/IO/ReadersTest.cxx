@@ -760,6 +760,14 @@ TEST_F(ReadVolume, CorruptDenFails)
 // that does not match its shape, a plist that is not XML.
 TEST_F(ReadVolume, CorruptInVesaliusFails)
 {
+  {
+    // A member whose name holds a line break, cut short: the error names it on one line (the
+    // fuzzer's first find: Testing/Fuzz/corpus/inv3/crash-newline-in-member-name.inv3).
+    std::string tar;
+    AppendTarMember(tar, "tmp/odd\nname.dat", std::string(2000, 'x'));
+    WriteGzip(this->Dir / "newline.inv3", tar.substr(0, 1200));
+    ExpectFailure(this->Dir / "newline.inv3", "odd?name.dat");
+  }
   std::string garbage(4096, '\0');
   std::uint32_t state = 12345;
   for (char& c : garbage)
