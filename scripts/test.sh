@@ -79,23 +79,29 @@ run_ctest() {
     total="${BASH_REMATCH[2]}"
   fi
   # Now and then a test's window cannot connect to Xvfb at all ("bad X server connection",
-  # seen about once in ten full runs, never reproduced in isolation). Only when every
-  # failure is that one, the failed tests run once more, one at a time; any other failure
-  # stands as it is.
-  if [[ "$display" == xvfb && "$rc" -ne 0 && "$failed" -gt 0 ]] &&
-    [[ "$(grep -c "bad X server connection" "$log")" -ge "$failed" ]]; then
-    echo "== $failed test(s) could not connect to the X server; running them again"
-    local rerun="$build/Testing/ctest-rerun.log"
+  # seen about once in ten full runs, more often while other work loads the machine, most
+  # in SliceCast.NewWindow, which opens and closes windows; never reproduced in isolation).
+  # Only while every failure is that one, the failed tests run again, one at a time, up to
+  # three times; any other failure stands as it is.
+  local attempt rerun="$build/Testing/ctest-rerun.log" checked="$log"
+  for attempt in 1 2 3; do
+    if [[ "$display" != xvfb || "$rc" -eq 0 || "$failed" -eq 0 ]] ||
+      [[ "$(grep -c "bad X server connection" "$checked")" -lt "$failed" ]]; then
+      break
+    fi
+    echo "== $failed test(s) could not connect to the X server; running them again ($attempt of 3)"
+    sleep 2
     rc=0
     "${launcher[@]}" ctest --test-dir "$build" --output-on-failure --rerun-failed 2>&1 |
       tee "$rerun" || rc=$?
     cat "$rerun" >> "$log"
+    checked="$rerun"
     summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$rerun" |
       tail -n 1 || true)"
     if [[ "$summary" =~ ([0-9]+)\ tests?\ failed\ out\ of ]]; then
       failed="${BASH_REMATCH[1]}"
     fi
-  fi
+  done
   if [[ "$total" -gt 0 ]]; then
     echo "ctest ($label): $((total - failed)) passed, $failed failed"
   fi
