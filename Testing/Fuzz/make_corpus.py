@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Writes the fuzzers' seed corpus (Testing/Fuzz/corpus/): small valid files of each format,
 laid out as the reader tests write them (Testing/IO/ReadersTest.cxx), and a few broken ones.
-Run once; the files are committed, with every input a fuzzer found to fail.
+Run once; the files are committed, with every input a fuzzer found to fail (crash-*) and
+the inputs of the first 30-minute runs that added coverage (named by their SHA-1, merged
+with `<target> -merge=1 corpus/<kind> <scratch>`).
 
     python3 Testing/Fuzz/make_corpus.py
 """
