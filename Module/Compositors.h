@@ -26,9 +26,12 @@ struct RunSamples
   static constexpr int Chunk = 64; // pixels resampled per call of the kernel
   int Entries[Chunk + 8];
   float Alphas[Chunk + 8]; // perspective: the corrected opacities of the entries
-  float Values[Chunk + 8]; // between slices, blend modes, components: the interpolated scalars
+  float Values[Chunk + 8]; // blend modes, components: the interpolated scalars
   int ChannelEntries[3][Chunk + 8];
   float ChannelValues[3][Chunk + 8];
+  // Between slices: the entries of the run's j-th samples between slices (BetweenEntries[j -
+  // 1]), when every ray of the run takes the same number.
+  int BetweenEntries[RenderSettings::MaximumSamplesPerSlice - 1][Chunk + 8];
 };
 
 /// The five ways a run's samples reach their pixels, one per sample path of the traversal:
@@ -142,9 +145,12 @@ public:
   }
 
   // Samples between slices (Frame::SamplesPerSlice N): before each pixel's slice sample, its
-  // ray's N - 1 samples back to slice c - dir, at the values and light factors interpolated
-  // between the two slice samples, nearest that slice first. The ray's sample on c - dir was
-  // taken just before, unless that slice's block was skipped as empty; then it is taken here.
+  // ray's N - 1 samples back to slice c - dir, nearest that slice first, each trilinear at its
+  // own point (BetweenPoint, SampleBetween, LightBetween) on the slices c - dir and c. They
+  // are taken where the ray meets slice c - dir too: known from its last slice sample, unless
+  // that slice's block was skipped as empty; then found here. A run whose rays all take the
+  // same N (every run of a parallel view; perspective rays' N follows their spacing) is
+  // resampled with `run`, the kernel safe on both slices; other runs one ray at a time.
   // Lit: with shading or gradient opacity. Two: N is 2 (MidSlices, and the most common
   // SampleDistance), whose loop the compiler then unrolls.
   // Not inlined into the traversal's scanline loop, which its four instances would make too
@@ -152,7 +158,8 @@ public:
   // instructions a frame); a call per run of up to 64 pixels costs nothing.
   template <bool Lit, bool Two>
   [[gnu::noinline]] void Between(int c, int dir, int t, int first, int n, glm::vec4* pixels,
-    const float* units, int bandRow, const RowPoints& points)
+    const float* units, int bandRow, const RowPoints& points,
+    SampleBetweenRunFunction<T, I, Perspective> run)
   {
     const SampleLight& light = this->F.Light;
     const ViewSetup& view = this->F.View;
@@ -164,91 +171,93 @@ public:
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     const std::size_t row = std::size_t(t) * view.Width();
-    float* prevValue = &this->Rays.PrevValue[row];
     int* prevSlice = &this->Rays.PrevSlice[row];
     const std::uint8_t* pixelSamples = Perspective ? &this->F.PixelSamples[row] : nullptr;
     const bool previousExists = c - dir >= 0 && c - dir < view.SliceCount();
-    const T* previousPlane = this->Data + (previousExists ? c - dir : c) * this->SliceStride;
+    const int previous = previousExists ? c - dir : c;
+    const std::ptrdiff_t earlierOffset = previous * this->SliceStride,
+                         laterOffset = c * this->SliceStride;
+    const T* earlier = this->Data + earlierOffset;
+    const T* later = this->Data + laterOffset;
+    const RowPoints earlierPoints(view.Slice(previous), t, Perspective);
+    // The run's N when all its rays share it (0 otherwise), and their samples between slices.
+    int shared = frameSamples;
+    if (Perspective && !Two)
+      for (int i = 0; i < n && shared; ++i)
+        shared = pixelSamples[first + i] == pixelSamples[first] ? pixelSamples[first] : 0;
+    const float* sharedWeights = shared ? BetweenWeights(shared) : frameWeights;
+    for (int j = 1; previousExists && j < shared; ++j)
+      run(this->Resampler, this->Lookup, earlier, later, dir, earlierPoints, points,
+        Two ? 0.5f : sharedWeights[j], first, n, this->Samples.BetweenEntries[j - 1]);
     // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
     int w0 = 0, w1 = -1;
-    auto sampleBefore = [&](int s, float& value) {
+    auto meetsEarlier = [&](int s) {
       if (this->Settings.Crop.On)
-        return SampleOnSlice<T, I, Perspective>(view, this->Resampler, this->Lookup, this->F.Planes,
-          this->Settings.Crop, previousPlane, c - dir, t, s, value);
+        return MemberOfSlice<Perspective>(view, this->Resampler.LastOfU(),
+          this->Resampler.LastOfV(), this->F.Planes, this->Settings.Crop, c - dir, t, s);
       if (w1 < w0)
       {
         WholeSliceInterval<Perspective>(view, this->Resampler.LastOfU(), this->Resampler.LastOfV(),
           this->F.Planes, c - dir, t, w0, w1);
         w1 = std::max(w1, w0); // empty, but now known
       }
-      if (s < w0 || s >= w1)
-        return false;
-      int entry;
-      SampleRun<T, I, Perspective>(this->Resampler, this->Lookup, previousPlane,
-        RowPoints(view.Slice(c - dir), t, Perspective), s, 1, &entry, &value);
-      return true;
+      return s >= w0 && s < w1;
     };
     // Counted here, where the counts can stay in registers, and added to the band's at the end.
-    std::uint64_t samples = n, transparent = 0, terminated = 0;
+    std::uint64_t taken = n, transparent = 0, terminated = 0;
     for (int i = 0; i < n; ++i)
     {
       const int s = first + i;
-      const float value = this->Samples.Values[i];
       const int perSlice = Perspective ? pixelSamples[s] : frameSamples;
       const float* weights = Perspective && !Two ? BetweenWeights(perSlice) : frameWeights;
-      float previous = prevValue[s];
       const bool hasPrevious =
-        perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && sampleBefore(s, previous)));
+        perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && meetsEarlier(s)));
       prevSlice[s] = c;
-      prevValue[s] = value;
-      const float u = Perspective ? units[s] : 0.0f;
+      const float du = Perspective ? units[s] : 0.0f;
       glm::vec4& p = pixels[s];
       bool opaque = false;
-      if constexpr (Lit)
+      for (int j = 1; hasPrevious && j < (Two ? 2 : perSlice) && !opaque; ++j)
       {
-        // The slice sample's light, and the previous slice sample's.
-        LightFactors here, before;
-        float su, sv;
-        points.At<Perspective>(s, su, sv);
-        here = light.At(this->Resampler, c * this->SliceStride, su, sv);
-        if (hasPrevious)
+        ++taken;
+        const float w = Two ? 0.5f : weights[j];
+        float u, v;
+        int e;
+        if (shared)
+          e = this->Samples.BetweenEntries[j - 1][i];
+        else
         {
-          RowPoints(view.Slice(c - dir), t, Perspective).At<Perspective>(s, su, sv);
-          before = light.At(this->Resampler, (c - dir) * this->SliceStride, su, sv);
+          BetweenPoint<Perspective>(earlierPoints, points, s, w, u, v);
+          e = this->Lookup.template operator()<T>(
+            SampleBetween(this->Resampler, earlier, later, dir, u, v, w));
         }
-        for (int j = 1; hasPrevious && j < perSlice && !opaque; ++j)
-        {
-          ++samples;
-          const float w = Two ? 0.5f : weights[j];
-          const int e = this->Lookup.template operator()<T>(Interpolated(previous, value, w));
-          const LightFactors between = before.Lerp(here, w);
+        if constexpr (Lit)
+          opaque = AccumulateLitSample<Perspective>(
+            table, e, du,
+            [&] {
+              if (shared)
+                BetweenPoint<Perspective>(earlierPoints, points, s, w, u, v);
+              return LightBetween(light, this->Resampler, earlierOffset, laterOffset, dir, u, v, w);
+            },
+            p, terminate, threshold, transparent);
+        else
           opaque = AccumulateSample<Perspective>(
-            table, e, u, &between, p, terminate, threshold, transparent);
-        }
-        if (!opaque)
-          opaque = AccumulateSample<Perspective>(
-            table, this->Samples.Entries[i], u, &here, p, terminate, threshold, transparent);
+            table, e, du, nullptr, p, terminate, threshold, transparent);
       }
-      else
+      if (!opaque)
       {
-        if (Two && hasPrevious)
-        {
-          ++samples;
-          const int e = this->Lookup.template operator()<T>(0.5f * (previous + value));
+        const int e = this->Samples.Entries[i];
+        if constexpr (Lit)
+          opaque = AccumulateLitSample<Perspective>(
+            table, e, du,
+            [&] {
+              float u, v;
+              points.At<Perspective>(s, u, v);
+              return light.At(this->Resampler, laterOffset, u, v);
+            },
+            p, terminate, threshold, transparent);
+        else
           opaque = AccumulateSample<Perspective>(
-            table, e, u, nullptr, p, terminate, threshold, transparent);
-        }
-        for (int j = 1; !Two && hasPrevious && j < perSlice && !opaque; ++j)
-        {
-          ++samples;
-          const float w = weights[j];
-          const int e = this->Lookup.template operator()<T>(Interpolated(previous, value, w));
-          opaque = AccumulateSample<Perspective>(
-            table, e, u, nullptr, p, terminate, threshold, transparent);
-        }
-        if (!opaque)
-          opaque = AccumulateSample<Perspective>(
-            table, this->Samples.Entries[i], u, nullptr, p, terminate, threshold, transparent);
+            table, e, du, nullptr, p, terminate, threshold, transparent);
       }
       if (opaque)
       {
@@ -256,7 +265,7 @@ public:
         this->B.Close(s, bandRow);
       }
     }
-    count.Samples += samples;
+    count.Samples += taken;
     count.SamplesTransparent += transparent;
     count.PixelsTerminated += terminated;
   }

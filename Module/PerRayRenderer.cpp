@@ -141,20 +141,28 @@ void WalkRays(
           done = terminate && pixel.a >= threshold;
           return;
         }
-        // Between slices: the samples back to slice c - dir, nearest it first.
+        // Between slices: the samples back to slice c - dir, nearest it first, trilinear at
+        // their own points.
         float previous;
         if (perSlice > 1 && c - dir >= 0 && c - dir < n &&
           SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop,
             data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
         {
-          const LightFactors before = light.IsOn() ? lightOn(c - dir) : LightFactors{};
+          const RowPoints from(view.Slice(c - dir), t, Perspective),
+            to(view.Slice(c), t, Perspective);
+          const std::ptrdiff_t earlier = (c - dir) * volume.Stride(a), later = c * volume.Stride(a);
           for (int j = 1; j < perSlice; ++j)
           {
             const float w = BetweenWeight(j, perSlice);
-            const LightFactors between = light.IsOn() ? before.Lerp(here, w) : LightFactors{};
+            float u, v;
+            BetweenPoint<Perspective>(from, to, s, w, u, v);
+            const LightFactors between = light.IsOn()
+              ? LightBetween(light, resampler, earlier, later, dir, u, v, w)
+              : LightFactors{};
             done = AccumulateSample<Perspective>(table,
-              lookup.template operator()<T>(Interpolated(previous, value, w)), units,
-              light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
+              lookup.template operator()<T>(
+                SampleBetween(resampler, data + earlier, data + later, dir, u, v, w)),
+              units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
             if (done)
               return;
           }

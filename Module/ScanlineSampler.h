@@ -17,6 +17,16 @@
 namespace slicecast
 {
 
+/// The scalar a fraction w of the way from `from` to `to`, as the renderers interpolate along a
+/// ray between its slice samples: from (1 - w) + to w; at w = 1/2 the mean, the same bits
+/// (halving is exact) in fewer operations.
+inline float Interpolated(float from, float to, float w)
+{
+  if (w == 0.5f)
+    return 0.5f * (from + to);
+  return from * (1.0f - w) + to * w;
+}
+
 /// A scanline's resampling points in single precision, as every renderer of the engine
 /// evaluates them: pixel s maps to (U0 + s dU, V0 + s dV), divided by Q0 + s dQ for
 /// perspective. A pure function of (slice, t, s), so that the object-order renderer and the
@@ -299,14 +309,55 @@ inline float BetweenWeight(int j, int perSlice)
   return static_cast<float>(j) / static_cast<float>(perSlice);
 }
 
-/// The scalar a fraction w of the way from `from` to `to`, as the renderers interpolate along a
-/// ray between its slice samples: from (1 - w) + to w; at w = 1/2 the mean, the same bits
-/// (halving is exact) in fewer operations.
-inline float Interpolated(float from, float to, float w)
+/// Whether nearest-neighbour sampling takes a sample between slices, a fraction w of the way
+/// from the earlier slice to the later (`dir`: +1 when the later slice has the higher index),
+/// from the later slice: the one with the lower index, as the fixed-point mapper truncates
+/// the position (NearestVoxel::LowerCorner), or the nearer one (Closest; the later at w =
+/// 1/2).
+template <class T, Interpolation I>
+inline bool NearestIsLater(const SliceResampler<T, I>& resampler, int dir, float w)
 {
-  if (w == 0.5f)
-    return 0.5f * (from + to);
-  return from * (1.0f - w) + to * w;
+  return resampler.Shift() > 0.0f ? w >= 0.5f : dir < 0;
+}
+
+/// The in-slice point (u, v) of pixel s's sample between slices, a fraction w of the way along
+/// its ray from its point on the slice of row `from` to its point on the slice of row `to`:
+/// the two points interpolated. Exact for perspective rays too, since a ray is straight and
+/// its axis coordinate moves by the same fraction.
+template <bool Perspective>
+inline void BetweenPoint(
+  const RowPoints& from, const RowPoints& to, int s, float w, float& u, float& v)
+{
+  float ua, va, ub, vb;
+  from.At<Perspective>(s, ua, va);
+  to.At<Perspective>(s, ub, vb);
+  u = Interpolated(ua, ub, w);
+  v = Interpolated(va, vb, w);
+}
+
+/// The scalar of a sample between slices at its in-slice point (u, v) (BetweenPoint), a fraction w
+/// of the way from slice `earlier` to slice `later` (their voxels (0, 0)): trilinear, the two
+/// slices resampled at the point itself and interpolated by w; nearest, the voxel of the
+/// slice NearestIsLater picks. Both renderers take these samples, so they match bit for bit.
+template <class T, Interpolation I>
+inline float SampleBetween(const SliceResampler<T, I>& resampler, const T* earlier, const T* later,
+  int dir, float u, float v, float w)
+{
+  if (I == Interpolation::Nearest)
+    return resampler.Sample(NearestIsLater(resampler, dir, w) ? later : earlier, u, v);
+  return Interpolated(resampler.Sample(earlier, u, v), resampler.Sample(later, u, v), w);
+}
+
+/// The light of that sample (SampleLight::At on both slices at the point, by w; nearest: the
+/// slice NearestIsLater picks). The slices are given by the element offsets of their voxels
+/// (0, 0).
+template <class T, Interpolation I>
+inline LightFactors LightBetween(const SampleLight& light, const SliceResampler<T, I>& resampler,
+  std::ptrdiff_t earlier, std::ptrdiff_t later, int dir, float u, float v, float w)
+{
+  if (I == Interpolation::Nearest)
+    return light.At(resampler, NearestIsLater(resampler, dir, w) ? later : earlier, u, v);
+  return light.At(resampler, earlier, u, v).Lerp(light.At(resampler, later, u, v), w);
 }
 
 /// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel,
@@ -322,6 +373,55 @@ inline bool AccumulateSample(const ClassificationTable& table, int e, float unit
   glm::vec4 sample = Classify<Perspective>(table, e, units);
   if (light && sample.a > 0.0f)
     sample = light->Apply(sample);
+  if (!(sample.a > 0.0f))
+  {
+    ++transparent;
+    return false;
+  }
+  CompositeFrontToBack(pixel, sample);
+  return terminate && pixel.a >= threshold;
+}
+
+/// The scalar code for a run's samples between slices: entries[i] is the table entry (-1 for
+/// NaN) of pixel s + i's sample a fraction w of the way from slice `earlier`, whose row is
+/// `from`, to slice `later`, whose row is `to` (BetweenPoint, SampleBetween), i < n.
+template <class T, Interpolation I, bool Perspective>
+void SampleBetweenRun(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const T* earlier, const T* later, int dir, const RowPoints& from, const RowPoints& to, float w,
+  int s, int n, int* entries)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    float u, v;
+    BetweenPoint<Perspective>(from, to, s + i, w, u, v);
+    entries[i] =
+      lookup.template operator()<T>(SampleBetween(resampler, earlier, later, dir, u, v, w));
+  }
+}
+
+/// The same in AVX2 (ScanlineSamplerAVX2.cpp), for the types of HasVectorKernel, with
+/// SampleRunAVX2's room and limits.
+template <class T, Interpolation I, bool Perspective>
+void SampleBetweenRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const T* earlier, const T* later, int dir, const RowPoints& from, const RowPoints& to, float w,
+  int s, int n, int* entries);
+
+template <class T, Interpolation I, bool Perspective>
+using SampleBetweenRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
+  const T*, int, const RowPoints&, const RowPoints&, float, int, int, int*);
+
+/// AccumulateSample lit, with the light found only for a sample that is not transparent:
+/// `light()` gives its LightFactors. The same bits as AccumulateSample given that light.
+template <bool Perspective, class LightOf>
+inline bool AccumulateLitSample(const ClassificationTable& table, int e, float units,
+  const LightOf& light, glm::vec4& pixel, bool terminate, float threshold,
+  std::uint64_t& transparent)
+{
+  if (e < 0)
+    return false;
+  glm::vec4 sample = Classify<Perspective>(table, e, units);
+  if (sample.a > 0.0f)
+    sample = light().Apply(sample);
   if (!(sample.a > 0.0f))
   {
     ++transparent;
@@ -420,6 +520,20 @@ SampleRunFunction<T, I, Perspective> ChooseSampleRun(InstructionSet set)
     }
   }
   return &SampleRun<T, I, Perspective>;
+}
+
+/// The same for the samples between slices.
+template <class T, Interpolation I, bool Perspective>
+SampleBetweenRunFunction<T, I, Perspective> ChooseSampleBetweenRun(InstructionSet set)
+{
+  if constexpr (HasVectorKernel<T>())
+  {
+    if (set == InstructionSet::AVX2)
+    {
+      return &SampleBetweenRunAVX2<T, I, Perspective>;
+    }
+  }
+  return &SampleBetweenRun<T, I, Perspective>;
 }
 
 } // namespace slicecast

@@ -1,5 +1,6 @@
-// The AVX2 kernel of ScanlineSampler.h: eight pixels of a scanline at a time, lane for lane
-// the operations of SliceResampler::Sample, EntryLookup and RowPoints::At.
+// The AVX2 kernels of ScanlineSampler.h: eight pixels of a scanline at a time, lane for lane
+// the operations of SliceResampler::Sample, EntryLookup and RowPoints::At, and for samples
+// between slices of BetweenPoint and SampleBetween.
 //
 // Only the functions below are compiled for AVX2 (a target attribute, not a flag for the whole
 // file), so that no inline function shared with the rest of the engine is ever emitted with
@@ -67,76 +68,135 @@ SLICECAST_AVX2 inline __m256i ClampIndex(__m256i i, __m256i last)
   return _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()), last);
 }
 
-// The kernel itself. Defined apart from SampleRunAVX2, whose declaration in the header (seen
-// by code compiled for any CPU) carries no target attribute, so that the attribute is the
-// first this template sees.
+// RowPoints::At for lanes x (float(s + i + lane) is exact, as float(s) is in the scalar code).
+template <bool Perspective>
+SLICECAST_AVX2 inline void Points8(const RowPoints& row, __m256 x, __m256& u, __m256& v)
+{
+  u = _mm256_add_ps(_mm256_set1_ps(row.U0), _mm256_mul_ps(x, _mm256_set1_ps(row.dU)));
+  v = _mm256_add_ps(_mm256_set1_ps(row.V0), _mm256_mul_ps(x, _mm256_set1_ps(row.dV)));
+  if (Perspective)
+  {
+    const __m256 q =
+      _mm256_add_ps(_mm256_set1_ps(row.Q0), _mm256_mul_ps(x, _mm256_set1_ps(row.dQ)));
+    u = _mm256_div_ps(u, q);
+    v = _mm256_div_ps(v, q);
+  }
+}
+
+// Interpolated(from, to, w), with w == 1/2 decided by the caller (`half`).
+SLICECAST_AVX2 inline __m256 Interpolated8(__m256 from, __m256 to, float w, bool half)
+{
+  if (half)
+    return _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(from, to));
+  return _mm256_add_ps(
+    _mm256_mul_ps(from, _mm256_set1_ps(1.0f - w)), _mm256_mul_ps(to, _mm256_set1_ps(w)));
+}
+
+// SliceResampler::Stencil: the offsets of the voxels of the points (nearest: of the nearest
+// voxel), with their weights along u and v for linear interpolation.
+template <class T, Interpolation I>
+SLICECAST_AVX2 inline __m256i Stencil8(
+  const SliceResampler<T, I>& resampler, __m256 u, __m256 v, __m256& fu, __m256& fv)
+{
+  const __m256i strideU = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfU()));
+  const __m256i strideV = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfV()));
+  __m256i iu, iv;
+  if (I == Interpolation::Nearest)
+  {
+    fu = fv = _mm256_setzero_ps();
+    const __m256 shift = _mm256_set1_ps(resampler.Shift());
+    iu = ClampIndex(
+      _mm256_cvttps_epi32(_mm256_add_ps(u, shift)), _mm256_set1_epi32(resampler.LastOfU()));
+    iv = ClampIndex(
+      _mm256_cvttps_epi32(_mm256_add_ps(v, shift)), _mm256_set1_epi32(resampler.LastOfV()));
+  }
+  else
+  {
+    iu = ClampIndex(_mm256_cvttps_epi32(u), _mm256_set1_epi32(resampler.LastOfU() - 1));
+    iv = ClampIndex(_mm256_cvttps_epi32(v), _mm256_set1_epi32(resampler.LastOfV() - 1));
+    fu = _mm256_sub_ps(u, _mm256_cvtepi32_ps(iu));
+    fv = _mm256_sub_ps(v, _mm256_cvtepi32_ps(iv));
+  }
+  return _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
+}
+
+// SliceResampler::Sample at a stencil (Stencil8) of `slice`.
+template <class T, Interpolation I>
+SLICECAST_AVX2 inline __m256 Sample8(
+  const SliceResampler<T, I>& resampler, const T* slice, __m256i offset, __m256 fu, __m256 fv)
+{
+  if (I == Interpolation::Nearest)
+    return Load(slice, offset);
+  const __m256i strideU = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfU()));
+  const __m256i strideV = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfV()));
+  const __m256 a = Load(slice, offset);
+  const __m256 b = Load(slice, _mm256_add_epi32(offset, strideU));
+  const __m256 c = Load(slice, _mm256_add_epi32(offset, strideV));
+  const __m256 d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
+  const __m256 lower = _mm256_add_ps(a, _mm256_mul_ps(fu, _mm256_sub_ps(b, a)));
+  const __m256 upper = _mm256_add_ps(c, _mm256_mul_ps(fu, _mm256_sub_ps(d, c)));
+  return _mm256_add_ps(lower, _mm256_mul_ps(fv, _mm256_sub_ps(upper, lower)));
+}
+
+// EntryLookup: clamp to [0, last], truncate; NaN -> -1.
+template <class T>
+SLICECAST_AVX2 inline __m256i Entries8(const EntryLookup& lookup, __m256 value)
+{
+  const __m256 entry = _mm256_add_ps(
+    _mm256_mul_ps(value, _mm256_set1_ps(lookup.ScaleOf())), _mm256_set1_ps(lookup.BiasOf()));
+  const __m256 last = _mm256_set1_ps(static_cast<float>(lookup.LastEntry()));
+  __m256i e = _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(entry, _mm256_setzero_ps()), last));
+  if (std::is_floating_point<T>::value)
+  {
+    const __m256i nan = _mm256_castps_si256(_mm256_cmp_ps(value, value, _CMP_UNORD_Q));
+    e = _mm256_or_si256(e, nan); // all ones: -1
+  }
+  return e;
+}
+
+// The kernels themselves. Defined apart from SampleRunAVX2 and SampleBetweenRunAVX2, whose
+// declarations in the header (seen by code compiled for any CPU) carry no target attribute,
+// so that the attribute is the first these templates see.
 template <class T, Interpolation I, bool Perspective>
 SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
   const T* slice, const RowPoints& row, int s, int n, int* entries, float* values)
 {
   const __m256 lanes = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
-  const __m256 u0 = _mm256_set1_ps(row.U0), du = _mm256_set1_ps(row.dU);
-  const __m256 v0 = _mm256_set1_ps(row.V0), dv = _mm256_set1_ps(row.dV);
-  const __m256 q0 = _mm256_set1_ps(row.Q0), dq = _mm256_set1_ps(row.dQ);
-  const __m256i strideU = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfU()));
-  const __m256i strideV = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfV()));
-  const __m256 scale = _mm256_set1_ps(lookup.ScaleOf()), bias = _mm256_set1_ps(lookup.BiasOf());
-  const __m256 lastEntry = _mm256_set1_ps(static_cast<float>(lookup.LastEntry()));
   for (int i = 0; i < n; i += 8)
   {
-    // RowPoints::At: float(s + i + lane) is exact, as float(s) is in the scalar code.
     const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes);
-    __m256 u = _mm256_add_ps(u0, _mm256_mul_ps(x, du));
-    __m256 v = _mm256_add_ps(v0, _mm256_mul_ps(x, dv));
-    if (Perspective)
-    {
-      const __m256 q = _mm256_add_ps(q0, _mm256_mul_ps(x, dq));
-      u = _mm256_div_ps(u, q);
-      v = _mm256_div_ps(v, q);
-    }
-    // SliceResampler::Sample.
-    __m256 value;
-    if (I == Interpolation::Nearest)
-    {
-      const __m256 shift = _mm256_set1_ps(resampler.Shift());
-      const __m256i iu = ClampIndex(
-        _mm256_cvttps_epi32(_mm256_add_ps(u, shift)), _mm256_set1_epi32(resampler.LastOfU()));
-      const __m256i iv = ClampIndex(
-        _mm256_cvttps_epi32(_mm256_add_ps(v, shift)), _mm256_set1_epi32(resampler.LastOfV()));
-      const __m256i offset =
-        _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
-      value = Load(slice, offset);
-    }
-    else
-    {
-      const __m256i iu =
-        ClampIndex(_mm256_cvttps_epi32(u), _mm256_set1_epi32(resampler.LastOfU() - 1));
-      const __m256i iv =
-        ClampIndex(_mm256_cvttps_epi32(v), _mm256_set1_epi32(resampler.LastOfV() - 1));
-      const __m256 fu = _mm256_sub_ps(u, _mm256_cvtepi32_ps(iu));
-      const __m256 fv = _mm256_sub_ps(v, _mm256_cvtepi32_ps(iv));
-      const __m256i offset =
-        _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
-      const __m256 a = Load(slice, offset);
-      const __m256 b = Load(slice, _mm256_add_epi32(offset, strideU));
-      const __m256 c = Load(slice, _mm256_add_epi32(offset, strideV));
-      const __m256 d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
-      const __m256 lower = _mm256_add_ps(a, _mm256_mul_ps(fu, _mm256_sub_ps(b, a)));
-      const __m256 upper = _mm256_add_ps(c, _mm256_mul_ps(fu, _mm256_sub_ps(d, c)));
-      value = _mm256_add_ps(lower, _mm256_mul_ps(fv, _mm256_sub_ps(upper, lower)));
-    }
-    // EntryLookup: clamp to [0, last], truncate; NaN -> -1.
-    const __m256 entry = _mm256_add_ps(_mm256_mul_ps(value, scale), bias);
-    __m256i e =
-      _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(entry, _mm256_setzero_ps()), lastEntry));
-    if (std::is_floating_point<T>::value)
-    {
-      const __m256i nan = _mm256_castps_si256(_mm256_cmp_ps(value, value, _CMP_UNORD_Q));
-      e = _mm256_or_si256(e, nan); // all ones: -1
-    }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(entries + i), e);
+    __m256 u, v, fu, fv;
+    Points8<Perspective>(row, x, u, v);
+    const __m256i offset = Stencil8(resampler, u, v, fu, fv);
+    const __m256 value = Sample8(resampler, slice, offset, fu, fv);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(entries + i), Entries8<T>(lookup, value));
     if (values)
       _mm256_storeu_ps(values + i, value);
+  }
+}
+
+// BetweenPoint, SampleBetween and EntryLookup lane by lane; the two slices share the stencil.
+template <class T, Interpolation I, bool Perspective>
+SLICECAST_AVX2 void BetweenKernel(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const T* earlier, const T* later, int dir, const RowPoints& from, const RowPoints& to, float w,
+  int s, int n, int* entries)
+{
+  const __m256 lanes = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
+  const bool half = w == 0.5f;
+  const T* nearest = NearestIsLater(resampler, dir, w) ? later : earlier;
+  for (int i = 0; i < n; i += 8)
+  {
+    const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes);
+    __m256 ua, va, ub, vb, fu, fv;
+    Points8<Perspective>(from, x, ua, va);
+    Points8<Perspective>(to, x, ub, vb);
+    const __m256 u = Interpolated8(ua, ub, w, half), v = Interpolated8(va, vb, w, half);
+    const __m256i offset = Stencil8(resampler, u, v, fu, fv);
+    const __m256 value = I == Interpolation::Nearest
+      ? Sample8(resampler, nearest, offset, fu, fv)
+      : Interpolated8(Sample8(resampler, earlier, offset, fu, fv),
+          Sample8(resampler, later, offset, fu, fv), w, half);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(entries + i), Entries8<T>(lookup, value));
   }
 }
 
@@ -196,79 +256,34 @@ void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& loo
   Kernel<T, I, Perspective>(resampler, lookup, slice, row, s, n, entries, values);
 }
 
+template <class T, Interpolation I, bool Perspective>
+void SampleBetweenRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
+  const T* earlier, const T* later, int dir, const RowPoints& from, const RowPoints& to, float w,
+  int s, int n, int* entries)
+{
+  BetweenKernel<T, I, Perspective>(
+    resampler, lookup, earlier, later, dir, from, to, w, s, n, entries);
+}
+
 // The kernels, for each scalar type of HasVectorKernel, interpolation and projection.
-template void SampleRunAVX2<std::int8_t, Interpolation::Linear, false>(
-  const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
-  const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Linear, true>(
-  const SliceResampler<std::int8_t, Interpolation::Linear>&, const EntryLookup&, const std::int8_t*,
-  const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, false>(
-  const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int8_t, Interpolation::Nearest, true>(
-  const SliceResampler<std::int8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, false>(
-  const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Linear, true>(
-  const SliceResampler<std::uint8_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, false>(
-  const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint8_t, Interpolation::Nearest, true>(
-  const SliceResampler<std::uint8_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint8_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Linear, false>(
-  const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Linear, true>(
-  const SliceResampler<std::int16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, false>(
-  const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int16_t, Interpolation::Nearest, true>(
-  const SliceResampler<std::int16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, false>(
-  const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Linear, true>(
-  const SliceResampler<std::uint16_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, false>(
-  const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::uint16_t, Interpolation::Nearest, true>(
-  const SliceResampler<std::uint16_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::uint16_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Linear, false>(
-  const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Linear, true>(
-  const SliceResampler<std::int32_t, Interpolation::Linear>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, false>(
-  const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<std::int32_t, Interpolation::Nearest, true>(
-  const SliceResampler<std::int32_t, Interpolation::Nearest>&, const EntryLookup&,
-  const std::int32_t*, const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<float, Interpolation::Linear, false>(
-  const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<float, Interpolation::Linear, true>(
-  const SliceResampler<float, Interpolation::Linear>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<float, Interpolation::Nearest, false>(
-  const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*, float*);
-template void SampleRunAVX2<float, Interpolation::Nearest, true>(
-  const SliceResampler<float, Interpolation::Nearest>&, const EntryLookup&, const float*,
-  const RowPoints&, int, int, int*, float*);
+#define SLICECAST_KERNELS(T, I, P)                                                                 \
+  template void SampleRunAVX2<T, I, P>(const SliceResampler<T, I>&, const EntryLookup&, const T*,  \
+    const RowPoints&, int, int, int*, float*);                                                     \
+  template void SampleBetweenRunAVX2<T, I, P>(const SliceResampler<T, I>&, const EntryLookup&,     \
+    const T*, const T*, int, const RowPoints&, const RowPoints&, float, int, int, int*);
+#define SLICECAST_TYPE_KERNELS(T)                                                                  \
+  SLICECAST_KERNELS(T, Interpolation::Linear, false)                                               \
+  SLICECAST_KERNELS(T, Interpolation::Linear, true)                                                \
+  SLICECAST_KERNELS(T, Interpolation::Nearest, false)                                              \
+  SLICECAST_KERNELS(T, Interpolation::Nearest, true)
+SLICECAST_TYPE_KERNELS(std::int8_t)
+SLICECAST_TYPE_KERNELS(std::uint8_t)
+SLICECAST_TYPE_KERNELS(std::int16_t)
+SLICECAST_TYPE_KERNELS(std::uint16_t)
+SLICECAST_TYPE_KERNELS(std::int32_t)
+SLICECAST_TYPE_KERNELS(float)
+#undef SLICECAST_TYPE_KERNELS
+#undef SLICECAST_KERNELS
 
 #endif
 

@@ -54,6 +54,9 @@ public:
     , FastRun(LastInSlice + VectorOverread<T>() < std::numeric_limits<std::int32_t>::max()
           ? ChooseSampleRun<T, I, Perspective>(settings.Instructions)
           : &SampleRun<T, I, Perspective>)
+    , FastBetween(LastInSlice + VectorOverread<T>() < std::numeric_limits<std::int32_t>::max()
+          ? ChooseSampleBetweenRun<T, I, Perspective>(settings.Instructions)
+          : &SampleBetweenRun<T, I, Perspective>)
     , Projection(frame.Projection)
     , Path(MultiExtreme                            ? SamplePath::ChannelExtremes
           : settings.Blend != BlendMode::Composite ? SamplePath::Projection
@@ -376,6 +379,12 @@ private:
         this->VoxelCount
       ? this->FastRun
       : &SampleRun<T, I, Perspective>;
+    // The samples between slices read slice c - dir too.
+    const SampleBetweenRunFunction<T, I, Perspective> betweenRun =
+      std::max(c, c - dir) * this->SliceStride + this->LastInSlice + VectorOverread<T>() <
+        this->VoxelCount
+      ? this->FastBetween
+      : &SampleBetweenRun<T, I, Perspective>;
     const int width = this->View.Width();
     // Pixels close when their rays meet opaque geometry, or can change no more (all but the
     // average: see Composite and Project).
@@ -421,9 +430,9 @@ private:
                 first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
             case SamplePath::Between:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
-                samples.Values);
-              this->BetweenSlices(c, dir, t, first, n, pixels, units, bandRow, points);
+              sampleRun(
+                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              this->BetweenSlices(c, dir, t, first, n, pixels, units, bandRow, points, betweenRun);
               break;
             case SamplePath::Channels:
               this->SampleChannels(sampleRun, plane, points, first, n);
@@ -449,21 +458,21 @@ private:
   // The compositor of samples between slices for the frame: lit or not, two samples per
   // spacing or any number.
   void BetweenSlices(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
-    int bandRow, const RowPoints& points)
+    int bandRow, const RowPoints& points, SampleBetweenRunFunction<T, I, Perspective> run)
   {
     const bool lit = this->F.Light.IsOn(), two = this->F.SamplesPerSlice == 2;
     if (lit && two)
       this->Compose.template Between<true, true>(
-        c, dir, t, first, n, pixels, units, bandRow, points);
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
     else if (lit)
       this->Compose.template Between<true, false>(
-        c, dir, t, first, n, pixels, units, bandRow, points);
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
     else if (two)
       this->Compose.template Between<false, true>(
-        c, dir, t, first, n, pixels, units, bandRow, points);
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
     else
       this->Compose.template Between<false, false>(
-        c, dir, t, first, n, pixels, units, bandRow, points);
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
   }
 
   // Closes the open pixels of [s0, s1) on row t whose slice point (depth z) lies beyond the
@@ -538,6 +547,7 @@ private:
   const std::ptrdiff_t LastInSlice;
   const std::ptrdiff_t VoxelCount;
   const SampleRunFunction<T, I, Perspective> FastRun;
+  const SampleBetweenRunFunction<T, I, Perspective> FastBetween;
   const IntensityProjection Projection;
   const SamplePath Path;
   const int Stride; // slices per sample (Frame::SlicesPerSample)
@@ -585,7 +595,6 @@ void RayState::Reset(const VolumeScene& scene, const Frame& frame, const RenderS
   }
   if (frame.BetweenSlices())
   {
-    this->PrevValue.assign(pixels, 0.0f);
     this->PrevSlice.assign(pixels, INT_MIN);
   }
 }

@@ -43,8 +43,7 @@ struct Band
 struct RayState
 {
   std::vector<RayTally> Tallies; // blend modes other than composite: per pixel (and channel)
-  std::vector<float> PrevValue;  // between slices: the ray's last slice sample (value) ...
-  std::vector<int> PrevSlice;    // ... and that slice, or INT_MIN
+  std::vector<int> PrevSlice;    // between slices: the ray's last slice sample's slice, or INT_MIN
 
   /// Sized and cleared for a frame of `frame` (its view's size) with `settings`.
   void Reset(const VolumeScene& scene, const Frame& frame, const RenderSettings& settings);

@@ -38,6 +38,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <memory>
@@ -437,6 +438,7 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
     BenchRow r{ bc.Name, c.VolumeText, size.Text, key.first, key.second,
       Median(result.RoundMedians), result.PSNR.empty() ? none : 0.0,
       result.SSIM.empty() ? none : 0.0, result.Counters };
+    r.ViewPSNR = result.PSNR;
     for (double p : result.PSNR)
       r.PSNR += p / result.PSNR.size();
     for (double s : result.SSIM)
@@ -542,6 +544,7 @@ int RunBench(const BenchOptions& o)
   }
   WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, o.Views);
   WriteBenchSVG(o.Output + "/bench.svg", rows, renderers);
+  WriteQualityMatchedTable(std::cout, rows, o.Threads);
   std::printf("wrote %s/bench.jsonl, bench.md, bench.svg\n", o.Output.c_str());
   return 0;
 }

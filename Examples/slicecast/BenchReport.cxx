@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <ostream>
 
 namespace slicecast
 {
@@ -24,8 +25,34 @@ nlohmann::ordered_json RowJson(const BenchRow& r, int views, int rounds)
   // NaN quality (no compared view) is written as null, as nlohmann writes any NaN.
   return { { "case", r.Case }, { "volume", r.Volume }, { "image", r.Image },
     { "renderer", r.Renderer }, { "threads", r.Threads }, { "median_ms", r.MedianMs },
-    { "views", views }, { "rounds", rounds }, { "psnr", r.PSNR }, { "ssim", r.SSIM },
-    { "counters", r.Counters } };
+    { "views", views }, { "rounds", rounds }, { "psnr", r.PSNR }, { "view_psnr", r.ViewPSNR },
+    { "ssim", r.SSIM }, { "counters", r.Counters } };
+}
+
+const std::vector<std::string>& QualityLadder()
+{
+  static const std::vector<std::string> ladder = { "slicecast-nogl", "slicecast-sd0.5",
+    "slicecast-sd0.25" };
+  return ladder;
+}
+
+const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow& fixed)
+{
+  if (fixed.ViewPSNR.empty())
+    return nullptr;
+  for (const std::string& name : QualityLadder())
+    for (const BenchRow& r : rows)
+    {
+      if (r.Case != fixed.Case || r.Image != fixed.Image || r.Threads != fixed.Threads ||
+        r.Renderer != name || r.ViewPSNR.size() != fixed.ViewPSNR.size())
+        continue;
+      bool every = r.PSNR >= fixed.PSNR;
+      for (std::size_t v = 0; v < r.ViewPSNR.size(); ++v)
+        every = every && r.ViewPSNR[v] >= fixed.ViewPSNR[v] - 0.5;
+      if (every)
+        return &r;
+    }
+  return nullptr;
 }
 
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
@@ -86,6 +113,38 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
          << db(vd) << " |\n";
     }
   }
+
+  WriteQualityMatchedTable(md, rows, threads);
+}
+
+void WriteQualityMatchedTable(
+  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads)
+{
+  out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the coarsest of its "
+         "settings (SampleDistance 1, 0.5, 0.25 world units) whose PSNR against the reference is "
+         "at least the fixed-point mapper's on average and no more than 0.5 dB below it on any "
+         "compared view, against the fixed-point mapper at its defaults (median ms per frame).\n\n";
+  out << "| data | image | threads | fixed point ms | PSNR | SliceCast settings | ms | PSNR | "
+         "speed-up |\n";
+  out << "|---|---|---|---|---|---|---|---|---|\n";
+  for (int t : threads)
+    for (const BenchRow& fixed : rows)
+    {
+      if (fixed.Renderer != "fixedpoint" || fixed.Threads != t || fixed.ViewPSNR.empty())
+        continue;
+      char line[256];
+      const BenchRow* ours = QualityMatched(rows, fixed);
+      if (ours)
+        std::snprintf(line, sizeof line,
+          "| %s | %s | %d | %.1f | %.1f | %s | %.1f | %.1f | %.2f |\n", fixed.Case.c_str(),
+          fixed.Image.c_str(), t, fixed.MedianMs, fixed.PSNR, ours->Renderer.c_str(),
+          ours->MedianMs, ours->PSNR, fixed.MedianMs / ours->MedianMs);
+      else
+        std::snprintf(line, sizeof line,
+          "| %s | %s | %d | %.1f | %.1f | none matched | - | - | - |\n", fixed.Case.c_str(),
+          fixed.Image.c_str(), t, fixed.MedianMs, fixed.PSNR);
+      out << line;
+    }
 }
 
 void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,18 @@ struct BenchRow
   int Threads = 1;
   double MedianMs = 0.0, PSNR = 0.0, SSIM = 0.0;
   nlohmann::ordered_json Counters; // null where the renderer has none
+  std::vector<double> ViewPSNR;    // per compared view, in the order of the views
 };
+
+/// SliceCast's settings that the quality-matched table chooses from, coarsest first: the
+/// bench's renderer names (all RenderImage, with no window).
+const std::vector<std::string>& QualityLadder();
+
+/// The quality-matched choice for one case, image size and thread count: the first renderer
+/// of QualityLadder whose PSNR against the reference is at least `fixed`'s on average and
+/// no more than 0.5 dB below it on any compared view; null when none is (or nothing was
+/// compared).
+const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow& fixed);
 
 /// Counters as a JSON object, `fields` of FrameCounters::Fields by name (all when empty).
 nlohmann::ordered_json CountersJson(
@@ -32,9 +44,16 @@ nlohmann::ordered_json CountersJson(
 nlohmann::ordered_json RowJson(const BenchRow& row, int views, int rounds);
 
 /// bench.md: per thread count, one row per case and image size with every renderer's time,
-/// the speed-ups and the PSNRs.
+/// the speed-ups and the PSNRs; then the quality-matched table: per case, image size and
+/// thread count, SliceCast at QualityMatched's settings against the fixed-point mapper at
+/// its defaults.
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
   const std::vector<int>& threads, int views);
+
+/// The quality-matched table (Markdown): per thread count and case and image size the
+/// fixed-point mapper has a compared view of, SliceCast at QualityMatched's settings.
+void WriteQualityMatchedTable(
+  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads);
 
 /// bench.svg: median ms per frame per case and renderer (log scale), and ms against PSNR.
 void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,

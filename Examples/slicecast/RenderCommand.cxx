@@ -116,6 +116,10 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
     ->check(CLI::Range(1, 256));
   c.add_flag("--no-gl", o.NoGL, "render with no window and no OpenGL (slicecast only)");
   c.add_flag("--mid-slices", o.MidSlices, "also sample halfway between slices (slicecast only)");
+  c.add_option("--sample-distance", o.SampleDistance,
+     "step along each ray in world units (either mapper's SampleDistance)")
+    ->check(CLI::Range(1e-3, 1e6))
+    ->capture_default_str();
   c.add_flag("--shade", o.Shade, "shade under the renderer's headlight (either mapper)");
   // vtkVolumeMapper's numbers.
   AddChoice<int>(c, "--blend", o.Blend,
@@ -204,9 +208,14 @@ int RunRender(const RenderOptions& o)
     ours->SetLeafSize(o.LeafSize);
     ours->SetNumberOfThreads(o.Threads);
     ours->SetMidSlices(o.MidSlices);
+    ours->SetSampleDistance(o.SampleDistance);
   }
-  if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper); fixed && o.Threads > 0)
-    fixed->SetNumberOfThreads(o.Threads);
+  if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper))
+  {
+    fixed->SetSampleDistance(o.SampleDistance);
+    if (o.Threads > 0)
+      fixed->SetNumberOfThreads(o.Threads);
+  }
   mapper->SetInputData(image);
   mapper->SetBlendMode(o.Blend);
   volume->SetMapper(mapper);

@@ -27,6 +27,15 @@ foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-mid slicecast-sd0.
     message(FATAL_ERROR "no timed, compared line for ${renderer}")
   endif ()
 endforeach ()
+# The quality-matched table, in bench.md and on the output: a row for the case, with either
+# SliceCast's chosen settings and a speed-up or "none matched".
+file(READ ${OUT}/bench.md md)
+foreach (text IN ITEMS "${md}" "${out}")
+  if (NOT text MATCHES "### Quality-matched speed-up" OR
+      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| (slicecast-[a-z0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+|none matched \\| - \\| - \\| -) \\|")
+    message(FATAL_ERROR "no quality-matched row for BB:\n${text}")
+  endif ()
+endforeach ()
 foreach (line IN LISTS lines)
   if (line MATCHES "\"renderer\":\"slicecast-nogl\"" AND NOT line MATCHES "\"scanlines\":[0-9]+.*\"samples\":[0-9]+")
     message(FATAL_ERROR "the engine's counters are missing: ${line}")

@@ -375,3 +375,55 @@ TEST(ObjectOrderRenderer, MidSlicesComeCloserToTheReference)
                                      << " dB with mid slices, " << fineDb << " dB at 0.25";
     }
 }
+
+// A plate one voxel thick, crossed obliquely: a ray's points on two consecutive slices may
+// both miss it while the ray passes through it between them. Samples between slices are
+// trilinear at their own points, so that they find the plate there, and the image comes
+// closer to a fine reference with every halving of SampleDistance. (Interpolating along the
+// ray between the two slice samples, as SliceCast did, cannot: the image got no better.)
+TEST(ObjectOrderRenderer, SamplesBetweenSlicesFindAThinObliquePlate)
+{
+  const std::array<int, 3> dims = { 40, 36, 32 };
+  OwnedVolume vol;
+  vol.View.Type = ScalarType::UInt8;
+  vol.View.Dimensions = dims;
+  vol.Bytes.assign(std::size_t(dims[0]) * dims[1] * dims[2], 0);
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 4; j < dims[1] - 4; ++j)
+      vol.Bytes[(std::size_t(k) * dims[1] + j) * dims[0] + 20] = 200; // the plate x = 20
+  vol.View.Scalars = vol.Bytes.data();
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  TransferFunction plate;
+  const int n = scene.Mapping().TableSize;
+  plate.Color.assign(n, glm::vec3(1.0f, 0.8f, 0.6f));
+  plate.Opacity.assign(n, 0.0f);
+  for (int i = 0; i < n; ++i)
+    if (double(i) / (n - 1) > 0.6)
+      plate.Opacity[i] = 0.5f;
+  ASSERT_TRUE(scene.SetTransferFunction(plate));
+  for (bool parallel : { true, false })
+  {
+    // Principal axis z; the rays move 0.9 voxel along x per slice.
+    const Camera cam =
+      MakeCamera(WorldCentre(vol.View), { 0.9, 0.15, 1.0 }, 70.0, parallel, 48, 44);
+    RGBAImage reference;
+    ASSERT_TRUE(RenderReference(scene, cam, reference, 0.05));
+    EXPECT_GT(CoveredPixels(reference), cam.Width * cam.Height / 20);
+    double previous = 0.0;
+    for (double distance : { 1.0, 0.5, 0.25, 0.125 })
+    {
+      RenderSettings settings;
+      settings.SampleDistance = distance;
+      ObjectOrderRenderer renderer;
+      RGBAImage image;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, image));
+      const double db = PSNR(reference, image);
+      if (distance < 1.0)
+        EXPECT_GT(db, previous + 2.0) << (parallel ? "parallel" : "perspective") << ", distance "
+                                      << distance << ": " << db << " dB after " << previous;
+      previous = db;
+    }
+    EXPECT_GT(previous, 38.0) << (parallel ? "parallel" : "perspective");
+  }
+}

@@ -129,17 +129,22 @@ TEST(SampleDistance, UniformBlockFollowsBeerLambert)
 
 // The object-order image equals the per-ray walk at the same samples, between slices and
 // with strides: both projections, every principal axis, unshaded and shaded, with gradient
-// opacity, early termination on and off, cropped and clipped.
+// opacity, early termination on and off, cropped and clipped, both interpolations.
 TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
 {
   const struct
   {
     ScalarType Type;
     bool Parallel, Shade, Terminate, Crop;
-  } cases[] = { { ScalarType::UInt8, true, false, true, false },
-    { ScalarType::Int16, false, true, true, true },
+    Interpolation Interpolate = Interpolation::Linear;
+    NearestVoxel Nearest = NearestVoxel::LowerCorner;
+  } cases[] = {
+    { ScalarType::UInt8, true, false, true, false }, { ScalarType::Int16, false, true, true, true },
     { ScalarType::Float32, true, true, false, false },
-    { ScalarType::UInt16, false, false, false, true } };
+    { ScalarType::UInt16, false, false, false, true },
+    { ScalarType::UInt8, true, true, false, false, Interpolation::Nearest },
+    { ScalarType::Int16, false, false, true, false, Interpolation::Nearest, NearestVoxel::Closest }
+  };
   int between = 0, strided = 0; // frames that sampled between slices, and with a stride
   for (const auto& k : cases)
   {
@@ -159,6 +164,8 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
       {
         RenderSettings settings;
         settings.SampleDistance = distance;
+        settings.Interpolate = k.Interpolate;
+        settings.Nearest = k.Nearest;
         settings.EarlyTermination = k.Terminate;
         settings.Light.Shade = k.Shade;
         settings.Light.Lights.push_back(DirectionalLight{});

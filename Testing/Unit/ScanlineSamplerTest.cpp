@@ -111,9 +111,9 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
   }
 }
 
-// Whole frames are the same bytes with the AVX2 kernel and without it: every scalar type
+// Whole frames are the same bytes with the AVX2 kernels and without them: every scalar type
 // (those without a kernel fall back), all six principal axes, both projections and
-// interpolations, NaN voxels, and the slices at the volume's end.
+// interpolations, samples between slices, NaN voxels, and the slices at the volume's end.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
   if (!HasAVX2())
@@ -129,7 +129,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
     ASSERT_TRUE(scene.SetTransferFunction(MakeTransferFunction(scene.Mapping(), 2u, true)));
     for (Interpolation interpolation : { Interpolation::Linear, Interpolation::Nearest })
       for (bool parallel : { true, false })
-        for (bool mid : { false, true })
+        for (double distance : { 0.0, 0.5, 0.3 }) // one sample per slice, two, three or four
           for (int axis = 0; axis < 3; ++axis)
             for (double sign : { -1.0, 1.0 })
             {
@@ -142,7 +142,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
               {
                 RenderSettings settings;
                 settings.Interpolate = interpolation;
-                settings.MidSlices = mid;
+                settings.SampleDistance = distance;
                 settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
                 ObjectOrderRenderer renderer;
                 ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
@@ -151,7 +151,8 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
               const std::string what = std::string(ScalarTypeName(type)) +
                 (parallel ? " parallel" : " perspective") +
                 (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
-                std::to_string(axis) + (sign > 0 ? "+" : "-");
+                std::to_string(axis) + (sign > 0 ? "+" : "-") + " distance " +
+                std::to_string(distance);
               EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
               EXPECT_EQ(0,
                 std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
