@@ -45,9 +45,9 @@ struct RenderSettings
   /// measures its SampleDistance); 0 (or not finite): one sample per slice. A composite frame
   /// of one component whose rays cross the slices further apart than this also samples
   /// between the slices: N = ceil(spacing / SampleDistance) samples per slice spacing (at most
-  /// MaximumSamplesPerSlice), the N - 1 between two slices at the values and light factors
-  /// interpolated linearly along the ray between its two slice samples, so no more voxel
-  /// reads. Where the slices lie closer than half of it, every k-th slice is sampled, k =
+  /// MaximumSamplesPerSlice), the N - 1 between two slices each trilinear at its own point
+  /// (its value and its light factors: the two slices resampled at the point and interpolated
+  /// by its fraction of the way, ScanlineSampler.h's SampleBetween and LightBetween). Where the slices lie closer than half of it, every k-th slice is sampled, k =
   /// floor(SampleDistance / spacing), as SliceStride. The spacing along a ray is the slice
   /// spacing over the cosine of its angle to the principal axis (up to 1.7 times the voxel
   /// spacing); for perspective, the largest over the image's corners, edge midpoints and

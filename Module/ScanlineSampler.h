@@ -17,9 +17,9 @@
 namespace slicecast
 {
 
-/// The scalar a fraction w of the way from `from` to `to`, as the renderers interpolate along a
-/// ray between its slice samples: from (1 - w) + to w; at w = 1/2 the mean, the same bits
-/// (halving is exact) in fewer operations.
+/// The number a fraction w of the way from `from` to `to`, as the renderers interpolate
+/// between slices (a sample's point, and its value and light between the two slices): from (1
+/// - w) + to w; at w = 1/2 the mean, the same bits (halving is exact) in fewer operations.
 inline float Interpolated(float from, float to, float w)
 {
   if (w == 0.5f)

@@ -120,7 +120,30 @@ SLICECAST_AVX2 inline __m256i Stencil8(
   return _mm256_add_epi32(_mm256_mullo_epi32(iu, strideU), _mm256_mullo_epi32(iv, strideV));
 }
 
-// SliceResampler::Sample at a stencil (Stencil8) of `slice`.
+// The two voxels of a 32-bit word loaded at a voxel of 8 or 16 bits (VectorOverread): the
+// voxel itself (low) and the next one (high), as floats.
+template <class T>
+SLICECAST_AVX2 inline void Split(__m256i word, __m256& low, __m256& high)
+{
+  constexpr int bits = 8 * sizeof(T);
+  __m256i l, h;
+  if constexpr (std::is_signed<T>::value)
+  {
+    l = _mm256_srai_epi32(_mm256_slli_epi32(word, 32 - bits), 32 - bits);
+    h = _mm256_srai_epi32(_mm256_slli_epi32(word, 32 - 2 * bits), 32 - bits);
+  }
+  else
+  {
+    l = _mm256_and_si256(word, _mm256_set1_epi32((1 << bits) - 1));
+    h = _mm256_and_si256(_mm256_srli_epi32(word, bits), _mm256_set1_epi32((1 << bits) - 1));
+  }
+  low = _mm256_cvtepi32_ps(l);
+  high = _mm256_cvtepi32_ps(h);
+}
+
+// SliceResampler::Sample at a stencil (Stencil8) of `slice`. For voxels of 8 and 16 bits
+// whose u or v neighbour is the next element (the slices across z, and across y), each
+// 32-bit gather brings two of the four voxels: two gathers instead of four, the same values.
 template <class T, Interpolation I>
 SLICECAST_AVX2 inline __m256 Sample8(
   const SliceResampler<T, I>& resampler, const T* slice, __m256i offset, __m256 fu, __m256 fv)
@@ -129,10 +152,35 @@ SLICECAST_AVX2 inline __m256 Sample8(
     return Load(slice, offset);
   const __m256i strideU = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfU()));
   const __m256i strideV = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfV()));
-  const __m256 a = Load(slice, offset);
-  const __m256 b = Load(slice, _mm256_add_epi32(offset, strideU));
-  const __m256 c = Load(slice, _mm256_add_epi32(offset, strideV));
-  const __m256 d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
+  __m256 a, b, c, d;
+  if constexpr (sizeof(T) < 4)
+  {
+    const auto* words = reinterpret_cast<const int*>(slice);
+    if (resampler.StrideOfU() == 1)
+    {
+      Split<T>(_mm256_i32gather_epi32(words, offset, sizeof(T)), a, b);
+      Split<T>(_mm256_i32gather_epi32(words, _mm256_add_epi32(offset, strideV), sizeof(T)), c, d);
+    }
+    else if (resampler.StrideOfV() == 1)
+    {
+      Split<T>(_mm256_i32gather_epi32(words, offset, sizeof(T)), a, c);
+      Split<T>(_mm256_i32gather_epi32(words, _mm256_add_epi32(offset, strideU), sizeof(T)), b, d);
+    }
+    else
+    {
+      a = Load(slice, offset);
+      b = Load(slice, _mm256_add_epi32(offset, strideU));
+      c = Load(slice, _mm256_add_epi32(offset, strideV));
+      d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
+    }
+  }
+  else
+  {
+    a = Load(slice, offset);
+    b = Load(slice, _mm256_add_epi32(offset, strideU));
+    c = Load(slice, _mm256_add_epi32(offset, strideV));
+    d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
+  }
   const __m256 lower = _mm256_add_ps(a, _mm256_mul_ps(fu, _mm256_sub_ps(b, a)));
   const __m256 upper = _mm256_add_ps(c, _mm256_mul_ps(fu, _mm256_sub_ps(d, c)));
   return _mm256_add_ps(lower, _mm256_mul_ps(fv, _mm256_sub_ps(upper, lower)));

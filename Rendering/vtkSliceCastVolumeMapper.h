@@ -199,10 +199,10 @@ public:
    * samples lie on the slices, which a ray crosses a slice spacing over the cosine of its
    * angle to the principal axis apart (up to 1.7 voxels). Where that spacing is more than
    * SampleDistance, each ray also samples between the slices: N = ceil(spacing /
-   * SampleDistance) samples per spacing (at most 32), at the values and shading interpolated
-   * linearly along the ray between its two slice samples, so with no more voxel reads
-   * (composite blending of one component; the other blend modes and several components take
-   * one sample per slice). Where the slices lie closer than half of it, every k-th slice is
+   * SampleDistance) samples per spacing (at most 32), each trilinear at its own point, its
+   * shading and gradient opacity too, so that a thin structure the ray passes between two
+   * slices is not missed (composite blending of one component; the other blend modes and
+   * several components take one sample per slice). Where the slices lie closer than half of it, every k-th slice is
    * sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper steps over
    * voxels. Each sample's opacity is corrected for the spacing it stands for. A value of 0 or
    * less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
