@@ -1,6 +1,7 @@
 #include "BenchCommand.h"
 
 #include "BenchReport.h"
+#include "BenchScale.h"
 #include "ImageFile.h"
 #include "ImageOrderRenderer.h"
 #include "ImageQuality.h"
@@ -482,7 +483,12 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
      "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
     ->delimiter(',')
     ->check(CLI::IsMember(AllRenderers));
-  c.add_option("--phantom-shrink", o.PhantomShrink, "the Visible-Human-sized phantom divided by N")
+  c.add_flag("--scale", o.Scale,
+    "instead of the cases: the scale and latency table (a CT-sized volume and the phantom, "
+    "each mapper from fresh: first frame, frames, first frame after an edit, memory), in "
+    "scale.md and scale.jsonl");
+  c.add_option("--phantom-shrink", o.PhantomShrink,
+     "the Visible-Human-sized phantom (and --scale's CT) divided by N")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
   c.footer(
@@ -502,6 +508,8 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
 
 int RunBench(const BenchOptions& o)
 {
+  if (o.Scale)
+    return RunScaleTable(o);
   std::filesystem::create_directories(o.Output);
   std::ofstream jsonl(o.Output + "/bench.jsonl");
   std::vector<BenchRow> rows;

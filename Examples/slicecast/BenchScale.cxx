@@ -1,0 +1,208 @@
+// `slicecast bench --scale`: large volumes side by side with the fixed-point mapper, from a
+// fresh mapper: the first frame after loading, frames after it, the first frame after a
+// transfer-function edit, and the memory each mapper takes beyond the volume.
+#include "BenchScale.h"
+
+#include "BenchCommand.h"
+#include "SceneSetup.h"
+#include "Statistics.h"
+#include "VolumeReaders.h"
+#include "vtkSliceCastVolumeMapper.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vtkCamera.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkImageInterpolator.h>
+#include <vtkImageResize.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace slicecast
+{
+namespace
+{
+
+// Resident memory in bytes (/proc/self/statm).
+double ResidentBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0.0, resident = 0.0;
+  statm >> pages >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+double MillisecondsOf(const std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+struct ScaleVolume
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> Image;
+  Preset TransferFunction;
+};
+
+struct ScaleRow
+{
+  std::string Volume, Mapper;
+  int Threads = 1;
+  bool Shade = false;
+  double FirstMs = 0.0, FrameMs = 0.0, EditMs = 0.0, ExtraBytesPerVoxel = 0.0;
+};
+
+// The CT head (16-bit) resampled to CT size, 512 x 512 x 432 (divided by `shrink`), linearly.
+vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error)
+{
+  vtkSmartPointer<vtkImageData> head =
+    ReadVolume("/usr/share/doc/invesalius-examples/examples/Cranium.inv3", error);
+  if (!head)
+    return nullptr;
+  auto resize = vtkSmartPointer<vtkImageResize>::New();
+  resize->SetInputData(head);
+  resize->SetOutputDimensions(512 / shrink, 512 / shrink, 432 / shrink);
+  auto linear = vtkSmartPointer<vtkImageInterpolator>::New();
+  linear->SetInterpolationModeToLinear();
+  resize->SetInterpolator(linear);
+  resize->Update();
+  vtkSmartPointer<vtkImageData> out = resize->GetOutput();
+  return out;
+}
+
+// One mapper, thread count and shading on one volume, from a fresh mapper and window.
+ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade, int views)
+{
+  ScaleRow row;
+  row.Volume = v.Name;
+  row.Mapper = MapperName(kind);
+  row.Threads = threads;
+  row.Shade = shade;
+  vtkSmartPointer<vtkVolumeMapper> mapper = MakeMapper(kind);
+  if (auto* ours = vtkSliceCastVolumeMapper::SafeDownCast(mapper))
+    ours->SetNumberOfThreads(threads);
+  if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper))
+    fixed->SetNumberOfThreads(threads);
+  mapper->SetInputData(v.Image);
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(MakeProperty(v.TransferFunction, true));
+  volume->GetProperty()->SetShade(shade ? 1 : 0);
+  vtkSmartPointer<vtkRenderWindow> window = MakeWindow(volume, 512, 512, true);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  SetupCamera(renderer, volume, 30.0, 15.0, false);
+  // The window's own start (its context, its buffers) before the volume is drawn.
+  volume->VisibilityOff();
+  window->Render();
+  volume->VisibilityOn();
+  const double before = ResidentBytes();
+  auto start = std::chrono::steady_clock::now();
+  window->Render();
+  row.FirstMs = MillisecondsOf(start);
+  const int* d = v.Image->GetDimensions();
+  row.ExtraBytesPerVoxel = (ResidentBytes() - before) / (double(d[0]) * d[1] * d[2]);
+  std::vector<double> frames;
+  for (int k = 0; k < views; ++k)
+  {
+    renderer->GetActiveCamera()->Azimuth(360.0 / views);
+    start = std::chrono::steady_clock::now();
+    window->Render();
+    frames.push_back(MillisecondsOf(start));
+  }
+  row.FrameMs = Median(frames);
+  // A transfer-function edit: the opacity's first point moved a little.
+  vtkPiecewiseFunction* opacity = volume->GetProperty()->GetScalarOpacity();
+  double node[4];
+  opacity->GetNodeValue(1, node);
+  node[1] = node[1] * 0.9 + 0.01;
+  opacity->SetNodeValue(1, node);
+  start = std::chrono::steady_clock::now();
+  window->Render();
+  row.EditMs = MillisecondsOf(start);
+  return row;
+}
+
+} // namespace
+
+int RunScaleTable(const BenchOptions& o)
+{
+  std::filesystem::create_directories(o.Output);
+  std::vector<ScaleVolume> volumes;
+  std::string error;
+  std::printf("== scale: preparing the volumes\n");
+  std::fflush(stdout);
+  const int shrink = std::max(o.PhantomShrink, 1);
+  vtkSmartPointer<vtkImageData> ct = CTSized(shrink, error);
+  if (!ct)
+  {
+    std::fprintf(stderr, "bench --scale: cannot read the CT head: %s\n", error.c_str());
+    return 1;
+  }
+  auto named = [](const char* what, vtkImageData* image) {
+    const int* d = image->GetDimensions();
+    return std::string(what) + ", " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+      std::to_string(d[2]) + " " + image->GetScalarTypeAsString();
+  };
+  volumes.push_back({ named("CT head resampled", ct), ct, Preset::CTSkin });
+  vtkSmartPointer<vtkImageData> phantom = MakePhantom(shrink);
+  volumes.push_back({ named("phantom", phantom), phantom, Preset::PhantomSkin });
+  std::ofstream jsonl(o.Output + "/scale.jsonl");
+  std::vector<ScaleRow> rows;
+  for (const ScaleVolume& v : volumes)
+    for (bool shade : { false, true })
+      for (int threads : o.Threads)
+        for (MapperKind kind : { MapperKind::SliceCast, MapperKind::FixedPoint })
+        {
+          const ScaleRow r = Measure(v, kind, threads, shade, 6);
+          rows.push_back(r);
+          const nlohmann::ordered_json line = { { "volume", r.Volume }, { "mapper", r.Mapper },
+            { "threads", r.Threads }, { "shade", r.Shade }, { "first_frame_ms", r.FirstMs },
+            { "frame_ms", r.FrameMs }, { "edit_frame_ms", r.EditMs },
+            { "extra_bytes_per_voxel", r.ExtraBytesPerVoxel } };
+          jsonl << line.dump() << "\n";
+          jsonl.flush();
+          std::printf("   %s, %s, %d thread(s), %s: first %.0f ms, frames %.0f ms, after an edit "
+                      "%.0f ms, %.2f bytes a voxel\n",
+            r.Volume.c_str(), r.Shade ? "shaded" : "unshaded", r.Threads, r.Mapper.c_str(),
+            r.FirstMs, r.FrameMs, r.EditMs, r.ExtraBytesPerVoxel);
+          std::fflush(stdout);
+        }
+  std::ostringstream md;
+  md << "\n### Scale and latency (512x512 window, perspective, 6 views from a fresh mapper)\n\n"
+        "| volume | shading | threads | mapper | first frame ms | frame ms | first frame after an "
+        "edit ms | memory beyond the volume, bytes a voxel |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const ScaleRow& r : rows)
+  {
+    char line[320];
+    std::snprintf(line, sizeof line, "| %s | %s | %d | %s | %.0f | %.0f | %.0f | %.2f |\n",
+      r.Volume.c_str(), r.Shade ? "shaded" : "unshaded", r.Threads, r.Mapper.c_str(), r.FirstMs,
+      r.FrameMs, r.EditMs, r.ExtraBytesPerVoxel);
+    md << line;
+  }
+  std::ofstream(o.Output + "/scale.md") << md.str();
+  std::cout << md.str();
+  std::printf("wrote %s/scale.jsonl, scale.md\n", o.Output.c_str());
+  return 0;
+}
+
+} // namespace slicecast
