@@ -47,11 +47,12 @@ struct RenderSettings
   /// between the slices: N = ceil(spacing / SampleDistance) samples per slice spacing (at most
   /// MaximumSamplesPerSlice), the N - 1 between two slices each trilinear at its own point
   /// (its value and its light factors: the two slices resampled at the point and interpolated
-  /// by its fraction of the way, ScanlineSampler.h's SampleBetween and LightBetween). Where the slices lie closer than half of it, every k-th slice is sampled, k =
-  /// floor(SampleDistance / spacing), as SliceStride. The spacing along a ray is the slice
-  /// spacing over the cosine of its angle to the principal axis (up to 1.7 times the voxel
-  /// spacing); for perspective, the largest over the image's corners, edge midpoints and
-  /// centre. (Frame::SamplesPerSlice, Frame::SlicesPerSample.)
+  /// by its fraction of the way, ScanlineSampler.h's SampleBetween and LightBetween). Where the
+  /// slices lie closer than half of it, every k-th slice is sampled, k = floor(SampleDistance /
+  /// spacing), as SliceStride. The spacing along a ray is the slice spacing over the cosine of its
+  /// angle to the principal axis (up to 1.7 times the voxel spacing); for perspective, the largest
+  /// over the image's corners, edge midpoints and centre. (Frame::SamplesPerSlice,
+  /// Frame::SlicesPerSample.)
   double SampleDistance = 0.0;
   /// At least two samples per slice spacing (the one halfway between slices): the effect of a
   /// SampleDistance of half the spacing, whatever SampleDistance says. Less aliasing of steep

@@ -202,10 +202,10 @@ public:
    * SampleDistance) samples per spacing (at most 32), each trilinear at its own point, its
    * shading and gradient opacity too, so that a thin structure the ray passes between two
    * slices is not missed (composite blending of one component; the other blend modes and
-   * several components take one sample per slice). Where the slices lie closer than half of it, every k-th slice is
-   * sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper steps over
-   * voxels. Each sample's opacity is corrected for the spacing it stands for. A value of 0 or
-   * less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
+   * several components take one sample per slice). Where the slices lie closer than half of it,
+   * every k-th slice is sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper
+   * steps over voxels. Each sample's opacity is corrected for the spacing it stands for. A value of
+   * 0 or less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
    * and GetLastSliceStride give the N and k of the last frame (for perspective, N is that of
    * the image's corners; each ray takes the N of its own spacing).
    */
