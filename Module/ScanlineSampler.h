@@ -309,11 +309,10 @@ inline float BetweenWeight(int j, int perSlice)
   return static_cast<float>(j) / static_cast<float>(perSlice);
 }
 
-/// Whether nearest-neighbour sampling takes a sample between slices, a fraction w of the way
-/// from the earlier slice to the later (`dir`: +1 when the later slice has the higher index),
-/// from the later slice: the one with the lower index, as the fixed-point mapper truncates
-/// the position (NearestVoxel::LowerCorner), or the nearer one (Closest; the later at w =
-/// 1/2).
+/// Whether nearest-neighbour sampling takes a sample between slices (a fraction w of the way
+/// from the earlier slice to the later; `dir` is +1 when the later slice has the higher
+/// index) from the later slice. NearestVoxel::LowerCorner takes the slice of lower index, as
+/// the fixed-point mapper truncates positions; Closest the nearer one (the later at w = 1/2).
 template <class T, Interpolation I>
 inline bool NearestIsLater(const SliceResampler<T, I>& resampler, int dir, float w)
 {
