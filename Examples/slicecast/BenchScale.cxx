@@ -129,12 +129,20 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
     frames.push_back(MillisecondsOf(start));
   }
   row.FrameMs = Median(frames);
-  // A transfer-function edit: the opacity's first point moved a little.
+  // A transfer-function edit that leaves what is transparent as it was (so that the frame
+  // after it has the same work): the first point of some opacity lowered by a tenth.
   vtkPiecewiseFunction* opacity = volume->GetProperty()->GetScalarOpacity();
-  double node[4];
-  opacity->GetNodeValue(1, node);
-  node[1] = node[1] * 0.9 + 0.01;
-  opacity->SetNodeValue(1, node);
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    if (node[1] > 0.0)
+    {
+      node[1] *= 0.9;
+      opacity->SetNodeValue(i, node);
+      break;
+    }
+  }
   start = std::chrono::steady_clock::now();
   window->Render();
   row.EditMs = MillisecondsOf(start);
@@ -165,6 +173,16 @@ int RunScaleTable(const BenchOptions& o)
   volumes.push_back({ named("CT head resampled", ct), ct, Preset::CTSkin });
   vtkSmartPointer<vtkImageData> phantom = MakePhantom(shrink);
   volumes.push_back({ named("phantom", phantom), phantom, Preset::PhantomSkin });
+  // A throw-away round on a small volume first: the first textured frame of a process
+  // allocates tens of MB of the OpenGL library's own, which would count against whichever
+  // mapper came first.
+  {
+    auto small = vtkSmartPointer<vtkImageData>::New();
+    small->DeepCopy(MakePhantom(16));
+    const ScaleVolume warm{ "warm-up", small, Preset::PhantomSkin };
+    for (MapperKind kind : { MapperKind::SliceCast, MapperKind::FixedPoint })
+      Measure(warm, kind, 1, true, 1);
+  }
   std::ofstream jsonl(o.Output + "/scale.jsonl");
   std::vector<ScaleRow> rows;
   for (const ScaleVolume& v : volumes)
