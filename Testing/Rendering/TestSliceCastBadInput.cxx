@@ -129,10 +129,17 @@ int main(int argc, char* argv[])
     return mapper->RenderImage(volume, renderer->GetActiveCamera(), w, h, output);
   };
 
-  // No input.
+  // No input. In a window VTK's renderer does not hand the mapper a volume with no input (nor
+  // does it any mapper): nothing is drawn, nothing said.
   Check(!renderImage(32, 32) && messages.ErrorHas("No input"), "no input: error 'No input'");
+  messages.Clear();
   window->Render();
-  Check(messages.ErrorHas("No input"), "no input in a window: error, no crash");
+  {
+    long drawn = 0;
+    for (unsigned char c : slicecast::ReadPixels(window))
+      drawn += c > 0;
+    Check(drawn == 0 && messages.Errors.empty(), "no input in a window: nothing drawn, no crash");
+  }
 
   // An empty extent.
   auto empty = vtkSmartPointer<vtkImageData>::New();
