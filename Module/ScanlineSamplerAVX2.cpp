@@ -153,9 +153,11 @@ SLICECAST_AVX2 inline __m256 Sample8(
   const __m256i strideU = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfU()));
   const __m256i strideV = _mm256_set1_epi32(static_cast<int>(resampler.StrideOfV()));
   __m256 a, b, c, d;
+  bool paired = false;
   if constexpr (sizeof(T) < 4)
   {
     const auto* words = reinterpret_cast<const int*>(slice);
+    paired = resampler.StrideOfU() == 1 || resampler.StrideOfV() == 1;
     if (resampler.StrideOfU() == 1)
     {
       Split<T>(_mm256_i32gather_epi32(words, offset, sizeof(T)), a, b);
@@ -166,15 +168,8 @@ SLICECAST_AVX2 inline __m256 Sample8(
       Split<T>(_mm256_i32gather_epi32(words, offset, sizeof(T)), a, c);
       Split<T>(_mm256_i32gather_epi32(words, _mm256_add_epi32(offset, strideU), sizeof(T)), b, d);
     }
-    else
-    {
-      a = Load(slice, offset);
-      b = Load(slice, _mm256_add_epi32(offset, strideU));
-      c = Load(slice, _mm256_add_epi32(offset, strideV));
-      d = Load(slice, _mm256_add_epi32(_mm256_add_epi32(offset, strideU), strideV));
-    }
   }
-  else
+  if (!paired)
   {
     a = Load(slice, offset);
     b = Load(slice, _mm256_add_epi32(offset, strideU));
