@@ -143,10 +143,9 @@ void WalkRays(
         }
         // Between slices: the samples back to slice c - dir, nearest it first, trilinear at
         // their own points.
-        float previous;
-        if (perSlice > 1 && c - dir >= 0 && c - dir < n &&
-          SampleOnSlice<T, I, Perspective>(view, resampler, lookup, planes, settings.Crop,
-            data + (c - dir) * volume.Stride(a), c - dir, t, s, previous))
+        if (perSlice > 1 &&
+          MemberOfSlice<Perspective>(
+            view, resampler.LastOfU(), resampler.LastOfV(), planes, settings.Crop, c - dir, t, s))
         {
           const RowPoints from(view.Slice(c - dir), t, Perspective),
             to(view.Slice(c), t, Perspective);
