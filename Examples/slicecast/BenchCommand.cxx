@@ -160,12 +160,6 @@ bool EngineReferenceFits(vtkVolumeProperty* property)
   return !property->GetShade() && !vtkSliceCastEngineAccess::UsesGradientOpacity(property);
 }
 
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-    .count();
-}
-
 // A case's data and every renderer of it, set up once per case.
 struct CaseSetup
 {

@@ -50,12 +50,6 @@ double ResidentBytes()
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-double MillisecondsOf(const std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-    .count();
-}
-
 struct ScaleVolume
 {
   std::string Name;
@@ -117,7 +111,7 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
   const double before = ResidentBytes();
   auto start = std::chrono::steady_clock::now();
   window->Render();
-  row.FirstMs = MillisecondsOf(start);
+  row.FirstMs = MillisecondsSince(start);
   const int* d = v.Image->GetDimensions();
   row.ExtraBytesPerVoxel = (ResidentBytes() - before) / (double(d[0]) * d[1] * d[2]);
   std::vector<double> frames;
@@ -126,7 +120,7 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
     renderer->GetActiveCamera()->Azimuth(360.0 / views);
     start = std::chrono::steady_clock::now();
     window->Render();
-    frames.push_back(MillisecondsOf(start));
+    frames.push_back(MillisecondsSince(start));
   }
   row.FrameMs = Median(frames);
   // A transfer-function edit that leaves what is transparent as it was (so that the frame
@@ -145,7 +139,7 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
   }
   start = std::chrono::steady_clock::now();
   window->Render();
-  row.EditMs = MillisecondsOf(start);
+  row.EditMs = MillisecondsSince(start);
   return row;
 }
 

@@ -3,6 +3,7 @@
 #define SliceCast_Statistics_h
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
 namespace slicecast
@@ -17,6 +18,13 @@ inline double Median(std::vector<double> values)
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// Milliseconds from `start` to now (steady clock).
+inline double MillisecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 } // namespace slicecast
