@@ -9,11 +9,13 @@
 #include <CLI/CLI.hpp>
 
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -23,8 +25,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -179,6 +183,37 @@ private:
   vtkNew<CountingOutputWindow> Window;
 };
 
+// Why VTK 9.1's fixed-point mapper cannot draw `image`, or "" if it can. It draws nothing,
+// and reports nothing, for a volume less than 2 points thick on an axis or with a spacing that
+// is zero or not finite; it crashes on scalars of more than 4 components. SliceCast says each
+// of these as a VTK error, which the tool sees; for the fixed-point mapper the tool must ask.
+std::string FixedPointCannotRender(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const char* axes = "xyz";
+  for (int a = 0; a < 3; ++a)
+    if (dims[a] < 2)
+      return std::string("the volume is ") + std::to_string(dims[a]) + " point" +
+        (dims[a] == 1 ? "" : "s") + " thick along " + axes[a] + " (it needs 2 or more)";
+  const double* spacing = image->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(spacing[a]) || spacing[a] == 0.0)
+    {
+      char text[64];
+      std::snprintf(text, sizeof text, "%g", spacing[a]);
+      return std::string("the spacing along ") + axes[a] + " is " + text +
+        " (it must be finite and non-zero)";
+    }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars)
+    return "the volume has no point scalars";
+  if (scalars->GetNumberOfComponents() > 4)
+    return "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components (it takes 1 to 4)";
+  return std::string();
+}
+
 } // namespace
 
 int RunRender(const RenderOptions& o)
@@ -215,6 +250,17 @@ int RunRender(const RenderOptions& o)
     fixed->SetSampleDistance(o.SampleDistance);
     if (o.Threads > 0)
       fixed->SetNumberOfThreads(o.Threads);
+  }
+  if (o.Mapper == MapperKind::FixedPoint)
+  {
+    const std::string why = FixedPointCannotRender(image);
+    if (!why.empty())
+    {
+      std::fprintf(stderr,
+        "slicecast: the fixed-point mapper cannot render %s: %s; nothing written\n",
+        o.Input.c_str(), why.c_str());
+      return 1;
+    }
   }
   mapper->SetInputData(image);
   mapper->SetBlendMode(o.Blend);

@@ -1,7 +1,8 @@
 # The tool fails cleanly where it cannot render or write (exit 1, a message, no image):
 # - a volume the mapper refuses, rendered in a window (it printed the VTK error, exited 0
 #   and wrote a black PNG); VTK 9.1's fixed-point mapper draws nothing for a one-slice or
-#   zero-spacing volume without any error, so there is nothing for the tool to see;
+#   zero-spacing volume without any error, and crashes on five components, so the tool
+#   checks those itself before it hands the volume to that mapper;
 # - a FIFO as input (the reader blocked forever);
 # - a write that fails midway, under a file-size limit (it printed "wrote", exited 0 and
 #   left a truncated PNG): the old image stays as it was, and no temporary file is left.
@@ -30,9 +31,15 @@ endfunction()
 file(WRITE ${OUT}/slice.raw "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef")
 file(WRITE ${OUT}/slice.mhd "ObjectType = Image\nNDims = 3\nDimSize = 8 8 1\nElementType = MET_UCHAR\nElementDataFile = slice.raw\n")
 file(WRITE ${OUT}/flat.mhd "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementSpacing = 1 0 1\nElementType = MET_UCHAR\nElementDataFile = slice.raw\n")
-foreach (input IN ITEMS slice flat)
+# Five components of 4 x 4 x 4 unsigned char.
+string(REPEAT "0123456789abcdef" 20 five)
+file(WRITE ${OUT}/five.raw "${five}")
+file(WRITE ${OUT}/five.mhd "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementNumberOfChannels = 5\nElementType = MET_UCHAR\nElementDataFile = five.raw\n")
+foreach (input IN ITEMS slice flat five)
   expect_failure("${input}.mhd in a window" "rendering failed"
     ${TOOL} render ${OUT}/${input}.mhd --size 32x32 -o ${OUT}/${input}.png)
+  expect_failure("${input}.mhd with the fixed-point mapper" "the fixed-point mapper cannot render"
+    ${TOOL} render ${OUT}/${input}.mhd --mapper fixedpoint --size 32x32 -o ${OUT}/${input}.png)
   if (EXISTS ${OUT}/${input}.png)
     message(FATAL_ERROR "${input}.mhd: an image was written")
   endif ()
