@@ -18,6 +18,9 @@ slicecast_python_test(SliceCast.Python.SwapMapper ${CMAKE_CURRENT_SOURCE_DIR}/te
 slicecast_python_test(SliceCast.Python.FixedPointGrid ${CMAKE_CURRENT_SOURCE_DIR}/test_fixed_point_grid.py)
 # The fixed-point mapper's public methods: each on SliceCast, or a documented internal.
 slicecast_python_test(SliceCast.Python.FixedPointApi ${CMAKE_CURRENT_SOURCE_DIR}/test_fixed_point_api.py)
+# The pixels drawn: those whose centre's ray meets the volume (VTK's minimum-intensity slab).
+slicecast_python_test(SliceCast.Python.Footprint ${CMAKE_CURRENT_SOURCE_DIR}/test_footprint.py
+  ${SLICECAST_COLIN27})
 # The bad-input matrix: a row per bad or extreme input, each a VTK error or a correct image.
 slicecast_python_test(SliceCast.Python.BadInputMatrix ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input_matrix.py)
 # The interactive example in its smoke mode: a window, a drag sent through the interactor.
