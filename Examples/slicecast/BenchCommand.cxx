@@ -232,10 +232,16 @@ struct SizeSetup
   std::vector<std::vector<unsigned char>> References; // RGB
 };
 
+// The orbit's projection, as the tables and bench.jsonl name it.
+const char* Projection(const BenchOptions& o)
+{
+  return o.Perspective ? "perspective" : "parallel";
+}
+
 // The renderer's camera for view `view` of the orbit.
 vtkCamera* OrbitCamera(const CaseSetup& c, const BenchCase& bc, const BenchOptions& o, int view)
 {
-  SetupCamera(c.Renderer, c.Volume, view * 360.0 / o.Views, bc.Elevation, true);
+  SetupCamera(c.Renderer, c.Volume, view * 360.0 / o.Views, bc.Elevation, !o.Perspective);
   return c.Renderer->GetActiveCamera();
 }
 
@@ -369,8 +375,8 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
     for (const std::string& name : renderers)
     {
       const bool volpack = name.rfind("volpack", 0) == 0;
-      if (volpack && !c.VolPackReady)
-        continue;
+      if (volpack && (!c.VolPackReady || o.Perspective))
+        continue; // VolPack's shear-warp renders parallel views only
       for (int threads : o.Threads)
       {
         if (volpack && threads != 1)
@@ -457,6 +463,9 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     ->delimiter(',')
     ->check(CLI::Range(1, 8192))
     ->capture_default_str();
+  c.add_flag("--perspective", o.Perspective,
+    "a perspective orbit (VTK's default camera) instead of a parallel one; VolPack, which "
+    "renders parallel views only, is left out");
   c.add_option("--views", o.Views, "orbit views per case (azimuth steps of 360 / N)")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
@@ -534,7 +543,7 @@ int RunBench(const BenchOptions& o)
       for (const BenchRow& r : MeasureSize(c, size, bc, o, renderers))
       {
         rows.push_back(r);
-        jsonl << RowJson(r, o.Views, o.Rounds).dump() << "\n";
+        jsonl << RowJson(r, o.Views, o.Rounds, Projection(o)).dump() << "\n";
         jsonl.flush();
         std::printf("   %-9s %-8s %-19s %d thread(s): %9.2f ms  PSNR %6.2f dB  SSIM %.4f\n",
           bc.Name.c_str(), size.Text.c_str(), r.Renderer.c_str(), r.Threads, r.MedianMs, r.PSNR,
@@ -544,9 +553,10 @@ int RunBench(const BenchOptions& o)
       c.Volume->SetMapper(c.Ours);
     }
   }
-  WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, o.Views);
+  const std::string orbit = std::to_string(o.Views) + " " + Projection(o) + " views";
+  WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, orbit);
   WriteBenchSVG(o.Output + "/bench.svg", rows, renderers);
-  WriteQualityMatchedTable(std::cout, rows, o.Threads);
+  WriteQualityMatchedTable(std::cout, rows, o.Threads, orbit);
   std::printf("wrote %s/bench.jsonl, bench.md, bench.svg\n", o.Output.c_str());
   return 0;
 }

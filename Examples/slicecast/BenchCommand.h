@@ -24,7 +24,8 @@ struct BenchOptions
   std::vector<std::string> Cases;     // empty: all
   std::vector<std::string> Renderers; // empty: all
   int PhantomShrink = 1;              // the Visible-Human-sized phantom divided by this
-  bool Scale = false; // the scale and latency table instead of the cases (BenchScale.h)
+  bool Scale = false;       // the scale and latency table instead of the cases (BenchScale.h)
+  bool Perspective = false; // a perspective orbit, VTK's default camera (VolPack left out)
 };
 
 /// Declares the command's options on `command` (CLI11), each with its help text and its

@@ -20,13 +20,14 @@ nlohmann::ordered_json CountersJson(
   return json;
 }
 
-nlohmann::ordered_json RowJson(const BenchRow& r, int views, int rounds)
+nlohmann::ordered_json RowJson(
+  const BenchRow& r, int views, int rounds, const std::string& projection)
 {
   // NaN quality (no compared view) is written as null, as nlohmann writes any NaN.
   return { { "case", r.Case }, { "volume", r.Volume }, { "image", r.Image },
     { "renderer", r.Renderer }, { "threads", r.Threads }, { "median_ms", r.MedianMs },
-    { "views", views }, { "rounds", rounds }, { "psnr", r.PSNR }, { "view_psnr", r.ViewPSNR },
-    { "ssim", r.SSIM }, { "counters", r.Counters } };
+    { "views", views }, { "projection", projection }, { "rounds", rounds }, { "psnr", r.PSNR },
+    { "view_psnr", r.ViewPSNR }, { "ssim", r.SSIM }, { "counters", r.Counters } };
 }
 
 const std::vector<std::string>& QualityLadder()
@@ -56,7 +57,7 @@ const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow
 }
 
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
-  const std::vector<int>& threads, int views)
+  const std::vector<int>& threads, const std::string& orbit)
 {
   // The paper's layout: one row per case and image size, per thread count.
   std::ofstream md(path);
@@ -69,8 +70,8 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
   };
   for (int t : threads)
   {
-    md << "\n### " << t << " thread" << (t > 1 ? "s" : "") << " (median ms per frame over " << views
-       << " views; PSNR in dB against the reference)\n\n";
+    md << "\n### " << t << " thread" << (t > 1 ? "s" : "") << " (median ms per frame over " << orbit
+       << "; PSNR in dB against the reference)\n\n";
     md << "| data | volume | image | octree-3D | SliceCast | speed-up | SliceCast no GL | fixed "
           "point | speed-up "
           "| SliceCast mid-slices | speed-up | VolPack dynamic | VolPack classified | PSNR "
@@ -114,16 +115,17 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
     }
   }
 
-  WriteQualityMatchedTable(md, rows, threads);
+  WriteQualityMatchedTable(md, rows, threads, orbit);
 }
 
-void WriteQualityMatchedTable(
-  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads)
+void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& rows,
+  const std::vector<int>& threads, const std::string& orbit)
 {
   out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the coarsest of its "
          "settings (SampleDistance 1, 0.5, 0.25 world units) whose PSNR against the reference is "
          "at least the fixed-point mapper's on average and no more than 0.5 dB below it on any "
-         "compared view, against the fixed-point mapper at its defaults (median ms per frame).\n\n";
+         "compared view, against the fixed-point mapper at its defaults (median ms per frame over "
+      << orbit << ").\n\n";
   out << "| data | image | threads | fixed point ms | PSNR | SliceCast settings | ms | PSNR | "
          "speed-up |\n";
   out << "|---|---|---|---|---|---|---|---|---|\n";

@@ -40,20 +40,22 @@ const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow
 nlohmann::ordered_json CountersJson(
   const FrameCounters& counters, const std::vector<std::string>& fields = {});
 
-/// The row as one JSON object (a line of bench.jsonl); `views` and `rounds` as run.
-nlohmann::ordered_json RowJson(const BenchRow& row, int views, int rounds);
+/// The row as one JSON object (a line of bench.jsonl); `views`, `rounds` and the orbit's
+/// `projection` ("parallel" or "perspective") as run.
+nlohmann::ordered_json RowJson(
+  const BenchRow& row, int views, int rounds, const std::string& projection);
 
 /// bench.md: per thread count, one row per case and image size with every renderer's time,
 /// the speed-ups and the PSNRs; then the quality-matched table: per case, image size and
 /// thread count, SliceCast at QualityMatched's settings against the fixed-point mapper at
-/// its defaults.
+/// its defaults. `orbit` says what the medians are over ("12 parallel views").
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
-  const std::vector<int>& threads, int views);
+  const std::vector<int>& threads, const std::string& orbit);
 
 /// The quality-matched table (Markdown): per thread count and case and image size the
 /// fixed-point mapper has a compared view of, SliceCast at QualityMatched's settings.
-void WriteQualityMatchedTable(
-  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads);
+void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& rows,
+  const std::vector<int>& threads, const std::string& orbit);
 
 /// bench.svg: median ms per frame per case and renderer (log scale), and ms against PSNR.
 void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,

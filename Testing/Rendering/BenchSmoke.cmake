@@ -58,6 +58,26 @@ if (NOT lines MATCHES "\"renderer\":\"slicecast-nogl\".*\"psnr\":null")
   message(FATAL_ERROR "expected slicecast-nogl without a PSNR: ${lines}")
 endif ()
 
+# A perspective orbit: every line says so, VolPack (parallel views only) has none, and the
+# tables name the orbit.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} bench -o ${OUT} --perspective --cases BB --sizes 64 --threads 1
+    --views 2 --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl volpack-dynamic
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "slicecast bench --perspective failed: ${rc}\n${out}${err}")
+endif ()
+file(STRINGS ${OUT}/bench.jsonl lines)
+list(LENGTH lines count)
+if (NOT count EQUAL 2 OR lines MATCHES "volpack" OR lines MATCHES "\"parallel\"" OR
+    NOT lines MATCHES "\"renderer\":\"fixedpoint\".*\"projection\":\"perspective\".*\"psnr\":[0-9.]+")
+  message(FATAL_ERROR "expected two compared perspective lines: ${lines}")
+endif ()
+file(READ ${OUT}/bench.md md)
+if (NOT md MATCHES "over 2 perspective views" OR NOT out MATCHES "over 2 perspective views")
+  message(FATAL_ERROR "the tables do not name the perspective orbit:\n${md}\n${out}")
+endif ()
+
 # The synthetic quality cases: the unshaded plates are compared with the engine's fine
 # reference (the fixed-point mapper's stored default gradient opacity of constant 1 is no
 # gradient opacity), the shaded ones with gradient opacity with the fixed-point mapper.
