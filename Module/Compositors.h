@@ -32,6 +32,7 @@ struct RunSamples
   // Between slices: the entries of the run's j-th samples between slices (BetweenEntries[j -
   // 1]), when every ray of the run takes the same number.
   int BetweenEntries[RenderSettings::MaximumSamplesPerSlice - 1][Chunk + 8];
+  float BetweenAlphas[RenderSettings::MaximumSamplesPerSlice - 1][Chunk + 8]; // perspective
 };
 
 /// The five ways a run's samples reach their pixels, one per sample path of the traversal:
@@ -187,8 +188,22 @@ public:
         shared = pixelSamples[first + i] == pixelSamples[first] ? pixelSamples[first] : 0;
     const float* sharedWeights = shared ? BetweenWeights(shared) : frameWeights;
     for (int j = 1; previousExists && j < shared; ++j)
+    {
       run(this->Resampler, this->Lookup, earlier, later, dir, earlierPoints, points,
         Two ? 0.5f : sharedWeights[j], first, n, this->Samples.BetweenEntries[j - 1]);
+      if (Perspective)
+        this->CorrectOpacity(table.LogTransparency.data(), this->Samples.BetweenEntries[j - 1],
+          units + first, n, this->Samples.BetweenAlphas[j - 1]);
+    }
+    // Perspective: the opacities of the slice samples and of the shared samples between
+    // slices, corrected for their rays' spacings a run at a time (CorrectOpacity), as
+    // Composite corrects them; the same bits as Classify's, one sample at a time.
+    if (Perspective)
+      this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n,
+        this->Samples.Alphas);
+    auto classified = [&](int e, const float* alphas, int i) {
+      return Perspective ? Premultiplied(table, e, alphas[i]) : table.Corrected[e];
+    };
     // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
     int w0 = 0, w1 = -1;
     auto meetsEarlier = [&](int s) {
@@ -230,9 +245,13 @@ public:
           e = this->Lookup.template operator()<T>(
             SampleBetween(this->Resampler, earlier, later, dir, u, v, w));
         }
+        if (e < 0)
+          continue; // NaN
+        const glm::vec4 sample = shared ? classified(e, this->Samples.BetweenAlphas[j - 1], i)
+                                        : Classify<Perspective>(table, e, du);
         if constexpr (Lit)
-          opaque = AccumulateLitSample<Perspective>(
-            table, e, du,
+          opaque = AccumulateLitClassified(
+            sample,
             [&] {
               if (shared)
                 BetweenPoint<Perspective>(earlierPoints, points, s, w, u, v);
@@ -240,15 +259,15 @@ public:
             },
             p, terminate, threshold, transparent);
         else
-          opaque = AccumulateSample<Perspective>(
-            table, e, du, nullptr, p, terminate, threshold, transparent);
+          opaque = AccumulateClassified(sample, nullptr, p, terminate, threshold, transparent);
       }
-      if (!opaque)
+      const int e = this->Samples.Entries[i];
+      if (!opaque && e >= 0)
       {
-        const int e = this->Samples.Entries[i];
+        const glm::vec4 sample = classified(e, this->Samples.Alphas, i);
         if constexpr (Lit)
-          opaque = AccumulateLitSample<Perspective>(
-            table, e, du,
+          opaque = AccumulateLitClassified(
+            sample,
             [&] {
               float u, v;
               points.At<Perspective>(s, u, v);
@@ -256,8 +275,7 @@ public:
             },
             p, terminate, threshold, transparent);
         else
-          opaque = AccumulateSample<Perspective>(
-            table, e, du, nullptr, p, terminate, threshold, transparent);
+          opaque = AccumulateClassified(sample, nullptr, p, terminate, threshold, transparent);
       }
       if (opaque)
       {

@@ -359,6 +359,23 @@ inline LightFactors LightBetween(const SampleLight& light, const SliceResampler<
   return light.At(resampler, earlier, u, v).Lerp(light.At(resampler, later, u, v), w);
 }
 
+/// Composites a sample already classified (`sample`, premultiplied: Classify) into a pixel,
+/// lit by `light` unless it is null; true when that makes the pixel opaque. Counts samples
+/// that add nothing in `transparent`.
+inline bool AccumulateClassified(glm::vec4 sample, const LightFactors* light, glm::vec4& pixel,
+  bool terminate, float threshold, std::uint64_t& transparent)
+{
+  if (light && sample.a > 0.0f)
+    sample = light->Apply(sample);
+  if (!(sample.a > 0.0f))
+  {
+    ++transparent;
+    return false;
+  }
+  CompositeFrontToBack(pixel, sample);
+  return terminate && pixel.a >= threshold;
+}
+
 /// Composites table entry e (-1: a NaN sample, nothing) at `units` unit distances into a pixel,
 /// lit by `light` unless it is null; true when that makes the pixel opaque. Counts samples that
 /// add nothing in `transparent`.
@@ -369,16 +386,8 @@ inline bool AccumulateSample(const ClassificationTable& table, int e, float unit
 {
   if (e < 0)
     return false;
-  glm::vec4 sample = Classify<Perspective>(table, e, units);
-  if (light && sample.a > 0.0f)
-    sample = light->Apply(sample);
-  if (!(sample.a > 0.0f))
-  {
-    ++transparent;
-    return false;
-  }
-  CompositeFrontToBack(pixel, sample);
-  return terminate && pixel.a >= threshold;
+  return AccumulateClassified(
+    Classify<Perspective>(table, e, units), light, pixel, terminate, threshold, transparent);
 }
 
 /// The scalar code for a run's samples between slices: entries[i] is the table entry (-1 for
@@ -409,16 +418,12 @@ template <class T, Interpolation I, bool Perspective>
 using SampleBetweenRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
   const T*, int, const RowPoints&, const RowPoints&, float, int, int, int*);
 
-/// AccumulateSample lit, with the light found only for a sample that is not transparent:
-/// `light()` gives its LightFactors. The same bits as AccumulateSample given that light.
-template <bool Perspective, class LightOf>
-inline bool AccumulateLitSample(const ClassificationTable& table, int e, float units,
-  const LightOf& light, glm::vec4& pixel, bool terminate, float threshold,
-  std::uint64_t& transparent)
+/// AccumulateClassified lit, with the light found only for a sample that is not transparent:
+/// `light()` gives its LightFactors. The same bits as AccumulateClassified given that light.
+template <class LightOf>
+inline bool AccumulateLitClassified(glm::vec4 sample, const LightOf& light, glm::vec4& pixel,
+  bool terminate, float threshold, std::uint64_t& transparent)
 {
-  if (e < 0)
-    return false;
-  glm::vec4 sample = Classify<Perspective>(table, e, units);
   if (sample.a > 0.0f)
     sample = light().Apply(sample);
   if (!(sample.a > 0.0f))
