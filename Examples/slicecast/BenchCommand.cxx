@@ -141,9 +141,9 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
     std::fprintf(stderr, "slicecast bench: cannot write %s: %s\n", path.c_str(), error.c_str());
 }
 
-const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-mid",
-  "slicecast-sd0.5", "slicecast-sd0.25", "fixedpoint", "octree3d", "volpack-dynamic",
-  "volpack-classified" };
+const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-slices",
+  "slicecast-mid", "slicecast-sd0.5", "slicecast-sd0.25", "fixedpoint", "octree3d",
+  "volpack-dynamic", "volpack-classified" };
 
 // The SampleDistance of a RenderImage renderer's name ("slicecast-sd0.5"); 0 for the others.
 double NamedSampleDistance(const std::string& name)
@@ -300,13 +300,16 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
     if (keepImage)
       rgb = ReadPixels(c.Window);
   }
-  else if (name == "slicecast-nogl" || name == "slicecast-mid" || NamedSampleDistance(name) > 0)
+  else if (name == "slicecast-nogl" || name == "slicecast-slices" || name == "slicecast-mid" ||
+    NamedSampleDistance(name) > 0)
   {
     auto out = vtkSmartPointer<vtkImageData>::New();
     const float sd = c.Ours->GetSampleDistance();
     c.Ours->SetMidSlices(name == "slicecast-mid");
     if (NamedSampleDistance(name) > 0)
       c.Ours->SetSampleDistance(static_cast<float>(NamedSampleDistance(name)));
+    if (name == "slicecast-slices")
+      c.Ours->SetSampleDistance(0.0f); // one sample per slice
     c.Ours->RenderImage(c.Volume, cam, w, h, out);
     c.Ours->SetMidSlices(false);
     c.Ours->SetSampleDistance(sd);
@@ -495,8 +498,9 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
   c.footer(
-    "renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-mid (RenderImage, "
-    "MidSlices on),\n"
+    "renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-slices (RenderImage, "
+    "SampleDistance 0:\n"
+    "one sample per slice, as Lee and Ihm sample), slicecast-mid (RenderImage, MidSlices on),\n"
     "slicecast-sd0.5 and slicecast-sd0.25 (RenderImage, SampleDistance 0.5 or 0.25), fixedpoint, "
     "octree3d,\n"
     "volpack-dynamic, volpack-classified.\n"

@@ -32,8 +32,8 @@ nlohmann::ordered_json RowJson(
 
 const std::vector<std::string>& QualityLadder()
 {
-  static const std::vector<std::string> ladder = { "slicecast-nogl", "slicecast-sd0.5",
-    "slicecast-sd0.25" };
+  static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-nogl",
+    "slicecast-sd0.5", "slicecast-sd0.25" };
   return ladder;
 }
 
@@ -122,7 +122,8 @@ void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& ro
   const std::vector<int>& threads, const std::string& orbit)
 {
   out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the coarsest of its "
-         "settings (SampleDistance 1, 0.5, 0.25 world units) whose PSNR against the reference is "
+         "settings (one sample per slice, or SampleDistance 1, 0.5, 0.25 world units) whose PSNR "
+         "against the reference is "
          "at least the fixed-point mapper's on average and no more than 0.5 dB below it on any "
          "compared view, against the fixed-point mapper at its defaults (median ms per frame over "
       << orbit << ").\n\n";

@@ -15,7 +15,7 @@ foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
   endif ()
 endforeach ()
 file(STRINGS ${OUT}/bench.jsonl lines)
-foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-mid slicecast-sd0.5 slicecast-sd0.25
+foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-mid slicecast-sd0.5 slicecast-sd0.25
     fixedpoint octree3d volpack-dynamic volpack-classified)
   set(found FALSE)
   foreach (line IN LISTS lines)
