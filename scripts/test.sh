@@ -115,11 +115,11 @@ run_ctest() {
 # Every test once more, built with AddressSanitizer and UndefinedBehaviorSanitizer, with
 # float-cast-overflow too (a NaN or an out-of-range float converted to an integer)
 # (CMakePresets.json's asan: unoptimised, which compiles the engine's many template instances
-# in a minute where -O2 takes ten; no Python wrapping, which would need the sanitizers' runtime
-# in Debian's Python). The engine and reader tests (ctest label "sanitized") with leaks
-# checked, but for VTK's own (Testing/lsan.supp); the rest, which open windows, under Xvfb
-# with leak checking off (the GL driver keeps allocations until exit). Any report fails its
-# test.
+# in a minute where -O2 takes ten; the Python tests preload the sanitizer's runtime, which
+# Debian's Python is not built with). The engine and reader tests (ctest label "sanitized")
+# with leaks checked, but for VTK's own (Testing/lsan.supp); the rest, which open windows or
+# run Python (the bad-input matrix among them), under Xvfb with leak checking off (the GL
+# driver keeps allocations until exit, Python its objects). Any report fails its test.
 asan_build_dir() {
   echo "${SLICECAST_ASAN_BUILD_DIR:-build-asan}"
 }
@@ -129,7 +129,7 @@ build_asan() {
   build="$(asan_build_dir)"
   if [[ ! -f "$build/build.ninja" ]]; then
     echo "== Configuring $build (ASan + UBSan)"
-    cmake --preset asan -B "$build" -DSLICECAST_WRAP_PYTHON=OFF > /dev/null
+    cmake --preset asan -B "$build" > /dev/null
   fi
   echo "== Building $build"
   ninja -C "$build"

@@ -23,7 +23,7 @@ set_tests_properties(SliceCast.Downstream PROPERTIES TIMEOUT 600)
 if (SLICECAST_DEBIAN_PACKAGE)
   set(python_argument "")
   if (SLICECAST_WRAP_PYTHON)
-    set(python_argument "-DPYTHON=${Python3_EXECUTABLE}")
+    set(python_argument "-DPYTHON=${Python3_EXECUTABLE}" "-DPYTHON_PRELOAD=${SLICECAST_PYTHON_PRELOAD}")
   endif ()
   add_test(NAME SliceCast.Package.Deb
     COMMAND "${CMAKE_COMMAND}"

@@ -108,7 +108,11 @@ if (PACKAGE)
   run_step("slicecast from the package" "${prefix}/bin/slicecast" render "${COLIN27}" --no-gl
     --size 64 -o "${WORK_DIR}/package-render.png")
   if (PYTHON)
-    run_step("Python module from the package" "${CMAKE_COMMAND}" -E env
+    set(preload "")
+    if (PYTHON_PRELOAD)
+      set(preload "LD_PRELOAD=${PYTHON_PRELOAD}") # a sanitized build's runtime
+    endif ()
+    run_step("Python module from the package" "${CMAKE_COMMAND}" -E env ${preload}
       "PYTHONPATH=${prefix}/lib/python3/dist-packages" "${PYTHON}" -c
       "import slicecast; from slicecast import vtkSliceCastVolumeMapper as M; assert slicecast.__file__.startswith('${prefix}/'), slicecast.__file__; print(M().GetClassName(), 'from', slicecast.__file__)")
   endif ()

@@ -3,11 +3,14 @@
 # Debian's VTK (scripts/test.sh), like the image tests.
 # The package, and the examples, whose scene the tests share.
 set(python_path "${CMAKE_BINARY_DIR}/${SLICECAST_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Examples/Python")
+set(python_environment "PYTHONPATH=${python_path}" "PYTHONDONTWRITEBYTECODE=1")
+if (SLICECAST_PYTHON_PRELOAD)
+  list(APPEND python_environment "LD_PRELOAD=${SLICECAST_PYTHON_PRELOAD}")
+endif ()
 function(slicecast_python_test name script)
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${script} ${ARGN})
   # No __pycache__ written into the source tree (the examples are on the path).
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600)
 endfunction()
 
 slicecast_python_test(SliceCast.Python.Mapper ${CMAKE_CURRENT_SOURCE_DIR}/test_mapper.py
@@ -35,5 +38,5 @@ if (TARGET TestSliceCastComparePNG)
       "-DRENDER=${Python3_EXECUTABLE},${PROJECT_SOURCE_DIR}/Examples/Python/render_head.py,${SLICECAST_COLIN27},--size,241"
       -DCOMPARE=$<TARGET_FILE:TestSliceCastComparePNG> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/python
       -P ${PROJECT_SOURCE_DIR}/Testing/Rendering/NoGLMatchesWindow.cmake)
-  set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(SliceCast.Python.RenderNoGL PROPERTIES ENVIRONMENT "${python_environment}")
 endif ()
