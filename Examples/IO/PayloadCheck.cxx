@@ -89,6 +89,38 @@ std::uint64_t MostInflated(std::uint64_t n)
   return n * 1032 + 1024;
 }
 
+// The bytes of the image a header claims: `elementBytes` times its `sizes`, the product held
+// at 2^62 (more than any file), so that no claim wraps around to a small one. False, with
+// `error`, when a size is not 1 to 2^31 - 1; `label(i)` names size i in the message.
+template <class Label>
+bool ClaimedBytes(const std::string& file, const std::vector<long long>& sizes,
+  std::uint64_t elementBytes, const Label& label, std::uint64_t& bytes, std::string& error)
+{
+  constexpr std::uint64_t most = std::uint64_t(1) << 62;
+  bytes = std::min(elementBytes, most);
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+  {
+    const long long n = sizes[i];
+    if (n < 1 || n > 2147483647)
+    {
+      error = file + ": " + label(i) + " " + std::to_string(n) + " is not a size";
+      return false;
+    }
+    bytes = bytes > most / std::uint64_t(n) ? most : bytes * std::uint64_t(n);
+  }
+  return true;
+}
+
+// The error for a claim of `needed` image bytes that `available` bytes of `data` (compressed:
+// the most they inflate to) cannot hold.
+std::string DoNotFit(const std::string& file, std::uint64_t needed, std::uint64_t available,
+  bool compressed, const std::string& data)
+{
+  return file + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
+    " bytes of image do not fit in " + (compressed ? "what " : "") + std::to_string(available) +
+    (compressed ? " compressed" : "") + " bytes of " + data + (compressed ? " can hold)" : ")");
+}
+
 // Whether the zlib stream of `file` from `start` inflates, without an error, to at least
 // `needed` bytes (the output is counted, not kept). False, with `why`, when it does not.
 bool InflatesTo(const fs::path& file, std::uint64_t start, std::uint64_t needed, std::string& why)
@@ -427,18 +459,12 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
       " values for NDims = " + std::to_string(dimensions);
     return false;
   }
-  std::uint64_t needed =
-    std::uint64_t(channels > 0 ? channels : 0) * std::uint64_t(MetaElementBytes(h.ElementType));
-  for (long long n : sizes)
-  {
-    if (n < 1 || n > 2147483647)
-    {
-      error = header + ": DimSize " + std::to_string(n) + " is not a size";
-      return false;
-    }
-    needed = needed > (std::uint64_t(1) << 62) / std::uint64_t(n) ? std::uint64_t(1) << 62
-                                                                  : needed * std::uint64_t(n);
-  }
+  std::uint64_t needed = 0;
+  if (!ClaimedBytes(
+        header, sizes,
+        std::uint64_t(channels > 0 ? channels : 0) * std::uint64_t(MetaElementBytes(h.ElementType)),
+        [](std::size_t) { return std::string("DimSize"); }, needed, error))
+    return false;
   if (channels < 1 || needed == 0 || !IsOneDataFile(h))
     return true; // unknown types, slice lists, file patterns: left to the reader
   // The file that holds the data, and where in it the data starts.
@@ -453,9 +479,7 @@ bool MetaImageHeaderIsSupported(const std::string& header, std::string& error)
   const std::uint64_t most = compressed ? MostInflated(available) : available;
   if (needed > most)
   {
-    error = header + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
-      " bytes of image do not fit in " + std::to_string(available) +
-      (compressed ? " compressed" : "") + " bytes of " + data.filename().string() + ")";
+    error = DoNotFit(header, needed, available, compressed, data.filename().string());
     return false;
   }
   // MetaIO renders what it could not inflate as whatever memory held (it only prints "data
@@ -505,17 +529,14 @@ bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
     return false;
   }
   const int bitpix = i16(72, swap);
-  std::uint64_t needed = bitpix > 0 ? std::uint64_t(bitpix) / 8 : 0;
+  std::vector<long long> sizes;
   for (int d = 1; d <= dimensions; ++d)
-  {
-    const int n = i16(40 + 2 * d, swap);
-    if (n < 1)
-    {
-      error = path + ": dim[" + std::to_string(d) + "] = " + std::to_string(n) + " is not a size";
-      return false;
-    }
-    needed *= std::uint64_t(n);
-  }
+    sizes.push_back(i16(40 + 2 * d, swap));
+  std::uint64_t needed = 0;
+  if (!ClaimedBytes(
+        path, sizes, bitpix > 0 ? std::uint64_t(bitpix) / 8 : 0,
+        [](std::size_t i) { return "dim[" + std::to_string(i + 1) + "] ="; }, needed, error))
+    return false;
   const std::uint32_t offsetBits = u32(108, swap);
   float offset;
   std::memcpy(&offset, &offsetBits, sizeof offset);
@@ -528,10 +549,8 @@ bool NiftiHeaderIsSupported(const std::string& path, std::string& error)
   const std::uint64_t available = most > start ? most - start : 0;
   if (needed > available)
   {
-    error = path + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
-      " bytes of image do not fit in " + (compressed ? "the most that " : "") +
-      std::to_string(compressed ? size : available) + (compressed ? " compressed" : "") +
-      " bytes of the file" + (compressed ? " can hold)" : ")");
+    error = DoNotFit(
+      path, needed, compressed ? size : available, compressed, fs::path(path).filename().string());
     return false;
   }
   return true;
@@ -637,17 +656,11 @@ bool NrrdHeaderIsSupported(const std::string& header, std::string& error)
       std::to_string(h.Dimension);
     return false;
   }
-  std::uint64_t needed = std::uint64_t(NrrdTypeBytes(h.Type));
-  for (long long n : h.Sizes)
-  {
-    if (n < 1 || n > 2147483647)
-    {
-      error = header + ": size " + std::to_string(n) + " is not a size";
-      return false;
-    }
-    needed = needed > (std::uint64_t(1) << 62) / std::uint64_t(n) ? std::uint64_t(1) << 62
-                                                                  : needed * std::uint64_t(n);
-  }
+  std::uint64_t needed = 0;
+  if (!ClaimedBytes(
+        header, h.Sizes, std::uint64_t(NrrdTypeBytes(h.Type)),
+        [](std::size_t) { return std::string("size"); }, needed, error))
+    return false;
   const bool gzip = h.Encoding == "gzip" || h.Encoding == "gz";
   const bool ascii = h.Encoding == "ascii" || h.Encoding == "text" || h.Encoding == "txt";
   if (needed == 0 || (h.Encoding != "raw" && !gzip && !ascii) || !IsOneDataFile(h))
@@ -678,9 +691,7 @@ bool NrrdHeaderIsSupported(const std::string& header, std::string& error)
   const std::uint64_t available = size > start ? size - start : 0;
   if (needed > (gzip ? MostInflated(available) : available))
   {
-    error = header + ": truncated data or a wrong header (the header's " + std::to_string(needed) +
-      " bytes of image do not fit in " + std::to_string(available) + (gzip ? " compressed" : "") +
-      " bytes of " + data.filename().string() + ")";
+    error = DoNotFit(header, needed, available, gzip, data.filename().string());
     return false;
   }
   return true;

@@ -895,14 +895,14 @@ TEST_F(ReadVolume, CorruptVTKFormatsFail)
 // std::bad_alloc) or crashes (MetaIO with NDims 4).
 TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
 {
-  auto nifti = [&](const char* name, std::int16_t size, std::int16_t bitpix) {
+  auto nifti = [&](const char* name, std::vector<std::int16_t> dims, std::int16_t bitpix) {
     std::string h(352, '\0');
     auto put16 = [&](int at, std::int16_t v) { std::memcpy(&h[at], &v, 2); };
     const std::int32_t header = 348;
     std::memcpy(&h[0], &header, 4);
-    put16(40, 3);
-    for (int d = 1; d <= 3; ++d)
-      put16(40 + 2 * d, size);
+    put16(40, static_cast<std::int16_t>(dims.size()));
+    for (std::size_t d = 0; d < dims.size(); ++d)
+      put16(42 + 2 * int(d), dims[d]);
     put16(70, bitpix == 8 ? 2 : 4); // uint8 or int16
     put16(72, bitpix);
     const float pixdim[4] = { 1, 1, 1, 1 }, offset = 352.0f;
@@ -912,10 +912,14 @@ TEST_F(ReadVolume, HeadersThatClaimTooMuchFail)
     WriteFile(this->Dir / name, h);
     return this->Dir / name;
   };
-  ExpectFailure(nifti("huge.nii", 32767, 8), "do not fit");
-  ExpectFailure(nifti("negative.nii", -5, 16), "is not a size");
+  ExpectFailure(nifti("huge.nii", { 32767, 32767, 32767 }, 8), "do not fit");
+  ExpectFailure(nifti("negative.nii", { 4, -5, 4 }, 16), "dim[2] = -5 is not a size");
+  // Five dimensions whose product is 2^64: it wrapped around to 0 bytes, which fit, and the
+  // claim reached VTK's reader.
+  ExpectFailure(nifti("wraps.nii", { 16384, 16384, 16384, 16384, 256 }, 8), "do not fit");
   // The same header gzipped: the claim does not fit what 352 compressed bytes can hold.
-  WriteGzip(this->Dir / "huge.nii.gz", ReadFileBytes(nifti("huge2.nii", 32767, 8)));
+  WriteGzip(
+    this->Dir / "huge.nii.gz", ReadFileBytes(nifti("huge2.nii", { 32767, 32767, 32767 }, 8)));
   ExpectFailure(this->Dir / "huge.nii.gz", "can hold");
 
   const std::string raw(64, 'x');
