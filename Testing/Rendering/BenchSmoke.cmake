@@ -1,20 +1,31 @@
 # `slicecast bench` on the smallest setting: it runs, and every renderer gets a line with a
 # time and (for the compared view) a PSNR in bench.jsonl, and the table and picture exist.
 # Then with --renderers and no reference: only that renderer's line, with no PSNR.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases BB --sizes 64 --threads 1 --views 2
-    --reference-views 1 --rounds 2
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message(STATUS "${out}${err}")
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "slicecast bench failed: ${rc}")
-endif ()
+
+# Runs `slicecast bench -o OUT ARGN` into an emptied OUT and fails unless it exits 0 (`what`
+# names the run). Sets `out` to its output, `lines` to the lines of OUT/`file` (bench.jsonl or
+# scale.jsonl) and `count` to their number.
+function(run_bench what file)
+  file(REMOVE_RECURSE ${OUT})
+  execute_process(COMMAND ${TOOL} bench -o ${OUT} ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+  message(STATUS "${output}${errors}")
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "slicecast bench ${what} failed: ${rc}\n${output}${errors}")
+  endif ()
+  file(STRINGS ${OUT}/${file} jsonl)
+  list(LENGTH jsonl n)
+  set(out "${output}" PARENT_SCOPE)
+  set(lines "${jsonl}" PARENT_SCOPE)
+  set(count ${n} PARENT_SCOPE)
+endfunction()
+
+run_bench("(every renderer)" bench.jsonl --cases BB --sizes 64 --threads 1 --views 2 --reference-views 1 --rounds 2)
 foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
   if (NOT EXISTS ${OUT}/${file})
     message(FATAL_ERROR "no ${file}")
   endif ()
 endforeach ()
-file(STRINGS ${OUT}/bench.jsonl lines)
 foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-mid slicecast-sd0.5 slicecast-sd0.25
     fixedpoint octree3d volpack-dynamic volpack-classified)
   set(found FALSE)
@@ -42,15 +53,8 @@ foreach (line IN LISTS lines)
   endif ()
 endforeach ()
 
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases BB --sizes 64 --threads 1 --views 2
-    --reference-views 0 --rounds 1 --renderers slicecast-nogl
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "slicecast bench --renderers failed: ${rc}\n${out}${err}")
-endif ()
-file(STRINGS ${OUT}/bench.jsonl lines)
-list(LENGTH lines count)
+run_bench(--renderers bench.jsonl --cases BB --sizes 64 --threads 1 --views 2
+  --reference-views 0 --rounds 1 --renderers slicecast-nogl)
 if (NOT count EQUAL 1)
   message(FATAL_ERROR "expected one line, got ${count}: ${lines}")
 endif ()
@@ -60,15 +64,8 @@ endif ()
 
 # A perspective orbit: every line says so, VolPack (parallel views only) has none, and the
 # tables name the orbit.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} bench -o ${OUT} --perspective --cases BB --sizes 64 --threads 1
-    --views 2 --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl volpack-dynamic
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "slicecast bench --perspective failed: ${rc}\n${out}${err}")
-endif ()
-file(STRINGS ${OUT}/bench.jsonl lines)
-list(LENGTH lines count)
+run_bench(--perspective bench.jsonl --perspective --cases BB --sizes 64 --threads 1 --views 2
+  --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl volpack-dynamic)
 if (NOT count EQUAL 2 OR lines MATCHES "volpack" OR lines MATCHES "\"parallel\"" OR
     NOT lines MATCHES "\"renderer\":\"fixedpoint\".*\"projection\":\"perspective\".*\"psnr\":[0-9.]+")
   message(FATAL_ERROR "expected two compared perspective lines: ${lines}")
@@ -81,32 +78,18 @@ endif ()
 # The synthetic quality cases: the unshaded plates are compared with the engine's fine
 # reference (the fixed-point mapper's stored default gradient opacity of constant 1 is no
 # gradient opacity), the shaded ones with gradient opacity with the fixed-point mapper.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} bench -o ${OUT} --cases PLATES GOPLATES --sizes 64 --threads 1
-    --views 1 --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "slicecast bench --cases PLATES GOPLATES failed: ${rc}\n${out}${err}")
-endif ()
+run_bench("--cases PLATES GOPLATES" bench.jsonl --cases PLATES GOPLATES --sizes 64 --threads 1
+  --views 1 --reference-views 1 --rounds 1 --renderers fixedpoint slicecast-nogl)
 if (NOT out MATCHES "== PLATES[^\n]*\n   reference \\(engine" OR
     NOT out MATCHES "== GOPLATES[^\n]*\n   reference \\(fixed-point mapper")
   message(FATAL_ERROR "wrong references:\n${out}")
 endif ()
-file(STRINGS ${OUT}/bench.jsonl lines)
-list(LENGTH lines count)
 if (NOT count EQUAL 4 OR NOT lines MATCHES "\"case\":\"GOPLATES\".*\"psnr\":[0-9.]+")
   message(FATAL_ERROR "expected four compared lines: ${lines}")
 endif ()
 
 # The scale table, shrunk: every volume, shading, mapper a row with its four figures.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} bench -o ${OUT} --scale --phantom-shrink 8 --threads 1
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "slicecast bench --scale failed: ${rc}\n${out}${err}")
-endif ()
-file(STRINGS ${OUT}/scale.jsonl lines)
-list(LENGTH lines count)
+run_bench(--scale scale.jsonl --scale --phantom-shrink 8 --threads 1)
 if (NOT count EQUAL 8)
   message(FATAL_ERROR "expected 8 scale rows (2 volumes, 2 shadings, 2 mappers): ${lines}")
 endif ()
