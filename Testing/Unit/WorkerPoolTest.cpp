@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <new>
+#include <thread>
 #include <vector>
 
 using namespace slicecast;
@@ -34,6 +36,10 @@ TEST(WorkerPool, RethrowsATasksExceptionOnTheCaller)
                      ++ran;
                      if (index == 5)
                        throw std::bad_alloc();
+                     // Each other task takes a while, so that the pool stops long before the
+                     // last one starts (with trivial tasks, 3 threads on 2 cores once ran all
+                     // 200 before the failure was seen).
+                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
                    }),
       std::bad_alloc)
       << threads << " threads";
