@@ -12,8 +12,10 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 namespace slicecast
 {
@@ -33,6 +35,11 @@ struct RunSamples
   // 1]), when every ray of the run takes the same number.
   int BetweenEntries[RenderSettings::MaximumSamplesPerSlice - 1][Chunk + 8];
   float BetweenAlphas[RenderSettings::MaximumSamplesPerSlice - 1][Chunk + 8]; // perspective
+  // Pre-integrated (Compositors::PrepareSegments): per pixel, whether its ray meets the slice
+  // before, the entry its first segment starts from, and the segments' mean log-transparencies.
+  std::uint8_t Meets[Chunk + 8];
+  int Fronts[Chunk + 8];
+  float MeanLogs[Chunk + 8];
 };
 
 /// The five ways a run's samples reach their pixels, one per sample path of the traversal:
@@ -59,6 +66,7 @@ public:
     , Data(scene.GetVolume().First<T>())
     , SliceStride(scene.GetVolume().Stride(frame.View.Axis()))
     , CorrectOpacity(ChooseCorrectRun(settings.Instructions))
+    , CorrectMeans(ChooseCorrectMeansRun(settings.Instructions))
     , Projection(frame.Projection)
     , Leaping(leaping)
   {
@@ -68,16 +76,19 @@ public:
 
   // Classifies and composites pixels [first, first + n) of a row from their table entries;
   // Lit: with shading or gradient opacity, from the gradients of the slice at sliceOffset.
-  template <bool Lit>
+  // Segments: pre-integrated with one sample per spacing, each the segment from Fronts' entry,
+  // its opacity in Alphas already (Between's PrepareSegments).
+  template <bool Lit, bool Segments = false>
   void Composite(int first, int n, glm::vec4* pixels, const float* units, int bandRow,
     const RowPoints& points, std::ptrdiff_t sliceOffset)
   {
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->F.Table;
+    const SegmentIntegrals& integrals = this->F.Integrals;
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     count.Samples += n;
-    if (Perspective)
+    if (Perspective && !Segments)
       this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n,
         this->Samples.Alphas);
     for (int i = 0; i < n; ++i)
@@ -86,13 +97,16 @@ public:
       if (e < 0)
         continue; // NaN
       const int s = first + i;
-      const float alpha = Perspective ? this->Samples.Alphas[i] : table.Corrected[e].a;
+      const float alpha = Perspective || Segments ? this->Samples.Alphas[i] : table.Corrected[e].a;
       if (!(alpha > 0.0f))
       {
         ++count.SamplesTransparent;
         continue;
       }
-      glm::vec4 sample = Perspective ? Premultiplied(table, e, alpha) : table.Corrected[e];
+      glm::vec4 sample = Segments
+        ? SegmentPremultiplied(table, integrals, this->Samples.Fronts[i], e, alpha)
+        : Perspective ? Premultiplied(table, e, alpha)
+                      : table.Corrected[e];
       if constexpr (Lit)
       {
         sample = this->LightOf(points, s, sliceOffset).Apply(sample);
@@ -157,7 +171,11 @@ public:
   // Not inlined into the traversal's scanline loop, which its four instances would make too
   // large for the compiler to inline the small helpers there (callgrind: 2 % more
   // instructions a frame); a call per run of up to 64 pixels costs nothing.
-  template <bool Lit, bool Two>
+  // Segments: pre-integrated (Frame::PreIntegrated), each sample classified as the segment
+  // from the ray's sample before it (ClassifySegment); the first of a slice spacing's from the
+  // ray's sample on slice c - dir, kept in RayState::PrevEntry or taken again where that slice
+  // was not sampled for the ray (its node skipped).
+  template <bool Lit, bool Two, bool Segments = false>
   [[gnu::noinline]] void Between(int c, int dir, int t, int first, int n, glm::vec4* pixels,
     const float* units, int bandRow, const RowPoints& points,
     SampleBetweenRunFunction<T, I, Perspective> run)
@@ -166,13 +184,15 @@ public:
     const ViewSetup& view = this->F.View;
     // N: the frame's (parallel), or each ray's own (perspective: Frame::PixelSamples).
     const int frameSamples = Two ? 2 : this->F.SamplesPerSlice;
-    const float* frameWeights = BetweenWeights(frameSamples);
+    const float* frameWeights = this->F.Weights;
     FrameCounters& count = this->B.Count;
     const ClassificationTable& table = this->F.Table;
     const bool terminate = this->Settings.EarlyTermination;
     const float threshold = this->Settings.TerminationOpacity;
     const std::size_t row = std::size_t(t) * view.Width();
     int* prevSlice = &this->Rays.PrevSlice[row];
+    int* prevEntry = Segments ? &this->Rays.PrevEntry[row] : nullptr;
+    const SegmentIntegrals& integrals = this->F.Integrals;
     const std::uint8_t* pixelSamples = Perspective ? &this->F.PixelSamples[row] : nullptr;
     const bool previousExists = c - dir >= 0 && c - dir < view.SliceCount();
     const int previous = previousExists ? c - dir : c;
@@ -186,49 +206,87 @@ public:
     if (Perspective && !Two)
       for (int i = 0; i < n && shared; ++i)
         shared = pixelSamples[first + i] == pixelSamples[first] ? pixelSamples[first] : 0;
-    const float* sharedWeights = shared ? BetweenWeights(shared) : frameWeights;
+    const float* sharedWeights =
+      shared && shared != frameSamples ? BetweenWeights(shared) : frameWeights;
     for (int j = 1; previousExists && j < shared; ++j)
     {
       run(this->Resampler, this->Lookup, earlier, later, dir, earlierPoints, points,
         Two ? 0.5f : sharedWeights[j], first, n, this->Samples.BetweenEntries[j - 1]);
-      if (Perspective)
+      if (Perspective && !Segments)
         this->CorrectOpacity(table.LogTransparency.data(), this->Samples.BetweenEntries[j - 1],
           units + first, n, this->Samples.BetweenAlphas[j - 1]);
     }
     // Perspective: the opacities of the slice samples and of the shared samples between
     // slices, corrected for their rays' spacings a run at a time (CorrectOpacity), as
     // Composite corrects them; the same bits as Classify's, one sample at a time.
-    if (Perspective)
+    if (Perspective && !Segments)
       this->CorrectOpacity(table.LogTransparency.data(), this->Samples.Entries, units + first, n,
         this->Samples.Alphas);
     auto classified = [&](int e, const float* alphas, int i) {
       return Perspective ? Premultiplied(table, e, alphas[i]) : table.Corrected[e];
     };
-    // Which pixels of the row meet slice c - dir at all: found once per call, when needed.
-    int w0 = 0, w1 = -1;
+    // Which pixels of the row meet slice c - dir at all (WholeSliceInterval): that slice's
+    // scanner kept while the calls stay on slice c (its rows come one after another), each
+    // row's interval found once, when needed.
     auto meetsEarlier = [&](int s) {
       if (this->Settings.Crop.On)
         return MemberOfSlice<Perspective>(view, this->Resampler.LastOfU(),
           this->Resampler.LastOfV(), this->F.Planes, this->Settings.Crop, c - dir, t, s);
-      if (w1 < w0)
+      EarlierSlice& known = this->Earlier;
+      if (known.Slice != c - dir)
       {
-        WholeSliceInterval<Perspective>(view, this->Resampler.LastOfU(), this->Resampler.LastOfV(),
-          this->F.Planes, c - dir, t, w0, w1);
-        w1 = std::max(w1, w0); // empty, but now known
+        known.Slice = c - dir;
+        known.Row = -1;
+        if (previousExists)
+          known.Scanner.emplace(view.Slice(c - dir), view.Width(), 0.0, this->Resampler.LastOfU(),
+            0.0, this->Resampler.LastOfV(), false, SliceClipping::Of(this->F.Planes, c - dir));
+        else
+          known.Scanner.reset();
       }
-      return s >= w0 && s < w1;
+      if (known.Row != t)
+      {
+        known.Row = t;
+        known.S0 = known.S1 = 0;
+        if (known.Scanner)
+          known.Scanner->Interval(t, known.S0, known.S1);
+      }
+      return s >= known.S0 && s < known.S1;
     };
+    if constexpr (Segments)
+    {
+      this->PrepareSegments(c, dir, first, n, shared, earlier, earlierPoints, prevSlice, prevEntry,
+        units, meetsEarlier);
+      // One sample per spacing: only the slice samples, each from the slice before (the
+      // general loop below gives the same bits, in twice the instructions).
+      if (shared == 1)
+      {
+        this->template Composite<Lit, true>(first, n, pixels, units, bandRow, points, laterOffset);
+        return;
+      }
+    }
     // Counted here, where the counts can stay in registers, and added to the band's at the end.
     std::uint64_t taken = n, transparent = 0, terminated = 0;
     for (int i = 0; i < n; ++i)
     {
       const int s = first + i;
       const int perSlice = Perspective ? pixelSamples[s] : frameSamples;
-      const float* weights = Perspective && !Two ? BetweenWeights(perSlice) : frameWeights;
-      const bool hasPrevious =
-        perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && meetsEarlier(s)));
-      prevSlice[s] = c;
-      const float du = Perspective ? units[s] : 0.0f;
+      const float* weights =
+        Perspective && !Two && perSlice != frameSamples ? BetweenWeights(perSlice) : frameWeights;
+      bool hasPrevious;
+      // Segments: the entry the ray's next segment starts from (-1: none, a sample alone).
+      int front = -1;
+      if constexpr (Segments)
+      {
+        hasPrevious = perSlice > 1 && this->Samples.Meets[i];
+        front = this->Samples.Fronts[i];
+      }
+      else
+      {
+        hasPrevious =
+          perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && meetsEarlier(s)));
+        prevSlice[s] = c;
+      }
+      const float du = Perspective ? units[s] : this->F.ParallelUnits;
       glm::vec4& p = pixels[s];
       bool opaque = false;
       for (int j = 1; hasPrevious && j < (Two ? 2 : perSlice) && !opaque; ++j)
@@ -245,10 +303,18 @@ public:
           e = this->Lookup.template operator()<T>(
             SampleBetween(this->Resampler, earlier, later, dir, u, v, w));
         }
+        const int from = front;
+        front = e;
         if (e < 0)
           continue; // NaN
-        const glm::vec4 sample = shared ? classified(e, this->Samples.BetweenAlphas[j - 1], i)
-                                        : Classify<Perspective>(table, e, du);
+        glm::vec4 sample;
+        if constexpr (Segments)
+          sample = shared
+            ? SegmentPremultiplied(table, integrals, from, e, this->Samples.BetweenAlphas[j - 1][i])
+            : ClassifySegment<Perspective>(table, integrals, from, e, du);
+        else
+          sample = shared ? classified(e, this->Samples.BetweenAlphas[j - 1], i)
+                          : Classify<Perspective>(table, e, du);
         if constexpr (Lit)
           opaque = AccumulateLitClassified(
             sample,
@@ -264,7 +330,13 @@ public:
       const int e = this->Samples.Entries[i];
       if (!opaque && e >= 0)
       {
-        const glm::vec4 sample = classified(e, this->Samples.Alphas, i);
+        glm::vec4 sample;
+        if constexpr (Segments)
+          sample = shared
+            ? SegmentPremultiplied(table, integrals, front, e, this->Samples.Alphas[i])
+            : ClassifySegment<Perspective>(table, integrals, front, e, du);
+        else
+          sample = classified(e, this->Samples.Alphas, i);
         if constexpr (Lit)
           opaque = AccumulateLitClassified(
             sample,
@@ -368,6 +440,73 @@ public:
   }
 
 private:
+  // Segments, before a run's samples are composited: per pixel, whether its ray meets slice c -
+  // dir (Meets) and the entry of its sample there (Fronts: kept from that slice's sample, or
+  // taken again; -1 where it does not meet it or the sample is NaN), the rays' states moved on
+  // to slice c; then the opacities of the slice samples (Alphas) and, when the run's rays share
+  // their N, of the samples between slices (BetweenAlphas), each from the sample before it,
+  // corrected a run at a time.
+  template <class MeetsEarlier>
+  void PrepareSegments(int c, int dir, int first, int n, int shared, const T* earlier,
+    const RowPoints& earlierPoints, int* prevSlice, int* prevEntry, const float* units,
+    MeetsEarlier& meetsEarlier)
+  {
+    RunSamples& r = this->Samples;
+    const ClassificationTable& table = this->F.Table;
+    const SegmentIntegrals& integrals = this->F.Integrals;
+    const bool previousExists = c - dir >= 0 && c - dir < this->F.View.SliceCount();
+    // With one sample per spacing, each slice sample's segment starts on the slice before.
+    const bool single = shared == 1;
+    float* means = r.MeanLogs;
+    for (int i = 0; i < n; ++i)
+    {
+      const int s = first + i;
+      const bool adjoining = prevSlice[s] == c - dir;
+      const bool meets = adjoining || (previousExists && meetsEarlier(s));
+      const int front = adjoining ? prevEntry[s]
+        : meets                   ? this->EarlierEntry(earlier, earlierPoints, s)
+                                  : -1;
+      r.Meets[i] = meets;
+      r.Fronts[i] = front;
+      prevSlice[s] = c;
+      prevEntry[s] = r.Entries[i];
+      if (single)
+        means[i] = SegmentMeanLog(table, integrals, front, r.Entries[i]);
+    }
+    const float* perPixel = Perspective ? units + first : nullptr;
+    const float common = this->F.ParallelUnits;
+    if (!single && shared)
+    {
+      // The samples between slices: the j-th from the (j - 1)-th, the first from the slice
+      // before.
+      for (int j = 1; j < shared && previousExists; ++j)
+      {
+        const int* back = r.BetweenEntries[j - 1];
+        const int* front = j == 1 ? r.Fronts : r.BetweenEntries[j - 2];
+        for (int i = 0; i < n; ++i)
+          means[i] = SegmentMeanLog(table, integrals, front[i], back[i]);
+        this->CorrectMeans(means, perPixel, common, n, r.BetweenAlphas[j - 1]);
+      }
+      // The slice samples, from the last sample between slices where the ray took them.
+      const int* last = r.BetweenEntries[shared - 2];
+      for (int i = 0; i < n; ++i)
+        means[i] = SegmentMeanLog(
+          table, integrals, previousExists && r.Meets[i] ? last[i] : r.Fronts[i], r.Entries[i]);
+    }
+    // Rays whose N differ are classified one sample at a time.
+    if (shared)
+      this->CorrectMeans(means, perPixel, common, n, r.Alphas);
+  }
+
+  // The table entry of pixel s's sample on slice `earlier`, whose row is `points`: the value the
+  // kernels take on that slice (SampleRun), for a ray whose sample there was not taken.
+  int EarlierEntry(const T* earlier, const RowPoints& points, int s) const
+  {
+    float u, v;
+    points.At<Perspective>(s, u, v);
+    return this->Lookup.template operator()<T>(this->Resampler.Sample(earlier, u, v));
+  }
+
   // The light of pixel s's sample on the slice whose voxel (0, 0) is at sliceOffset.
   LightFactors LightOf(const RowPoints& points, int s, std::ptrdiff_t sliceOffset) const
   {
@@ -430,6 +569,14 @@ private:
   const T* Data;
   const std::ptrdiff_t SliceStride;
   const CorrectRunFunction CorrectOpacity;
+  const CorrectMeansRunFunction CorrectMeans;
+  // Between: the whole of slice Slice's scanner (none outside the volume), and the pixels
+  // [S0, S1) of its row Row (WholeSliceInterval), the last found.
+  struct EarlierSlice
+  {
+    int Slice = INT_MIN, Row = -1, S0 = 0, S1 = 0;
+    std::optional<SegmentScanner<Perspective>> Scanner;
+  } Earlier;
   const IntensityProjection Projection;
   // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
   // independent components, each of which has its own extreme).

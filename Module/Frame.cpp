@@ -135,7 +135,10 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   this->LargestSpacing = LargestRaySpacing(this->View);
   ChooseSampling(settings, settings.Blend == BlendMode::Composite && channels == 1,
     this->LargestSpacing, this->SamplesPerSlice, this->SlicesPerSample);
+  this->PreIntegrated = settings.PreIntegrate && settings.Blend == BlendMode::Composite &&
+    channels == 1 && this->SlicesPerSample == 1;
   this->Share = this->BetweenSlices() ? 1.0 / this->SamplesPerSlice : this->SlicesPerSample;
+  this->Weights = BetweenWeights(this->SamplesPerSlice);
   this->SampleDistance = settings.SampleDistance;
   this->MidSlices = settings.MidSlices;
   this->Threads = ResolveThreadCount(settings.Threads);
@@ -147,6 +150,9 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   const double spacing =
     camera.Parallel ? this->View.ParallelSpacing() * this->Share : this->UnitDistance;
   this->Table.Build(scene.Transfer(), spacing);
+  this->ParallelUnits = static_cast<float>(spacing / this->UnitDistance);
+  if (this->PreIntegrated)
+    this->Integrals.Build(this->Table);
   this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel, spacing);
 
   // 2. Shading and gradient opacity, every channel's for independent components.

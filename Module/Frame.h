@@ -54,8 +54,15 @@ public:
   int SamplesPerSlice = 1; // N >= 1; above 1 only for composite frames of one component
   int SlicesPerSample = 1; // k >= 1; 1 where SamplesPerSlice is above 1
   double Share = 1.0;      // slice spacings per sample: 1 / SamplesPerSlice, or SlicesPerSample
-  /// Whether samples are taken between slices (SamplesPerSlice above 1).
-  bool BetweenSlices() const { return this->SamplesPerSlice > 1; }
+  const float* Weights = nullptr; // BetweenWeights(SamplesPerSlice)
+  /// Pre-integrated classification (RenderSettings::PreIntegrate, where it applies): samples
+  /// are classified as the segments they end (ClassifySegment, with Integrals), on the path of
+  /// samples between slices whatever SamplesPerSlice is, since a segment reads both slices.
+  bool PreIntegrated = false;
+  SegmentIntegrals Integrals; // of Table; built only when PreIntegrated
+  /// Whether samples are taken between slices (SamplesPerSlice above 1), or the samples on
+  /// slices need the slice before them (PreIntegrated).
+  bool BetweenSlices() const { return this->SamplesPerSlice > 1 || this->PreIntegrated; }
   /// The largest data-space distance between consecutive slices along a ray of the view.
   double LargestSpacing = 1.0;
   int Threads = 1; // RenderSettings::Threads resolved (ResolveThreadCount)
@@ -63,6 +70,8 @@ public:
   /// Channel 0's classification for the frame's spacing (parallel) or per unit distance
   /// (perspective); several components: every channel's, with their weights (Mix).
   ClassificationTable Table;
+  /// Parallel: the unit distances a sample stands for (those Table was built for).
+  float ParallelUnits = 1.0f;
   std::vector<ClassificationTable> OtherTables; // channels 1 .. (not RGBA)
   ChannelTables Mix;
 

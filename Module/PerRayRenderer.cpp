@@ -141,11 +141,34 @@ void WalkRays(
           done = terminate && pixel.a >= threshold;
           return;
         }
+        // Pre-integrated: each sample is the segment from the ray's sample before it, the
+        // first from its sample on slice c - dir, taken again here (the object-order renderer
+        // keeps it where it can).
+        const bool segments = frame.PreIntegrated;
+        const bool meetsEarlier = (perSlice > 1 || segments) &&
+          MemberOfSlice<Perspective>(
+            view, resampler.LastOfU(), resampler.LastOfV(), planes, settings.Crop, c - dir, t, s);
+        int front = -1;
+        if (segments && meetsEarlier)
+        {
+          float earlierValue;
+          SampleRun<T, I, Perspective>(resampler, lookup, data + (c - dir) * volume.Stride(a),
+            RowPoints(view.Slice(c - dir), t, Perspective), s, 1, &front, &earlierValue);
+        }
+        auto add = [&](int e, const LightFactors* lit) {
+          if (!segments)
+            return AccumulateSample<Perspective>(
+              table, e, units, lit, pixel, terminate, threshold, transparent);
+          const int from = front;
+          front = e;
+          return e >= 0 &&
+            AccumulateClassified(ClassifySegment<Perspective>(table, frame.Integrals, from, e,
+                                   Perspective ? units : frame.ParallelUnits),
+              lit, pixel, terminate, threshold, transparent);
+        };
         // Between slices: the samples back to slice c - dir, nearest it first, trilinear at
         // their own points.
-        if (perSlice > 1 &&
-          MemberOfSlice<Perspective>(
-            view, resampler.LastOfU(), resampler.LastOfV(), planes, settings.Crop, c - dir, t, s))
+        if (perSlice > 1 && meetsEarlier)
         {
           const RowPoints from(view.Slice(c - dir), t, Perspective),
             to(view.Slice(c), t, Perspective);
@@ -158,16 +181,14 @@ void WalkRays(
             const LightFactors between = light.IsOn()
               ? LightBetween(light, resampler, earlier, later, dir, u, v, w)
               : LightFactors{};
-            done = AccumulateSample<Perspective>(table,
-              lookup.template operator()<T>(
-                SampleBetween(resampler, data + earlier, data + later, dir, u, v, w)),
-              units, light.IsOn() ? &between : nullptr, pixel, terminate, threshold, transparent);
+            done = add(lookup.template operator()<T>(
+                         SampleBetween(resampler, data + earlier, data + later, dir, u, v, w)),
+              light.IsOn() ? &between : nullptr);
             if (done)
               return;
           }
         }
-        done = AccumulateSample<Perspective>(table, lookup.template operator()<T>(value), units,
-          light.IsOn() ? &here : nullptr, pixel, terminate, threshold, transparent);
+        done = add(lookup.template operator()<T>(value), light.IsOn() ? &here : nullptr);
       };
       // Every slice, or with a stride the slices whose index is a multiple of it.
       for (int c = split; c < n && !done; ++c)

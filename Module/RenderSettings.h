@@ -58,6 +58,15 @@ struct RenderSettings
   /// SampleDistance of half the spacing, whatever SampleDistance says. Less aliasing of steep
   /// transfer functions and thin structures seen edge-on, for twice the samples.
   bool MidSlices = false;
+  /// Pre-integrated classification (composite frames of one component): each sample stands
+  /// for the segment of its ray back to the sample before, over which the scalar is taken to
+  /// run linearly, and adds what the transfer function integrates to along it
+  /// (SegmentIntegrals), not what it is at the sample's point. Steep ramps and thin shells
+  /// that fall between two samples still show, at the same sample count. A ray's first
+  /// segment starts on the slice before its first sample (the volume's first slice: a sample
+  /// as without). Ignored where slices are skipped (SliceStride, a SampleDistance above the
+  /// slice spacing), whose samples stand for several slices.
+  bool PreIntegrate = false;
   /// Sample only every SliceStride-th slice (those whose index along the principal axis is a
   /// multiple of it), each sample standing for SliceStride slice spacings in the opacity
   /// correction. 1: every slice. Taken as 1 wherever samples are taken between slices (they

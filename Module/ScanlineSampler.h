@@ -508,6 +508,24 @@ inline CorrectRunFunction ChooseCorrectRun(InstructionSet set)
   return &CorrectRun;
 }
 
+/// Pre-integrated segments' opacities for a run: alphas[i] = CorrectedOpacity(meanLogs[i],
+/// units ? units[i] : common) (SegmentMeanLog). The scalar code, and the AVX2 kernel, which
+/// writes `alphas` and reads `meanLogs` up to n rounded up to a multiple of 8, but reads
+/// `units` only up to n.
+void CorrectMeansRun(const float* meanLogs, const float* units, float common, int n, float* alphas);
+void CorrectMeansRunAVX2(
+  const float* meanLogs, const float* units, float common, int n, float* alphas);
+using CorrectMeansRunFunction = void (*)(const float*, const float*, float, int, float*);
+inline CorrectMeansRunFunction ChooseCorrectMeansRun(InstructionSet set)
+{
+#if defined(__x86_64__) || defined(__i386__)
+  if (set == InstructionSet::AVX2)
+    return &CorrectMeansRunAVX2;
+#endif
+  (void)set;
+  return &CorrectMeansRun;
+}
+
 template <class T, Interpolation I, bool Perspective>
 using SampleRunFunction = void (*)(const SliceResampler<T, I>&, const EntryLookup&, const T*,
   const RowPoints&, int, int, int*, float*);

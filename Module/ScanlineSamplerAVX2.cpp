@@ -33,6 +33,14 @@ void CorrectRun(
   }
 }
 
+void CorrectMeansRun(const float* meanLogs, const float* units, float common, int n, float* alphas)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    alphas[i] = CorrectedOpacity(meanLogs[i], units ? units[i] : common);
+  }
+}
+
 #if defined(__x86_64__) || defined(__i386__)
 #define SLICECAST_AVX2 __attribute__((target("avx2")))
 
@@ -284,7 +292,28 @@ SLICECAST_AVX2 void CorrectKernel(
   }
 }
 
+SLICECAST_AVX2 void CorrectMeansKernel(
+  const float* meanLogs, const float* units, float common, int n, float* alphas)
+{
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int i = 0; i < n; i += 8)
+  {
+    // Only the run's own units: past its end they belong to other rows, maybe other threads.
+    const __m256 u = units
+      ? _mm256_maskload_ps(units + i, _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lanes))
+      : _mm256_set1_ps(common);
+    const __m256 x = _mm256_mul_ps(_mm256_loadu_ps(meanLogs + i), u);
+    _mm256_storeu_ps(alphas + i, _mm256_sub_ps(_mm256_set1_ps(1.0f), ExpNonPositive8(x)));
+  }
+}
+
 } // namespace
+
+void CorrectMeansRunAVX2(
+  const float* meanLogs, const float* units, float common, int n, float* alphas)
+{
+  CorrectMeansKernel(meanLogs, units, common, n, alphas);
+}
 
 void CorrectRunAVX2(
   const float* logTransparency, const int* entries, const float* units, int n, float* alphas)

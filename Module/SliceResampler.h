@@ -173,6 +173,46 @@ inline glm::vec4 Classify(const ClassificationTable& table, int e, float units)
   return Premultiplied(table, e, CorrectedOpacity(table.LogTransparency[e], units));
 }
 
+/// Pre-integrated (SegmentIntegrals), for a segment over which the scalar runs linearly from
+/// entry a to entry b: its mean log-transparency per unit distance (0 where b is -1, a NaN
+/// sample). Where a is b, or a is -1 (no sample before, or a NaN one), entry b's own.
+[[gnu::always_inline]] inline float SegmentMeanLog(
+  const ClassificationTable& table, const SegmentIntegrals& integrals, int a, int b)
+{
+  if (b < 0)
+    return 0.0f;
+  if (a < 0 || a == b)
+    return table.LogTransparency[b];
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  return static_cast<float>(integrals.Log[hi] - integrals.Log[lo]) * integrals.Reciprocal[hi - lo];
+}
+
+/// That segment's premultiplied contribution at the opacity `alpha` its mean gave
+/// (CorrectedOpacity): its extinction-weighted mean colour times alpha; entry b's colour where
+/// a is b or -1, as Premultiplied.
+[[gnu::always_inline]] inline glm::vec4 SegmentPremultiplied(
+  const ClassificationTable& table, const SegmentIntegrals& integrals, int a, int b, float alpha)
+{
+  if (!(alpha > 0.0f))
+    return glm::vec4(0.0f);
+  if (a < 0 || a == b)
+    return Premultiplied(table, b, alpha);
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  const float log = static_cast<float>(integrals.Log[hi] - integrals.Log[lo]);
+  return glm::vec4(
+    glm::vec3(integrals.ColorLog[hi] - integrals.ColorLog[lo]) * (alpha / log), alpha);
+}
+
+/// The two at `units` unit distances, b >= 0: the segment's premultiplied contribution. Where a
+/// is b or -1, exactly Classify's of entry b (whose table holds the same CorrectedOpacity).
+template <bool Perspective>
+inline glm::vec4 ClassifySegment(
+  const ClassificationTable& table, const SegmentIntegrals& integrals, int a, int b, float units)
+{
+  return SegmentPremultiplied(
+    table, integrals, a, b, CorrectedOpacity(SegmentMeanLog(table, integrals, a, b), units));
+}
+
 /// The default early-termination threshold: vtkFixedPointVolumeRayCastMapper stops a ray
 /// once its remaining transparency drops below 255 / 32767.
 constexpr float DefaultTerminationOpacity = 1.0f - 255.0f / 32767.0f;

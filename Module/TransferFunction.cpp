@@ -33,4 +33,20 @@ void ClassificationTable::Build(const TransferFunction& tf, double spacing)
   }
 }
 
+void SegmentIntegrals::Build(const ClassificationTable& table)
+{
+  const std::size_t n = table.LogTransparency.size();
+  this->Log.assign(n, 0.0);
+  this->ColorLog.assign(n, glm::dvec3(0.0));
+  this->Reciprocal.assign(n, 0.0f);
+  for (std::size_t k = 1; k < n; ++k)
+  {
+    const double l0 = table.LogTransparency[k - 1], l1 = table.LogTransparency[k];
+    this->Reciprocal[k] = 1.0f / static_cast<float>(k);
+    this->Log[k] = this->Log[k - 1] + 0.5 * (l0 + l1);
+    this->ColorLog[k] = this->ColorLog[k - 1] +
+      0.5 * (glm::dvec3(table.Color[k - 1]) * l0 + glm::dvec3(table.Color[k]) * l1);
+  }
+}
+
 } // namespace slicecast

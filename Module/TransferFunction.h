@@ -58,6 +58,22 @@ struct ClassificationTable
   void Build(const TransferFunction& tf, double spacing);
 };
 
+/// Pre-integrated classification (Engel, Kraus and Ertl 2001, in the one-dimensional form of
+/// their integral tables, O(entries) in size): prefix integrals over the table's entries of
+/// log(1 - alpha) per unit distance and of colour times it, trapezoidal between consecutive
+/// entries. A ray segment whose scalar runs linearly from entry a to entry b then has the mean
+/// log-transparency (Log[b] - Log[a]) / (b - a) and the extinction-weighted mean colour
+/// (ColorLog[b] - ColorLog[a]) / (Log[b] - Log[a]): ClassifySegment (SliceResampler.h). The
+/// prefixes are kept in double, whose differences stay exact enough over 65536 entries.
+struct SegmentIntegrals
+{
+  std::vector<double> Log;          // Log[k]: from entry 0 to entry k; Log[0] = 0
+  std::vector<glm::dvec3> ColorLog; // the same of Color * log(1 - alpha)
+  std::vector<float> Reciprocal;    // 1 / k for k = 1 .. entries - 1 (Reciprocal[0] = 0)
+
+  void Build(const ClassificationTable& table);
+};
+
 /// e^x for x <= 0 (larger x are taken as 0), in single precision to about 2 ulp: Cephes'
 /// expf, range reduction to r in [-ln 2 / 2, ln 2 / 2] and a degree-5 polynomial, written
 /// as plain float operations so that the AVX2 kernel (ScanlineSamplerAVX2.cpp) repeats it

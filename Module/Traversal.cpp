@@ -455,13 +455,19 @@ private:
     }
   }
 
-  // The compositor of samples between slices for the frame: lit or not, two samples per
-  // spacing or any number.
+  // The compositor of samples between slices for the frame: lit or not, pre-integrated or
+  // not, two samples per spacing or any number.
   void BetweenSlices(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
     int bandRow, const RowPoints& points, SampleBetweenRunFunction<T, I, Perspective> run)
   {
     const bool lit = this->F.Light.IsOn(), two = this->F.SamplesPerSlice == 2;
-    if (lit && two)
+    if (this->F.PreIntegrated && lit)
+      this->Compose.template Between<true, false, true>(
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
+    else if (this->F.PreIntegrated)
+      this->Compose.template Between<false, false, true>(
+        c, dir, t, first, n, pixels, units, bandRow, points, run);
+    else if (lit && two)
       this->Compose.template Between<true, true>(
         c, dir, t, first, n, pixels, units, bandRow, points, run);
     else if (lit)
@@ -596,6 +602,10 @@ void RayState::Reset(const VolumeScene& scene, const Frame& frame, const RenderS
   if (frame.BetweenSlices())
   {
     this->PrevSlice.assign(pixels, INT_MIN);
+  }
+  if (frame.PreIntegrated)
+  {
+    this->PrevEntry.assign(pixels, -1);
   }
 }
 

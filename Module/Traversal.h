@@ -44,6 +44,7 @@ struct RayState
 {
   std::vector<RayTally> Tallies; // blend modes other than composite: per pixel (and channel)
   std::vector<int> PrevSlice;    // between slices: the ray's last slice sample's slice, or INT_MIN
+  std::vector<int> PrevEntry;    // pre-integrated: that sample's table entry (-1: NaN)
 
   /// Sized and cleared for a frame of `frame` (its view's size) with `settings`.
   void Reset(const VolumeScene& scene, const Frame& frame, const RenderSettings& settings);

@@ -665,6 +665,7 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.Threads = this->NumberOfThreads;
   settings.SampleDistance = sampleDistance;
   settings.MidSlices = midSlices;
+  settings.PreIntegrate = this->PreIntegration != 0;
   settings.Light = ToLighting(ren, cam, property);
   for (int k = 1; k < 4; ++k) // independent components' own materials
     settings.ChannelMaterials[k - 1] = glm::dvec4(property->GetAmbient(k), property->GetDiffuse(k),
@@ -1019,6 +1020,7 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
+  os << indent << "PreIntegration: " << (this->PreIntegration ? "On" : "Off") << "\n";
   os << indent
      << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off")
      << "\n";

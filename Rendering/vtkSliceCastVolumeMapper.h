@@ -97,9 +97,9 @@
  * Not supported yet (each gives one warning or error, never a crash): additive and average
  * intensity with several components (error); the isosurface and slice blend modes (error);
  * clipping planes beyond the sixth (warning, ignored); a volume with fewer than two voxels
- * (points, or cells for cell scalars) along an axis (error). MidSlices is ignored, without a
- * message, with several components and with the blend modes other than composite (one
- * sample per slice).
+ * (points, or cells for cell scalars) along an axis (error). MidSlices and PreIntegration
+ * are ignored, without a message, with several components and with the blend modes other
+ * than composite (one sample per slice, classified at its point).
  *
  * Drawing in a window goes through vtkRayCastImageDisplayHelper, whose OpenGL implementation
  * is in VTK::RenderingVolumeOpenGL2, as for vtkFixedPointVolumeRayCastMapper: a program
@@ -237,6 +237,24 @@ public:
   vtkSetMacro(MidSlices, vtkTypeBool);
   vtkGetMacro(MidSlices, vtkTypeBool);
   vtkBooleanMacro(MidSlices, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Pre-integrated classification (Engel, Kraus and Ertl 2001), off by default: each sample
+   * stands for the segment of its ray back to the sample before, over which the scalar is
+   * taken to run linearly, and adds what the transfer function integrates to along that
+   * segment rather than what it is at the sample's point. Steep opacity ramps and thin shells
+   * of the transfer function that a ray crosses between two samples still show, at the same
+   * number of samples: one sample per slice (SampleDistance 0) pre-integrated is often closer
+   * to a finely sampled image than SampleDistance 1 is without. Shading and gradient opacity
+   * are taken at the segment's far end. Composite blending of one component, in every frame;
+   * ignored where slices are skipped (a SampleDistance above the slice spacing, as in
+   * interactive frames of a fine volume), whose samples stand for several slices.
+   */
+  vtkSetMacro(PreIntegration, vtkTypeBool);
+  vtkGetMacro(PreIntegration, vtkTypeBool);
+  vtkBooleanMacro(PreIntegration, vtkTypeBool);
   ///@}
 
   ///@{
@@ -386,6 +404,7 @@ protected:
   double ImageSampleDistance = 1.0;
   vtkTypeBool FixedPointNearest = 1;
   vtkTypeBool MidSlices = 0;
+  vtkTypeBool PreIntegration = 0;
   vtkTypeBool IntermixIntersectingGeometry = 1;
   vtkTypeBool AutoAdjustSampleDistances = 1;
   double MinimumImageSampleDistance = 1.0;

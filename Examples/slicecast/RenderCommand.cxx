@@ -120,9 +120,12 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
     ->check(CLI::Range(1, 256));
   c.add_flag("--no-gl", o.NoGL, "render with no window and no OpenGL (slicecast only)");
   c.add_flag("--mid-slices", o.MidSlices, "also sample halfway between slices (slicecast only)");
+  c.add_flag("--pre-integrate", o.PreIntegrate,
+    "pre-integrated classification: each sample adds its segment's integral (slicecast only)");
   c.add_option("--sample-distance", o.SampleDistance,
-     "step along each ray in world units (either mapper's SampleDistance)")
-    ->check(CLI::Range(1e-3, 1e6))
+     "step along each ray in world units (either mapper's SampleDistance; 0: one sample per "
+     "slice, slicecast only)")
+    ->check(CLI::Range(0.0, 1e6))
     ->capture_default_str();
   c.add_flag("--shade", o.Shade, "shade under the renderer's headlight (either mapper)");
   // vtkVolumeMapper's numbers.
@@ -142,6 +145,10 @@ bool CheckRenderOptions(const RenderOptions& o, std::string& error)
       "--no-gl works with the slicecast mapper only (the fixed-point mapper draws through OpenGL)";
   else if (o.MidSlices && o.Mapper != MapperKind::SliceCast)
     error = "--mid-slices works with the slicecast mapper only";
+  else if (o.PreIntegrate && o.Mapper != MapperKind::SliceCast)
+    error = "--pre-integrate works with the slicecast mapper only";
+  else if (o.SampleDistance < 1e-3 && o.Mapper != MapperKind::SliceCast)
+    error = "a --sample-distance below 0.001 works with the slicecast mapper only";
   return error.empty();
 }
 
@@ -243,6 +250,7 @@ int RunRender(const RenderOptions& o)
     ours->SetLeafSize(o.LeafSize);
     ours->SetNumberOfThreads(o.Threads);
     ours->SetMidSlices(o.MidSlices);
+    ours->SetPreIntegration(o.PreIntegrate);
     ours->SetSampleDistance(o.SampleDistance);
   }
   if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper))

@@ -31,6 +31,7 @@ struct RenderOptions
   int Frames = 1;
   bool NoGL = false;
   bool MidSlices = false;
+  bool PreIntegrate = false;
   double SampleDistance = 1.0; // vtkVolumeMapper SampleDistance of either mapper (world units)
   bool Shade = false;
   int Blend = 0;    // vtkVolumeMapper::COMPOSITE_BLEND

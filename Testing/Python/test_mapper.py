@@ -1,7 +1,7 @@
 """vtkSliceCastVolumeMapper from Python (Debian's python3-vtk9): the import styles, a
 pipeline fed by a VTK reader against vtkFixedPointVolumeRayCastMapper in one window, the
-GL-free RenderImage, setters and getters, PrintSelf, and a VTK error (not a crash) with no
-input.
+GL-free RenderImage, pre-integration against a fine image, setters and getters, PrintSelf,
+and a VTK error (not a crash) with no input.
 
     PYTHONPATH=build/lib/python3/dist-packages:Examples/Python xvfb-run -a /usr/bin/python3 \
         test_mapper.py COLIN27
@@ -14,7 +14,7 @@ import numpy
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow, vtkVolume,
                                          vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingVolume import (vtkFixedPointVolumeRayCastMapper,
@@ -111,12 +111,42 @@ class MapperTest(unittest.TestCase):
         self.assertEqual(rgba.shape, (128 * 96, 4))
         self.assertGreater(int((rgba[:, 3] > 0).sum()), 128 * 96 // 10)
 
+    def test_pre_integration_comes_closer_to_a_fine_image(self):
+        """A thin shell of the transfer function (opacity only for scalars near 90), one sample
+        per slice: pre-integrated, the segments that cross the shell between two slices show;
+        classified at the samples' points, many do not. Both against SampleDistance 0.1."""
+        mapper = vtkSliceCastVolumeMapper()
+        scene = Scene(mapper)
+        scene.reader.Update()
+        shell = vtkPiecewiseFunction()
+        for value, alpha in ((0, 0.0), (86, 0.0), (90, 0.5), (94, 0.0), (255, 0.0)):
+            shell.AddPoint(value, alpha)
+        scene.volume.GetProperty().SetScalarOpacity(shell)
+        camera = scene.renderer.GetActiveCamera()
+
+        def render(sample_distance, pre_integrate):
+            mapper.SetSampleDistance(sample_distance)
+            mapper.SetPreIntegration(pre_integrate)
+            image = vtkImageData()
+            self.assertTrue(mapper.RenderImage(scene.volume, camera, 160, 160, image))
+            return vtk_to_numpy(image.GetPointData().GetScalars()).copy()
+
+        fine = render(0.1, 0)
+        points, segments = render(0.0, 0), render(0.0, 1)
+        self.assertEqual(mapper.GetPreIntegration(), 1)
+        plain_db, pre_db = psnr(fine, points), psnr(fine, segments)
+        print(f"\nthin shell, one sample per slice: {plain_db:.2f} dB at the samples' points, "
+              f"{pre_db:.2f} dB pre-integrated (against SampleDistance 0.1)")
+        self.assertGreater(int((fine[:, 3] > 8).sum()), 160 * 160 // 10)
+        self.assertGreater(pre_db, plain_db + 3.0)
+
     def test_setters_and_getters_round_trip(self):
         mapper = vtkSliceCastVolumeMapper()
         values = {
             "LeafSize": 4, "EarlyRayTermination": 0, "TerminationOpacity": 0.9,
             "NumberOfThreads": 3, "FixedPointNearest": 0, "IntermixIntersectingGeometry": 0,
-            "MidSlices": 1, "ImageSampleDistance": 2.5, "AutoAdjustSampleDistances": 0,
+            "MidSlices": 1, "PreIntegration": 1, "ImageSampleDistance": 2.5,
+            "AutoAdjustSampleDistances": 0,
             "MinimumImageSampleDistance": 0.75, "MaximumImageSampleDistance": 6.0,
             "InteractiveSampleDistance": 3.0, "FinalColorWindow": 0.8,
             "FinalColorLevel": 0.4, "BlendMode": vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND,
@@ -140,7 +170,7 @@ class MapperTest(unittest.TestCase):
         mapper.SetLeafSize(4)
         text = str(mapper)
         self.assertIn("vtkSliceCastVolumeMapper", text)
-        for line in ("LeafSize: 4", "EarlyRayTermination: On", "MidSlices: Off",
+        for line in ("LeafSize: 4", "EarlyRayTermination: On", "MidSlices: Off", "PreIntegration: Off",
                      "ImageSampleDistance:", "FinalColorWindow:", "LastFrame:"):
             self.assertIn(line, text)
 

@@ -169,6 +169,8 @@ if (TARGET slicecast)
       "BadSize|2|bad size|render;x.nii;--size;0x5"
       "NoGLFixedPoint|2|slicecast mapper only|render;x.nii;--no-gl;--mapper;fixedpoint"
       "MidSlicesFixedPoint|2|slicecast mapper only|render;x.nii;--mid-slices;--mapper;fixedpoint"
+      "PreIntegrateFixedPoint|2|slicecast mapper only|render;x.nii;--pre-integrate;--mapper;fixedpoint"
+      "SampleDistance0FixedPoint|2|slicecast mapper only|render;x.nii;--sample-distance;0;--mapper;fixedpoint"
       "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png"
       "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat")
     string(REPLACE "|" ";" fields "${case}")

@@ -8,6 +8,7 @@ add_executable(SliceCastEngineTests
   LevelOfDetailTest.cpp
   MinMaxOctreeTest.cpp
   OpaqueRunsTest.cpp
+  PreIntegrationTest.cpp
   RangeTree2DTest.cpp
   RendererTest.cpp
   SampleDistanceTest.cpp
@@ -19,3 +20,4 @@ target_link_libraries(SliceCastEngineTests PRIVATE SliceCastEngine SliceCastOrac
 include(GoogleTest)
 # Labelled, for the sanitizer run of scripts/test.sh (ctest -L sanitized).
 gtest_discover_tests(SliceCastEngineTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitized)
+

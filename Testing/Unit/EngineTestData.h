@@ -68,6 +68,14 @@ RGBAImage ExpectMatchesPerRayWalk(const VolumeScene& scene, const Camera& camera
   const RenderSettings& settings, const std::string& what, float tolerance = 1e-5f,
   int coverDivisor = 20, FrameCounters* counters = nullptr);
 
+/// A smooth volume without noise (uint16, anisotropic spacing): two overlapping Gaussian blobs
+/// and a gentle ramp.
+OwnedVolume MakeSmoothVolume(std::array<int, 3> dims);
+
+/// Peak signal-to-noise ratio of two images over all four channels, peak 1 (0 for images of
+/// different sizes, infinite for equal ones).
+double PSNR(const RGBAImage& a, const RGBAImage& b);
+
 /// Largest absolute difference of any channel of two images of one size.
 float MaxDifference(const RGBAImage& a, const RGBAImage& b);
 /// Number of pixels with any non-zero channel.

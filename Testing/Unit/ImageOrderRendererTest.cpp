@@ -20,52 +20,6 @@ bool SameBits(const RGBAImage& a, const RGBAImage& b)
     std::memcmp(a.Pixels.data(), b.Pixels.data(), a.Pixels.size() * sizeof(glm::vec4)) == 0;
 }
 
-// Peak signal-to-noise ratio over all four channels, peak 1.
-double PSNR(const RGBAImage& a, const RGBAImage& b)
-{
-  if (a.Width != b.Width || a.Height != b.Height || a.Pixels.empty())
-    return 0.0;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < a.Pixels.size(); ++i)
-    for (int c = 0; c < 4; ++c)
-    {
-      const double d = double(a.Pixels[i][c]) - double(b.Pixels[i][c]);
-      sum += d * d;
-    }
-  const double mse = sum / (4.0 * a.Pixels.size());
-  return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
-}
-
-// A smooth volume without noise: two overlapping Gaussian blobs and a gentle ramp.
-OwnedVolume MakeSmoothVolume(std::array<int, 3> dims)
-{
-  OwnedVolume out;
-  out.View.Type = ScalarType::UInt16;
-  out.View.Dimensions = dims;
-  out.Bytes.resize(std::size_t(dims[0]) * dims[1] * dims[2] * sizeof(std::uint16_t));
-  auto* data = reinterpret_cast<std::uint16_t*>(out.Bytes.data());
-  const glm::dvec3 n(dims[0] - 1, dims[1] - 1, dims[2] - 1);
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        const glm::dvec3 p = glm::dvec3(i, j, k) / n; // [0, 1]^3
-        const double a =
-          std::exp(-glm::dot(p - glm::dvec3(0.4, 0.5, 0.5), p - glm::dvec3(0.4, 0.5, 0.5)) / 0.04);
-        const double b = std::exp(
-          -glm::dot(p - glm::dvec3(0.65, 0.45, 0.6), p - glm::dvec3(0.65, 0.45, 0.6)) / 0.02);
-        const double f = std::min(1.0, 0.8 * a + 0.6 * b + 0.05 * p.x);
-        data[(std::size_t(k) * dims[1] + j) * dims[0] + i] =
-          static_cast<std::uint16_t>(std::lround(f * 1000.0));
-      }
-  out.View.Scalars = out.Bytes.data();
-  out.View.IndexToData[0][0] = 1.0;
-  out.View.IndexToData[1][1] = 0.9;
-  out.View.IndexToData[2][2] = 1.2;
-  out.View.IndexToData[3] = glm::dvec4(-3.0, 2.0, 1.0, 1.0);
-  return out;
-}
-
 // A smooth transfer function (no steps), so that images of different samplings converge.
 TransferFunction MakeSmoothTransferFunction(const ScalarMapping& mapping, float peak)
 {

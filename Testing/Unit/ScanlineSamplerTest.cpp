@@ -113,7 +113,8 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
 
 // Whole frames are the same bytes with the AVX2 kernels and without them: every scalar type
 // (those without a kernel fall back), all six principal axes, both projections and
-// interpolations, samples between slices, NaN voxels, and the slices at the volume's end.
+// interpolations, samples between slices, pre-integration (half the views), NaN voxels, and
+// the slices at the volume's end.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
   if (!HasAVX2())
@@ -143,6 +144,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 RenderSettings settings;
                 settings.Interpolate = interpolation;
                 settings.SampleDistance = distance;
+                settings.PreIntegrate = (axis + (sign > 0)) % 2 == 1; // half the views
                 settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
                 ObjectOrderRenderer renderer;
                 ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
@@ -152,7 +154,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 (parallel ? " parallel" : " perspective") +
                 (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
                 std::to_string(axis) + (sign > 0 ? "+" : "-") + " distance " +
-                std::to_string(distance);
+                std::to_string(distance) + ((axis + (sign > 0)) % 2 == 1 ? " pre-integrated" : "");
               EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
               EXPECT_EQ(0,
                 std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
@@ -201,6 +203,33 @@ TEST(ScanlineSampler, AVX2OpacityCorrectionGivesTheScalarAlphas)
     }
     CorrectRun(logT.data(), entries, u, n, scalar);
     CorrectRunAVX2(logT.data(), entries, u, n, vector);
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(0, std::memcmp(&scalar[i], &vector[i], sizeof(float)))
+        << "trial " << trial << " lane " << i;
+  }
+}
+
+// The AVX2 correction of pre-integrated segments' means gives the scalar code's bits, with
+// per-pixel units (perspective) and with one for the run (parallel).
+TEST(ScanlineSampler, AVX2SegmentCorrectionGivesTheScalarAlphas)
+{
+  if (!HasAVX2())
+    GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> log(-17.0f, 0.0f), units(0.2f, 6.0f);
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 30);
+    float means[40], u[40], scalar[40], vector[40];
+    for (int i = 0; i < 40; ++i)
+    {
+      means[i] = rng() % 5 == 0 ? 0.0f : log(rng);
+      u[i] = units(rng);
+    }
+    const float* perPixel = trial % 2 == 0 ? u : nullptr;
+    const float common = units(rng);
+    CorrectMeansRun(means, perPixel, common, n, scalar);
+    CorrectMeansRunAVX2(means, perPixel, common, n, vector);
     for (int i = 0; i < n; ++i)
       ASSERT_EQ(0, std::memcmp(&scalar[i], &vector[i], sizeof(float)))
         << "trial " << trial << " lane " << i;
