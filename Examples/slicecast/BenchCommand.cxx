@@ -142,8 +142,8 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
 }
 
 const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-slices",
-  "slicecast-mid", "slicecast-sd0.5", "slicecast-sd0.25", "fixedpoint", "octree3d",
-  "volpack-dynamic", "volpack-classified" };
+  "slicecast-pi-slices", "slicecast-pi", "slicecast-mid", "slicecast-sd0.5", "slicecast-sd0.25",
+  "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
 
 // The SampleDistance of a RenderImage renderer's name ("slicecast-sd0.5"); 0 for the others.
 double NamedSampleDistance(const std::string& name)
@@ -301,17 +301,19 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
       rgb = ReadPixels(c.Window);
   }
   else if (name == "slicecast-nogl" || name == "slicecast-slices" || name == "slicecast-mid" ||
-    NamedSampleDistance(name) > 0)
+    name == "slicecast-pi-slices" || name == "slicecast-pi" || NamedSampleDistance(name) > 0)
   {
     auto out = vtkSmartPointer<vtkImageData>::New();
     const float sd = c.Ours->GetSampleDistance();
     c.Ours->SetMidSlices(name == "slicecast-mid");
+    c.Ours->SetPreIntegration(name == "slicecast-pi-slices" || name == "slicecast-pi");
     if (NamedSampleDistance(name) > 0)
       c.Ours->SetSampleDistance(static_cast<float>(NamedSampleDistance(name)));
-    if (name == "slicecast-slices")
+    if (name == "slicecast-slices" || name == "slicecast-pi-slices")
       c.Ours->SetSampleDistance(0.0f); // one sample per slice
     c.Ours->RenderImage(c.Volume, cam, w, h, out);
     c.Ours->SetMidSlices(false);
+    c.Ours->SetPreIntegration(false);
     c.Ours->SetSampleDistance(sd);
     result.Milliseconds = MillisecondsSince(start);
     if (keepImage)
@@ -500,7 +502,9 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
   c.footer(
     "renderers: slicecast (window), slicecast-nogl (RenderImage), slicecast-slices (RenderImage, "
     "SampleDistance 0:\n"
-    "one sample per slice, as Lee and Ihm sample), slicecast-mid (RenderImage, MidSlices on),\n"
+    "one sample per slice, as Lee and Ihm sample), slicecast-pi-slices and slicecast-pi "
+    "(RenderImage,\n"
+    "PreIntegration on, SampleDistance 0 or 1), slicecast-mid (RenderImage, MidSlices on),\n"
     "slicecast-sd0.5 and slicecast-sd0.25 (RenderImage, SampleDistance 0.5 or 0.25), fixedpoint, "
     "octree3d,\n"
     "volpack-dynamic, volpack-classified.\n"

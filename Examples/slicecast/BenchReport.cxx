@@ -32,8 +32,8 @@ nlohmann::ordered_json RowJson(
 
 const std::vector<std::string>& QualityLadder()
 {
-  static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-nogl",
-    "slicecast-sd0.5", "slicecast-sd0.25" };
+  static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-pi-slices",
+    "slicecast-nogl", "slicecast-pi", "slicecast-sd0.5", "slicecast-sd0.25" };
   return ladder;
 }
 
@@ -41,6 +41,7 @@ const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow
 {
   if (fixed.ViewPSNR.empty())
     return nullptr;
+  const BenchRow* fastest = nullptr;
   for (const std::string& name : QualityLadder())
     for (const BenchRow& r : rows)
     {
@@ -50,10 +51,10 @@ const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow
       bool every = r.PSNR >= fixed.PSNR;
       for (std::size_t v = 0; v < r.ViewPSNR.size(); ++v)
         every = every && r.ViewPSNR[v] >= fixed.ViewPSNR[v] - 0.5;
-      if (every)
-        return &r;
+      if (every && (!fastest || r.MedianMs < fastest->MedianMs))
+        fastest = &r;
     }
-  return nullptr;
+  return fastest;
 }
 
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
@@ -121,9 +122,9 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
 void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& rows,
   const std::vector<int>& threads, const std::string& orbit)
 {
-  out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the coarsest of its "
-         "settings (one sample per slice, or SampleDistance 1, 0.5, 0.25 world units) whose PSNR "
-         "against the reference is "
+  out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the fastest of its "
+         "settings (one sample per slice, or SampleDistance 1, 0.5, 0.25 world units; the first "
+         "two also pre-integrated) whose PSNR against the reference is "
          "at least the fixed-point mapper's on average and no more than 0.5 dB below it on any "
          "compared view, against the fixed-point mapper at its defaults (median ms per frame over "
       << orbit << ").\n\n";

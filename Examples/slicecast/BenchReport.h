@@ -26,14 +26,14 @@ struct BenchRow
   std::vector<double> ViewPSNR;    // per compared view, in the order of the views
 };
 
-/// SliceCast's settings that the quality-matched table chooses from, coarsest first: the
-/// bench's renderer names (all RenderImage, with no window).
+/// SliceCast's settings that the quality-matched table chooses from: the bench's renderer
+/// names (all RenderImage, with no window), roughly cheapest first.
 const std::vector<std::string>& QualityLadder();
 
-/// The quality-matched choice for one case, image size and thread count: the first renderer
-/// of QualityLadder whose PSNR against the reference is at least `fixed`'s on average and
-/// no more than 0.5 dB below it on any compared view; null when none is (or nothing was
-/// compared).
+/// The quality-matched choice for one case, image size and thread count: the fastest
+/// renderer of QualityLadder (the least median time) whose PSNR against the reference is at
+/// least `fixed`'s on average and no more than 0.5 dB below it on any compared view; null when
+/// none is (or nothing was compared).
 const BenchRow* QualityMatched(const std::vector<BenchRow>& rows, const BenchRow& fixed);
 
 /// Counters as a JSON object, `fields` of FrameCounters::Fields by name (all when empty).

@@ -26,7 +26,8 @@ foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
     message(FATAL_ERROR "no ${file}")
   endif ()
 endforeach ()
-foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-mid slicecast-sd0.5 slicecast-sd0.25
+foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-pi-slices slicecast-pi
+    slicecast-mid slicecast-sd0.5 slicecast-sd0.25
     fixedpoint octree3d volpack-dynamic volpack-classified)
   set(found FALSE)
   foreach (line IN LISTS lines)
