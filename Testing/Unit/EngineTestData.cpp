@@ -87,6 +87,11 @@ std::unique_ptr<UniformBlock> MakeUniformBlock()
   return b;
 }
 
+Camera UniformBlockCamera()
+{
+  return MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+}
+
 glm::dvec3 WorldCentre(const Volume& v)
 {
   const glm::dvec3 centre =

@@ -47,6 +47,8 @@ struct UniformBlock
   VolumeScene Scene;
 };
 std::unique_ptr<UniformBlock> MakeUniformBlock();
+/// The uniform block seen along z, parallel (16x16 pixels): its rays cross the slices 0.5 apart.
+Camera UniformBlockCamera();
 
 /// The centre of a volume in world coordinates.
 glm::dvec3 WorldCentre(const Volume& v);

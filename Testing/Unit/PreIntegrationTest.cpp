@@ -91,8 +91,7 @@ TEST(PreIntegration, AppliesToCompositeFramesThatSampleEverySlice)
 {
   const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
   ASSERT_TRUE(block);
-  const Camera cam =
-    MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
+  const Camera cam = UniformBlockCamera();
   RenderSettings settings;
   settings.PreIntegrate = true;
   Frame frame;

@@ -14,12 +14,6 @@ using namespace slicecast::testing;
 namespace
 {
 
-// The uniform block seen along z, parallel: its rays cross the slices 0.5 apart.
-Camera BlockCamera()
-{
-  return MakeCamera(glm::dvec3(4.5, 4.5, 2.25), { 0.0, 0.0, 1.0 }, 30.0, true, 16, 16, 20.0);
-}
-
 struct Sampling
 {
   int PerSlice, PerSample;
@@ -28,7 +22,7 @@ struct Sampling
 Sampling SamplingFor(const VolumeScene& scene, const RenderSettings& settings)
 {
   Frame frame;
-  EXPECT_TRUE(frame.Prepare(scene, BlockCamera(), settings));
+  EXPECT_TRUE(frame.Prepare(scene, UniformBlockCamera(), settings));
   EXPECT_DOUBLE_EQ(frame.LargestSpacing, 0.5);
   EXPECT_DOUBLE_EQ(frame.Share,
     frame.SamplesPerSlice > 1 ? 1.0 / frame.SamplesPerSlice : double(frame.SlicesPerSample));
@@ -118,7 +112,7 @@ TEST(SampleDistance, UniformBlockFollowsBeerLambert)
     settings.SampleDistance = 0.5 / n;
     RGBAImage image;
     ObjectOrderRenderer renderer;
-    ASSERT_TRUE(renderer.Render(block->Scene, BlockCamera(), settings, image));
+    ASSERT_TRUE(renderer.Render(block->Scene, UniformBlockCamera(), settings, image));
     const float expected = 1.0f - std::pow(0.8f, static_cast<float>((4.5 + 0.5 / n) / 2.0));
     EXPECT_NEAR(image.At(8, 8).a, expected, 1e-5f) << n << " samples per spacing";
     EXPECT_NEAR(image.At(8, 8).g, expected * 0.5f, 1e-5f) << n << " samples per spacing";
