@@ -238,8 +238,8 @@ public:
         known.Slice = c - dir;
         known.Row = -1;
         if (previousExists)
-          known.Scanner.emplace(view.Slice(c - dir), view.Width(), 0.0, this->Resampler.LastOfU(),
-            0.0, this->Resampler.LastOfV(), false, SliceClipping::Of(this->F.Planes, c - dir));
+          known.Scanner.emplace(WholeSliceScanner<Perspective>(
+            view, this->Resampler.LastOfU(), this->Resampler.LastOfV(), this->F.Planes, c - dir));
         else
           known.Scanner.reset();
       }
@@ -254,8 +254,8 @@ public:
     };
     if constexpr (Segments)
     {
-      this->PrepareSegments(c, dir, first, n, shared, earlier, earlierPoints, prevSlice, prevEntry,
-        units, meetsEarlier);
+      this->PrepareSegments(c, dir, previousExists, first, n, shared, earlier, earlierPoints,
+        prevSlice, prevEntry, units, meetsEarlier);
       // One sample per spacing: only the slice samples, each from the slice before (the
       // general loop below gives the same bits, in twice the instructions).
       if (shared == 1)
@@ -286,7 +286,7 @@ public:
           perSlice > 1 && (prevSlice[s] == c - dir || (previousExists && meetsEarlier(s)));
         prevSlice[s] = c;
       }
-      const float du = Perspective ? units[s] : this->F.ParallelUnits;
+      const float du = Perspective ? units[s] : table.Units;
       glm::vec4& p = pixels[s];
       bool opaque = false;
       for (int j = 1; hasPrevious && j < (Two ? 2 : perSlice) && !opaque; ++j)
@@ -447,14 +447,13 @@ private:
   // their N, of the samples between slices (BetweenAlphas), each from the sample before it,
   // corrected a run at a time.
   template <class MeetsEarlier>
-  void PrepareSegments(int c, int dir, int first, int n, int shared, const T* earlier,
-    const RowPoints& earlierPoints, int* prevSlice, int* prevEntry, const float* units,
-    MeetsEarlier& meetsEarlier)
+  void PrepareSegments(int c, int dir, bool previousExists, int first, int n, int shared,
+    const T* earlier, const RowPoints& earlierPoints, int* prevSlice, int* prevEntry,
+    const float* units, MeetsEarlier& meetsEarlier)
   {
     RunSamples& r = this->Samples;
     const ClassificationTable& table = this->F.Table;
     const SegmentIntegrals& integrals = this->F.Integrals;
-    const bool previousExists = c - dir >= 0 && c - dir < this->F.View.SliceCount();
     // With one sample per spacing, each slice sample's segment starts on the slice before.
     const bool single = shared == 1;
     float* means = r.MeanLogs;
@@ -474,7 +473,7 @@ private:
         means[i] = SegmentMeanLog(table, integrals, front, r.Entries[i]);
     }
     const float* perPixel = Perspective ? units + first : nullptr;
-    const float common = this->F.ParallelUnits;
+    const float common = table.Units;
     if (!single && shared)
     {
       // The samples between slices: the j-th from the (j - 1)-th, the first from the slice
@@ -498,13 +497,14 @@ private:
       this->CorrectMeans(means, perPixel, common, n, r.Alphas);
   }
 
-  // The table entry of pixel s's sample on slice `earlier`, whose row is `points`: the value the
-  // kernels take on that slice (SampleRun), for a ray whose sample there was not taken.
+  // The table entry of pixel s's sample on slice `earlier`, whose row is `points`, as the
+  // kernels take it there (SampleRun), for a ray whose sample there was not taken.
   int EarlierEntry(const T* earlier, const RowPoints& points, int s) const
   {
-    float u, v;
-    points.At<Perspective>(s, u, v);
-    return this->Lookup.template operator()<T>(this->Resampler.Sample(earlier, u, v));
+    int entry;
+    SampleRun<T, I, Perspective>(
+      this->Resampler, this->Lookup, earlier, points, s, 1, &entry, nullptr);
+    return entry;
   }
 
   // The light of pixel s's sample on the slice whose voxel (0, 0) is at sliceOffset.

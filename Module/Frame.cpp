@@ -150,7 +150,6 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   const double spacing =
     camera.Parallel ? this->View.ParallelSpacing() * this->Share : this->UnitDistance;
   this->Table.Build(scene.Transfer(), spacing);
-  this->ParallelUnits = static_cast<float>(spacing / this->UnitDistance);
   if (this->PreIntegrated)
     this->Integrals.Build(this->Table);
   this->Mix = PrepareChannels(scene, this->Table, this->OtherTables, camera.Parallel, spacing);

@@ -70,8 +70,6 @@ public:
   /// Channel 0's classification for the frame's spacing (parallel) or per unit distance
   /// (perspective); several components: every channel's, with their weights (Mix).
   ClassificationTable Table;
-  /// Parallel: the unit distances a sample stands for (those Table was built for).
-  float ParallelUnits = 1.0f;
   std::vector<ClassificationTable> OtherTables; // channels 1 .. (not RGBA)
   ChannelTables Mix;
 

@@ -163,7 +163,7 @@ void WalkRays(
           front = e;
           return e >= 0 &&
             AccumulateClassified(ClassifySegment<Perspective>(table, frame.Integrals, from, e,
-                                   Perspective ? units : frame.ParallelUnits),
+                                   Perspective ? units : table.Units),
               lit, pixel, terminate, threshold, transparent);
         };
         // Between slices: the samples back to slice c - dir, nearest it first, trilinear at

@@ -128,6 +128,16 @@ template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,
   const RowPoints& row, int s, int n, int* entries, float* values);
 
+/// The scanner of the whole of slice c (0 <= c < SliceCount) inside the clipping planes: its
+/// row intervals are WholeSliceInterval's.
+template <bool Perspective>
+SegmentScanner<Perspective> WholeSliceScanner(
+  const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes, int c)
+{
+  return SegmentScanner<Perspective>(
+    view.Slice(c), view.Width(), 0.0, lastU, 0.0, lastV, false, SliceClipping::Of(planes, c));
+}
+
 /// The pixels [s0, s1) of row t whose rays meet slice c of the view at all, inside the clipping
 /// planes (ViewSetup::SlicePlanes): the whole slice's SegmentScanner interval (the union of the
 /// slice's segments, which the per-ray reference walks). False, with an empty interval, for a
@@ -139,9 +149,7 @@ bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV,
   s0 = s1 = 0;
   if (c < 0 || c >= view.SliceCount())
     return false;
-  const SegmentScanner<Perspective> scanner(
-    view.Slice(c), view.Width(), 0.0, lastU, 0.0, lastV, false, SliceClipping::Of(planes, c));
-  scanner.Interval(t, s0, s1);
+  WholeSliceScanner<Perspective>(view, lastU, lastV, planes, c).Interval(t, s0, s1);
   return true;
 }
 

@@ -22,6 +22,7 @@ void ClassificationTable::Build(const TransferFunction& tf, double spacing)
   this->LogTransparency.resize(n);
   this->Color = tf.Color;
   const float units = static_cast<float>(spacing / tf.UnitDistance);
+  this->Units = units;
   for (std::size_t i = 0; i < n; ++i)
   {
     // An opacity of exactly 1 stays opaque at every spacing; keep the log finite.

@@ -54,6 +54,7 @@ struct ClassificationTable
   std::vector<glm::vec4> Corrected;   // rgb * alpha', alpha' for the frame's spacing
   std::vector<float> LogTransparency; // log(1 - alpha) per unit distance
   std::vector<glm::vec3> Color;       // not premultiplied
+  float Units = 1.0f;                 // the unit distances a sample stands for in Corrected
 
   void Build(const TransferFunction& tf, double spacing);
 };
