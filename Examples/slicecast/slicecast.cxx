@@ -1,6 +1,7 @@
 // slicecast: renders volumes with vtkSliceCastVolumeMapper (or, for comparison,
 // vtkFixedPointVolumeRayCastMapper) and writes PNG images; benchmarks it against its peers.
 #include "BenchCommand.h"
+#include "ConvertCommand.h"
 #include "RenderCommand.h"
 #include "VolumeReaders.h"
 
@@ -28,6 +29,10 @@ int main(int argc, char* argv[])
   CLI::App* benchCommand =
     app.add_subcommand("bench", "the paper's Table 1, side by side with every peer");
   slicecast::AddBenchOptions(*benchCommand, bench);
+  slicecast::ConvertOptions convert;
+  CLI::App* convertCommand =
+    app.add_subcommand("convert", "one volume to VTK's XML image data (.vti), for ParaView");
+  slicecast::AddConvertOptions(*convertCommand, convert);
   if (argc < 2)
   {
     std::printf("%s", app.help().c_str());
@@ -43,8 +48,11 @@ int main(int argc, char* argv[])
   }
   catch (const CLI::ParseError& e)
   {
-    const CLI::App* command =
-      renderCommand->parsed() ? renderCommand : (benchCommand->parsed() ? benchCommand : &app);
+    const CLI::App* command = &app;
+    for (const CLI::App* sub : { renderCommand, benchCommand, convertCommand })
+    {
+      command = sub->parsed() ? sub : command;
+    }
     const std::string name = command == &app ? "slicecast" : "slicecast " + command->get_name();
     std::fprintf(stderr, "%s: %s (try %s --help)\n", name.c_str(), e.what(), name.c_str());
     return 2;
@@ -57,6 +65,10 @@ int main(int argc, char* argv[])
     if (benchCommand->parsed())
     {
       return slicecast::RunBench(bench);
+    }
+    if (convertCommand->parsed())
+    {
+      return slicecast::RunConvert(convert);
     }
     std::string error;
     if (!slicecast::CheckRenderOptions(render, error))

@@ -172,7 +172,9 @@ if (TARGET slicecast)
       "PreIntegrateFixedPoint|2|slicecast mapper only|render;x.nii;--pre-integrate;--mapper;fixedpoint"
       "SampleDistance0FixedPoint|2|slicecast mapper only|render;x.nii;--sample-distance;0;--mapper;fixedpoint"
       "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png"
-      "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat")
+      "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat"
+      "ConvertNotVti|2|the output must end in .vti|convert;x.nii;x.png"
+      "ConvertMissingInput|1|cannot read|convert;/nonexistent/volume.nii;x.vti")
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 label)
     list(GET fields 1 rc)
