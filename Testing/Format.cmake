@@ -14,7 +14,8 @@ if (rc EQUAL 0 AND listed)
   string(REPLACE "\n" ";" files "${listed}")
 else ()
   file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}"
-    "${SOURCE_DIR}/Module/*" "${SOURCE_DIR}/Rendering/*" "${SOURCE_DIR}/Examples/*" "${SOURCE_DIR}/Testing/*")
+    "${SOURCE_DIR}/Module/*" "${SOURCE_DIR}/Rendering/*" "${SOURCE_DIR}/Examples/*" "${SOURCE_DIR}/Testing/*"
+    "${SOURCE_DIR}/Plugins/*")
   list(FILTER files INCLUDE REGEX "\\.(h|cpp|cxx)$")
 endif ()
 set(unformatted "")

@@ -7,7 +7,10 @@
 #      tests with no DISPLAY and no X server, plus the headless checks (no X library in any
 #      program or in a rendering process) and the comparison of the two builds' images;
 #      then SliceCast built as a remote module inside that VTK (scripts/check-remote-module.sh);
-#   3. the readers' libFuzzer targets, built with Clang: their corpus, then a minute of
+#   3. the ParaView plugin (Plugins/ParaView), built against Debian's ParaView 5.11 by
+#      scripts/paraview.sh, which installs ParaView beside Debian's VTK: pvbatch under mpiexec
+#      with 1 to 3 ranks and pvserver with a Python client, under one Xvfb;
+#   4. the readers' libFuzzer targets, built with Clang: their corpus, then a minute of
 #      fuzzing each (scripts/fuzz.sh; SLICECAST_FUZZ_SECONDS sets the minute).
 #
 #   scripts/test.sh [ctest options...]     e.g. scripts/test.sh -R Downstream
@@ -20,7 +23,8 @@
 # SLICECAST_ASAN_BUILD_DIR the sanitizer one (default: build-asan),
 # SLICECAST_OSMESA_BUILD_DIR the OSMesa one (default: build-osmesa). SLICECAST_HEADLESS=0 skips
 # the OSMesa run and the remote module (for a quick local run; a cold cache adds the VTK build,
-# 20 to 40 minutes).
+# 20 to 40 minutes). SLICECAST_PARAVIEW=0 skips the ParaView plugin; SLICECAST_PARAVIEW_BUILD_DIR
+# names its folder (default: build-paraview).
 # Where SLICECAST_TIMINGS names a file, the seconds of each step are appended to it as
 # "step seconds" lines.
 set -euo pipefail
@@ -194,6 +198,20 @@ check_remote_module() {
 # The readers' fuzz targets (scripts/fuzz.sh): their corpus, then SLICECAST_FUZZ_SECONDS (60)
 # of fuzzing each; a crash fails the run, as a failed test does. SLICECAST_FUZZ_SECONDS=0
 # runs the corpus only.
+paraview_build_dir() {
+  echo "${SLICECAST_PARAVIEW_BUILD_DIR:-build-paraview}"
+}
+
+# ParaView's packages, its Python unpacked beside Debian's VTK, the plugin (scripts/paraview.sh).
+build_paraview() {
+  if bash scripts/paraview.sh --no-test; then
+    return 0
+  fi
+  echo "paraview plugin: FAILED to set up or build"
+  tests_status=1
+  return 1
+}
+
 run_fuzz() {
   if bash scripts/fuzz.sh "${SLICECAST_FUZZ_SECONDS:-60}"; then
     echo "fuzz: passed"
@@ -222,6 +240,15 @@ if [[ "${SLICECAST_HEADLESS:-1}" != 0 ]]; then
   timed remote-module check_remote_module
 else
   echo "== SLICECAST_HEADLESS=0: the OSMesa build and its tests are skipped"
+fi
+if [[ "${SLICECAST_PARAVIEW:-1}" != 0 ]]; then
+  # The plugin's tests set their own PYTHONPATH (ParaView's Python), under one Xvfb.
+  if timed build-paraview build_paraview; then
+    timed test-paraview run_ctest "$(paraview_build_dir)" "ParaView plugin, mpiexec, Xvfb" xvfb \
+      "$selection" "$@"
+  fi
+else
+  echo "== SLICECAST_PARAVIEW=0: the ParaView plugin and its tests are skipped"
 fi
 timed fuzz run_fuzz
 # A closing line that any reader of the log understands, beside ctest's own summaries.

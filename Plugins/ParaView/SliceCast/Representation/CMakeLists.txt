@@ -1,0 +1,3 @@
+vtk_module_add_module(VTK::RemotingSliceCast
+  CLASSES vtkSliceCastVolumeRepresentation)
+paraview_add_server_manager_xmls(XMLS SliceCastRepresentation.xml)

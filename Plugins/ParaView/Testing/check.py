@@ -1,0 +1,363 @@
+"""The SliceCast plugin's tests in ParaView, and its bench: runs render.py under pvbatch
+(mpiexec with 1 to 3 ranks) or as the client of a pvserver, and checks what comes out.
+
+  check.py agree   --data X.vti --scene mri [--shade] [--crop] [--ranks 1 2 3]
+      each multi-rank image agrees with the one-rank image to --floor dB (50), and each rank
+      drew only its own piece: one piece per rank, together the whole extent, none the whole
+  check.py order   [--ranks 2 3]
+      the Wavelet coloured by rank, seen along the axis it is split on from both sides: the
+      piece nearest the eye covers the others (visibility order)
+  check.py server  --data X.vti --scene mri
+      pvserver under mpiexec -n 2 with a Python client gives pvbatch -n 2's image
+  check.py gui
+      the paraview application (Qt) loads the plugin and draws the Wavelet with it
+  check.py bench   --data X.vti --scene ct [--ranks 1 2 3] [--frames 10]
+      ms per frame at each rank count, SliceCast beside ParaView's CPU ray caster
+
+Common options: --plugin SliceCast.so, --work DIR (images and logs), and the environment that
+pvbatch needs (PYTHONPATH with ParaView's Python; a DISPLAY, for Debian's ParaView is built for
+X). A run that fails only because it could not reach the X server is run again (at
+most six times); any other failure is a failure.
+"""
+
+import argparse
+import os
+import re
+import socket
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import pngimage  # noqa: E402
+
+RENDER = os.path.join(HERE, "render.py")
+MPIEXEC = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-x", "DISPLAY", "-x",
+           "PYTHONPATH"]
+X_FAILURE = "bad X server connection"
+# About one pvbatch run in five fails so under Xvfb here; six tries make a test fail by it about
+# once in ten thousand runs.
+ATTEMPTS = 6
+
+
+def log(message):
+    print("check.py: " + message, flush=True)
+
+
+def run(command, timeout=300):
+    """Runs a command, again where it failed only to reach the X server; its output."""
+    for attempt in range(1, ATTEMPTS + 1):
+        result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True, timeout=timeout)
+        if result.returncode == 0:
+            return result.stdout
+        if X_FAILURE not in result.stdout or attempt == ATTEMPTS:
+            print(result.stdout[-6000:])
+            raise SystemExit("check.py: failed (exit %d): %s"
+                             % (result.returncode, " ".join(command)))
+        log("could not reach the X server; again (%d of %d)" % (attempt + 1, ATTEMPTS))
+        time.sleep(2)
+    raise AssertionError("unreachable")
+
+
+def pvbatch(options, ranks, name, extra, logged=False):
+    """Renders with pvbatch on `ranks` ranks to WORK/NAME.png; the pieces its ranks drew."""
+    out = os.path.join(options.work, name + ".png")
+    log_file = os.path.join(options.work, name + ".log")
+    for stale in [f for f in os.listdir(options.work) if f.startswith(name + ".log")]:
+        os.remove(os.path.join(options.work, stale))
+    command = MPIEXEC + ["-n", str(ranks), "pvbatch", "--force-offscreen-rendering"]
+    if logged:
+        command += ["-l", log_file + ",TRACE"]
+    command += [RENDER, "--plugin", options.plugin, "--out", out] + extra
+    run(command)
+    pieces = read_pieces(log_file, ranks) if logged else None
+    return pngimage.read_png(out), pieces
+
+
+PIECE = re.compile(r"SliceCast: rank (\d+) of (\d+) drew extent \[([-\d ]+)\], (\d+) points")
+
+
+def read_pieces(log_file, ranks):
+    """{rank: (extent, points)} from the TRACE logs of the ranks (FILE, or FILE.RANK)."""
+    files = [log_file] if ranks == 1 else ["%s.%d" % (log_file, r) for r in range(ranks)]
+    pieces = {}
+    for path in files:
+        with open(path, errors="replace") as f:
+            for line in f:
+                match = PIECE.search(line)
+                if match:
+                    rank, of = int(match.group(1)), int(match.group(2))
+                    if of != ranks:
+                        raise SystemExit("check.py: %s: rank %d of %d in a run of %d ranks"
+                                         % (path, rank, of, ranks))
+                    extent = tuple(int(v) for v in match.group(3).split())
+                    piece = (extent, int(match.group(4)))
+                    if pieces.setdefault(rank, piece) != piece:
+                        raise SystemExit("check.py: rank %d drew two pieces: %s and %s"
+                                         % (rank, pieces[rank], piece))
+    return pieces
+
+
+def check_pieces(pieces, ranks, whole):
+    """Each rank drew one piece, a part of the whole; together they make the whole."""
+    failures = []
+    if sorted(pieces) != list(range(ranks)):
+        failures.append("pieces drawn by ranks %s, not by each of %d" % (sorted(pieces), ranks))
+        return failures
+    whole_extent, whole_points = whole
+    for axis in range(3):
+        low = min(p[0][2 * axis] for p in pieces.values())
+        high = max(p[0][2 * axis + 1] for p in pieces.values())
+        if (low, high) != whole_extent[2 * axis:2 * axis + 2]:
+            failures.append("the pieces span %d..%d along axis %d, the whole %d..%d"
+                            % (low, high, axis, whole_extent[2 * axis],
+                               whole_extent[2 * axis + 1]))
+    total = 0
+    for rank, (extent, points) in sorted(pieces.items()):
+        size = 1
+        for axis in range(3):
+            size *= extent[2 * axis + 1] - extent[2 * axis] + 1
+        if size != points:
+            failures.append("rank %d: extent %s has %d points, it reported %d"
+                            % (rank, extent, size, points))
+        if ranks > 1 and points >= whole_points:
+            failures.append("rank %d holds the whole volume (%d points)" % (rank, points))
+        total += points
+        log("  rank %d of %d drew extent %s, %d points (%.0f%% of the whole)"
+            % (rank, ranks, list(extent), points, 100.0 * points / whole_points))
+    # Neighbouring pieces share their boundary plane of points, so together they hold a little
+    # more than the whole, never less.
+    if total < whole_points:
+        failures.append("the pieces hold %d points, the whole %d" % (total, whole_points))
+    return failures
+
+
+def scene_arguments(options):
+    arguments = ["--scene", options.scene, "--size", str(options.size), "--threads", "1"]
+    arguments += ["--data", options.data] if options.data else []
+    arguments += ["--shade"] if options.shade else []
+    arguments += ["--crop"] if options.crop else []
+    return arguments
+
+
+def command_agree(options):
+    arguments = scene_arguments(options)
+    name = "%s-%s%s%s" % (os.path.splitext(os.path.basename(options.data or "wavelet"))[0],
+                          options.scene, "-shade" if options.shade else "",
+                          "-crop" if options.crop else "")
+    reference, pieces = pvbatch(options, 1, name + "-1", arguments, logged=True)
+    if len(pieces) != 1:
+        raise SystemExit("check.py: one rank drew %d pieces" % len(pieces))
+    whole = pieces[0]
+    log("1 rank: extent %s, %d points" % (list(whole[0]), whole[1]))
+    failures = []
+    if reference[..., :3].std() < 5:
+        failures.append("the one-rank image is flat: nothing was drawn")
+    if options.crop:
+        uncropped, _ = pvbatch(options, 1, name + "-uncropped",
+                               [a for a in arguments if a != "--crop"])
+        value = pngimage.psnr(reference, uncropped)
+        log("cropped against uncropped, 1 rank: %.1f dB" % value)
+        if value > 35:
+            failures.append("cropping changed little (%.1f dB against the uncropped)" % value)
+    for ranks in options.ranks:
+        if ranks == 1:
+            continue
+        image, pieces = pvbatch(options, ranks, "%s-%d" % (name, ranks), arguments, logged=True)
+        value = pngimage.psnr(reference, image)
+        log("%d ranks against 1: %.1f dB (floor %.1f)" % (ranks, value, options.floor))
+        if value < options.floor:
+            failures.append("%d ranks: %.1f dB against one rank, under %.1f"
+                            % (ranks, value, options.floor))
+        failures += ["%d ranks: %s" % (ranks, f) for f in check_pieces(pieces, ranks, whole)]
+    return failures
+
+
+def command_order(options):
+    """For each axis the pieces are split along, seen along it from both sides (parallel
+    projection): the pieces that reach the side of the eye cover all the others, which are
+    opaque enough to hide what lies behind them. Each pixel's colour names the rank that drew
+    it; the ranks seen must be the ones in front, and no pixel may show a hidden rank."""
+    failures = []
+    for ranks in options.ranks:
+        _, pieces = pvbatch(options, ranks, "ranks-%d" % ranks,
+                            ["--scene", "ranks", "--size", str(options.size)], logged=True)
+        if sorted(pieces) != list(range(ranks)):
+            failures.append("%d ranks: pieces drawn by %s" % (ranks, sorted(pieces)))
+            continue
+        for axis in range(3):
+            lows = [p[0][2 * axis] for p in pieces.values()]
+            highs = [p[0][2 * axis + 1] for p in pieces.values()]
+            if len(set(lows)) == 1:
+                continue  # not split along this axis
+            for sign, view in ((1, "xyz"[axis]), (-1, "-" + "xyz"[axis])):
+                image, _ = pvbatch(options, ranks, "ranks-%d-%s" % (ranks, view.replace("-", "m")),
+                                   ["--scene", "ranks", "--size", str(options.size),
+                                    "--view-axis=" + view, "--parallel"])
+                extreme = max(highs) if sign > 0 else min(lows)
+                front = sorted(r for r, p in pieces.items()
+                               if p[0][2 * axis + (1 if sign > 0 else 0)] == extreme)
+                rgb = image[..., :3].astype(int)
+                covered = rgb.max(axis=2) > 100
+                owner = rgb.argmax(axis=2)[covered]
+                shares = [float((owner == r).mean()) if covered.any() else 0.0
+                          for r in range(3)]
+                seen = [r for r in range(ranks) if shares[r] > 0.02]
+                log("%d ranks, seen from %s: pixels of ranks %s %s, in front %s"
+                    % (ranks, view if sign < 0 else "+" + view,
+                       list(range(ranks)), [round(shares[r], 3) for r in range(ranks)], front))
+                if covered.mean() < 0.1:
+                    failures.append("%d ranks, from %s: the volume covers %.0f%% of the image"
+                                    % (ranks, view, 100 * covered.mean()))
+                elif seen != front:
+                    failures.append("%d ranks, from %s: ranks %s seen, ranks %s in front"
+                                    % (ranks, view, seen, front))
+    return failures
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def serve_and_render(options, arguments, out):
+    """Starts pvserver -n 2, renders with a Python client connected to it; the outputs of both
+    and whether the client succeeded."""
+    port = free_port()
+    server = subprocess.Popen(
+        MPIEXEC + ["-n", "2", "pvserver", "--force-offscreen-rendering",
+                   "--server-port=%d" % port],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines, client = [], None
+    try:
+        for line in server.stdout:
+            lines.append(line)
+            if "Accepting connection" in line:
+                client = subprocess.run(
+                    [sys.executable, RENDER, "--plugin", options.plugin, "--out", out,
+                     "--connect", "localhost:%d" % port] + arguments,
+                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+                break
+    finally:
+        server.terminate()
+        try:
+            rest, _ = server.communicate(timeout=30)
+            lines.append(rest or "")
+        except subprocess.TimeoutExpired:
+            server.kill()
+    return "".join(lines), client.stdout if client else "", bool(client and client.returncode == 0)
+
+
+def command_server(options):
+    arguments = scene_arguments(options)
+    batch, _ = pvbatch(options, 2, "server-pvbatch", arguments)
+    out = os.path.join(options.work, "server-client.png")
+    for attempt in range(1, ATTEMPTS + 1):
+        server_output, client_output, succeeded = serve_and_render(options, arguments, out)
+        if succeeded:
+            break
+        if X_FAILURE not in server_output + client_output or attempt == ATTEMPTS:
+            print(server_output[-4000:])
+            print(client_output[-4000:])
+            raise SystemExit("check.py: pvserver or its client failed")
+        log("pvserver or its client could not reach the X server; again (%d of %d)"
+            % (attempt + 1, ATTEMPTS))
+        time.sleep(2)
+    image = pngimage.read_png(out)
+    value = pngimage.psnr(batch, image)
+    log("pvserver -n 2 with a Python client against pvbatch -n 2: %.1f dB (floor %.1f)"
+        % (value, options.floor))
+    if value < options.floor:
+        return ["the client's image is %.1f dB from pvbatch's, under %.1f"
+                % (value, options.floor)]
+    return []
+
+
+GUI_SCRIPT = """
+from paraview.simple import *
+LoadPlugin(%(plugin)r, remote=False, ns=globals())
+source = Wavelet()
+display = Show(source)
+ColorBy(display, ("POINTS", "RTData"))
+display.SetRepresentationType("SliceCast Volume")
+Render()
+SaveScreenshot(%(out)r, ImageResolution=[300, 300])
+"""
+
+
+def command_gui(options):
+    """The paraview application (Qt) loads the plugin and draws with it."""
+    out = os.path.join(options.work, "gui.png")
+    script = os.path.join(options.work, "gui.py")
+    with open(script, "w") as f:
+        f.write(GUI_SCRIPT % {"plugin": options.plugin, "out": out})
+    if os.path.exists(out):
+        os.remove(out)
+    run(["paraview", "--script=" + script, "--exit"])
+    image = pngimage.read_png(out)
+    spread = float(image[..., :3].std())
+    log("the paraview application drew the Wavelet with SliceCast: pixel spread %.1f" % spread)
+    return [] if spread > 5 else ["the paraview application's image is flat"]
+
+
+def command_bench(options):
+    arguments = scene_arguments(options) + ["--frames", str(options.frames)]
+    rows = []
+    for ranks in options.ranks:
+        row = [ranks]
+        # Each rank its share of the cores (at least one): what ParaView's fixed-point mapper
+        # cannot be told, it starts one thread per core in every rank.
+        threads = options.threads or max(1, (os.cpu_count() or 1) // ranks)
+        for extra in (["--threads", str(threads)],
+                      ["--representation", "Volume", "--render-mode", "Ray Cast Only"]):
+            command = MPIEXEC + ["-n", str(ranks), "pvbatch", "--force-offscreen-rendering",
+                                 RENDER, "--plugin", options.plugin, "--out",
+                                 os.path.join(options.work, "bench-%d.png" % ranks)]
+            output = run(command + arguments + extra, timeout=900)
+            match = re.search(r"median ([\d.]+) ms per frame", output)
+            row.append(float(match.group(1)))
+        rows.append(row)
+        log("%d ranks (SliceCast %d threads each): SliceCast %.1f ms, ParaView's ray cast "
+            "%.1f ms per frame" % (ranks, threads, row[1], row[2]))
+    print("%s, %s, %dx%d, %d frames each, median; %d cores"
+          % (os.path.basename(options.data or "wavelet"), options.scene, options.size,
+             options.size, options.frames, os.cpu_count() or 1))
+    print("| ranks | SliceCast (ms per frame) | ParaView CPU ray cast (ms per frame) | ratio |")
+    print("|---|---|---|---|")
+    for ranks, ours, theirs in rows:
+        print("| %d | %.1f | %.1f | %.2f |" % (ranks, ours, theirs, theirs / ours))
+    return []
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("command", choices=["agree", "order", "server", "gui", "bench"])
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--data")
+    parser.add_argument("--scene", default="mri")
+    parser.add_argument("--shade", action="store_true")
+    parser.add_argument("--crop", action="store_true")
+    parser.add_argument("--ranks", type=int, nargs="+")
+    parser.add_argument("--size", type=int, default=300)
+    parser.add_argument("--floor", type=float, default=50.0)
+    parser.add_argument("--frames", type=int, default=10)
+    parser.add_argument("--threads", type=int, default=0,
+                        help="SliceCast threads per rank in the bench (0: the cores / ranks)")
+    options = parser.parse_args()
+    if options.ranks is None:
+        options.ranks = [2, 3] if options.command == "order" else [1, 2, 3]
+    os.makedirs(options.work, exist_ok=True)
+    failures = globals()["command_" + options.command](options)
+    for failure in failures:
+        print("FAIL: " + failure)
+    if failures:
+        raise SystemExit(1)
+    log("passed")
+
+
+if __name__ == "__main__":
+    main()
