@@ -24,12 +24,7 @@ endif ()
 project(SliceCast VERSION 0.1.0 LANGUAGES C CXX)
 set(SLICECAST_STANDALONE ON)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/SliceCastDefaults.cmake")
 
 option(SLICECAST_BUILD_TESTING "Build the unit and image tests" ON)
 option(SLICECAST_BUILD_EXAMPLES "Build the slicecast command-line tool" ON)

@@ -126,12 +126,17 @@ paraview_env() {
 }
 
 build_plugin() {
-  local config_dir
+  local config_dir tool
+  tool="$root/$(slicecast_build_dir)/Examples/slicecast/slicecast"
+  if [[ ! -x "$tool" ]]; then
+    log "$tool is missing: run scripts/setup.sh first (the plugin's tests convert their data with it)"
+    return 1
+  fi
   config_dir="$(stand_in_prefix)"
   log "configuring $build_dir against $config_dir"
   cmake -G Ninja -S Plugins/ParaView -B "$build_dir" -DCMAKE_BUILD_TYPE=Release \
     -DParaView_DIR="$config_dir" -DPython3_EXECUTABLE=/usr/bin/python3 \
-    -DSLICECAST_TOOL="$root/$(slicecast_build_dir)/Examples/slicecast/slicecast" \
+    -DSLICECAST_TOOL="$tool" \
     -DSLICECAST_PARAVIEW_PYTHONPATH="$python_root/usr/lib/python3/dist-packages" \
     > "$build_dir/configure.log" || {
     tail -n 40 "$build_dir/configure.log" >&2

@@ -14,14 +14,8 @@ cmake_minimum_required(VERSION 3.16)
 # C as well as C++: ParaView's VTK exports VTK::mpi, which needs MPI::MPI_C.
 project(SliceCastParaView VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
-
 get_filename_component(slicecast_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+include("${slicecast_root}/CMake/SliceCastDefaults.cmake")
 
 # Python before ParaView: its config looks for the interpreter and the embedding library,
 # and would otherwise take the first python3 on PATH.

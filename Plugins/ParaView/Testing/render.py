@@ -66,6 +66,8 @@ def parse_arguments(argv):
     parser.add_argument("--representation", default="SliceCast Volume")
     parser.add_argument("--render-mode", help="the Volume representation's VolumeRenderingMode")
     parser.add_argument("--shade", action="store_true")
+    parser.add_argument("--blend", default="Composite",
+                        help="ParaView's BlendMode: Composite, Maximum Intensity, ...")
     parser.add_argument("--crop", action="store_true",
                         help="crop to the lower half along x and y")
     parser.add_argument("--azimuth", type=float, default=30.0)
@@ -151,20 +153,15 @@ def main(argv):
     # Not ParaView's default, which it derives from the data's size.
     display.ScalarOpacityUnitDistance = 1.0
     display.Shade = 1 if options.shade else 0
+    display.BlendMode = options.blend
     if options.shade:
         display.Ambient, display.Diffuse, display.Specular = 0.2, 0.7, 0.2
     if options.crop:
-        # ParaView puts the planes at CroppingOrigin + whole extent * CroppingScale; these
-        # keep the lower half along x and y, all of z.
-        whole = source.GetDataInformation().GetExtent()
+        # ParaView puts the planes at CroppingOrigin + bounds * CroppingScale: these keep the
+        # lower half along x and y, all of z.
         keep = [0.5, 0.5, 1.0]
-        scales, origins = [], []
-        for i in range(3):
-            span = (whole[2 * i + 1] - whole[2 * i]) or 1
-            scales.append((bounds[2 * i + 1] - bounds[2 * i]) * keep[i] / span)
-            origins.append(bounds[2 * i] - whole[2 * i] * scales[i])
-        display.CroppingOrigin = origins
-        display.CroppingScale = scales
+        display.CroppingScale = keep
+        display.CroppingOrigin = [bounds[2 * i] * (1 - keep[i]) for i in range(3)]
         display.UseCropping = 1
     if options.representation == "SliceCast Volume":
         display.SliceCastThreads = options.threads

@@ -13,6 +13,7 @@
 #include "vtkPlaneCollection.h"
 #include "vtkSliceCastVolumeMapper.h"
 
+#include <algorithm>
 #include <cstdio>
 
 vtkStandardNewMacro(vtkSliceCastVolumeRepresentation);
@@ -78,37 +79,51 @@ int vtkSliceCastVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const int result = this->Superclass::RequestData(request, inputVector, outputVector);
-  this->WholeExtentOverRanks();
+  this->GatherWholeOverRanks();
   return result;
 }
 
-void vtkSliceCastVolumeRepresentation::WholeExtentOverRanks()
+void vtkSliceCastVolumeRepresentation::GatherWholeOverRanks()
 {
   // This rank's piece; a rank without one has an empty extent (first above last), which
   // takes no part.
   int extent[6] = { 0, -1, 0, -1, 0, -1 };
-  if (vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache))
+  double bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
+  if (piece)
   {
     piece->GetExtent(extent);
+    piece->GetBounds(bounds);
   }
-  int lows[3], highs[3];
+  const bool empty =
+    !piece || extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
+  // Lows and negated highs, so that one minimum gathers both.
+  int extents[6];
+  double limits[6];
   for (int a = 0; a < 3; ++a)
   {
-    const bool empty = extent[2 * a] > extent[2 * a + 1];
-    lows[a] = empty ? VTK_INT_MAX : extent[2 * a];
-    highs[a] = empty ? VTK_INT_MIN : extent[2 * a + 1];
+    extents[a] = empty ? VTK_INT_MAX : extent[2 * a];
+    extents[3 + a] = empty ? VTK_INT_MAX : -extent[2 * a + 1];
+    limits[a] = empty ? VTK_DOUBLE_MAX : bounds[2 * a];
+    limits[3 + a] = empty ? VTK_DOUBLE_MAX : -bounds[2 * a + 1];
   }
-  int low[3] = { lows[0], lows[1], lows[2] }, high[3] = { highs[0], highs[1], highs[2] };
+  int wholeExtents[6];
+  double wholeLimits[6];
+  std::copy(extents, extents + 6, wholeExtents);
+  std::copy(limits, limits + 6, wholeLimits);
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
-    controller->AllReduce(lows, low, 3, vtkCommunicator::MIN_OP);
-    controller->AllReduce(highs, high, 3, vtkCommunicator::MAX_OP);
+    controller->AllReduce(extents, wholeExtents, 6, vtkCommunicator::MIN_OP);
+    controller->AllReduce(limits, wholeLimits, 6, vtkCommunicator::MIN_OP);
   }
+  const bool none = wholeExtents[0] == VTK_INT_MAX;
   for (int a = 0; a < 3; ++a)
   {
-    this->CroppingExtent[2 * a] = low[a];
-    this->CroppingExtent[2 * a + 1] = high[a];
+    this->PiecesExtent[2 * a] = none ? 0 : wholeExtents[a];
+    this->PiecesExtent[2 * a + 1] = none ? -1 : -wholeExtents[3 + a];
+    this->WholeBounds[2 * a] = none ? 0.0 : wholeLimits[a];
+    this->WholeBounds[2 * a + 1] = none ? -1.0 : -wholeLimits[3 + a];
   }
 }
 
@@ -116,14 +131,14 @@ void vtkSliceCastVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
   this->ClipSharedFaces();
-  if (!this->SliceCastMapper->GetCropping() || this->CroppingExtent[0] > this->CroppingExtent[1])
+  if (!this->SliceCastMapper->GetCropping() || this->WholeBounds[0] > this->WholeBounds[1])
   {
     return;
   }
   double planes[6];
   for (int i = 0; i < 6; ++i)
   {
-    planes[i] = this->CroppingOrigin[i / 2] + this->CroppingExtent[i] * this->CroppingScale[i / 2];
+    planes[i] = this->CroppingOrigin[i / 2] + this->WholeBounds[i] * this->CroppingScale[i / 2];
   }
   this->SliceCastMapper->SetCroppingRegionPlanes(planes);
 }
@@ -148,7 +163,7 @@ void vtkSliceCastVolumeRepresentation::ClipSharedFaces()
   vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
   for (int a = 0; a < 3; ++a)
   {
-    if (extent[2 * a] > extent[2 * a + 1] || extent[2 * a] <= this->CroppingExtent[2 * a])
+    if (extent[2 * a] > extent[2 * a + 1] || extent[2 * a] <= this->PiecesExtent[2 * a])
     {
       continue; // no piece, or its lower face is the whole's
     }

@@ -7,8 +7,10 @@
  * replaced: all that representation does stays, SliceCast only draws. So ParaView sets the
  * volume property (colour and opacity transfer functions, gradient opacity, shading and its
  * coefficients, interpolation, ScalarOpacityUnitDistance), the blend mode, cropping and the
- * selected point or cell array as it sets them for its own mappers, and the clipping planes
- * of the view reach the mapper as they reach any.
+ * selected point or cell array as it sets them for its own mappers. Two things differ, both
+ * for parallel rendering: the cropping planes are placed over the whole extent, where ParaView
+ * 5.11 takes each rank's piece, and the mapper's clipping planes are the representation's own,
+ * the faces that a piece shares with its neighbours (ParaView sets none on volume mappers).
  *
  * In parallel (pvbatch or pvserver under mpiexec) each rank holds and renders only its piece
  * of the image; vtkImageVolumeRepresentation asks the view for ordered compositing, with each
@@ -21,14 +23,15 @@
  * SampleDistance, EarlyRayTermination and PreIntegration, as vtkSliceCastVolumeMapper
  * documents them.
  *
- * Not supported here: ParaView's RequestedRenderMode, 2D transfer functions, isosurface
- * blending, multi-block or partitioned inputs (vtkImageVolumeRepresentation warns), and the
+ * Not supported here: ParaView's RequestedRenderMode, 2D transfer functions, the blend modes
+ * Isosurface and Slice (the mapper's VTK error; ParaView 5.11 offers no other besides
+ * Composite), multi-block or partitioned inputs (vtkImageVolumeRepresentation warns), and the
  * settings of the GPU mappers (global illumination, volumetric scattering); the mapper's own
  * limits are in vtkSliceCastVolumeMapper.h.
  *
  * Each frame the mapper draws is logged at verbosity TRACE: the rank, the extent and number of
- * points of its piece, the image sample distance and the time ("SliceCast: rank 1 of 3 drew
- * extent [...]"); `pvbatch -l FILE,TRACE` writes them, each rank to FILE.RANK.
+ * points of its piece, the image sample distance and the cropping planes ("SliceCast: rank 1
+ * of 3 drew extent [...]"); `pvbatch -l FILE,TRACE` writes them, each rank to FILE.RANK.
  */
 #ifndef vtkSliceCastVolumeRepresentation_h
 #define vtkSliceCastVolumeRepresentation_h
@@ -72,7 +75,7 @@ protected:
   ~vtkSliceCastVolumeRepresentation() override;
 
   /**
-   * The superclass's, then the whole extent over the ranks (WholeExtentOverRanks).
+   * The superclass's, then the whole's bounds and extent over the ranks (GatherWholeOverRanks).
    */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -89,12 +92,12 @@ private:
   void operator=(const vtkSliceCastVolumeRepresentation&) = delete;
 
   // ParaView 5.11's vtkImageVolumeRepresentation places the cropping planes at CroppingOrigin +
-  // extent * CroppingScale with the extent of this rank's piece, not the whole: each rank
-  // would crop at planes of its own (its fixed-point mapper crashes so). The whole extent is
-  // the union of the pieces' extents, gathered from every rank into CroppingExtent (this
-  // rank's alone in one process). RequestData runs on every rank of the data server
-  // together, as the pipeline's update of a representation does.
-  void WholeExtentOverRanks();
+  // bounds * CroppingScale with the bounds of this rank's piece, not the whole: each rank
+  // would crop at planes of its own (its fixed-point mapper crashes so). The whole's bounds
+  // and extent are the union of the pieces', gathered from every rank into WholeBounds and
+  // WholeExtent (this rank's alone in one process). RequestData runs on every rank of the
+  // data server together, as the pipeline's update of a representation does.
+  void GatherWholeOverRanks();
 
   // Neighbouring pieces share a plane of points: the last of one piece is the first of the
   // next. Drawn by both, the samples on it would be composited twice (once by each rank), a
@@ -110,7 +113,8 @@ private:
 
   vtkSliceCastVolumeMapper* SliceCastMapper;
   vtkPlaneCollection* SharedFaces;
-  int CroppingExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  double WholeBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  int PiecesExtent[6] = { 0, -1, 0, -1, 0, -1 };
 };
 
 #endif
