@@ -8,7 +8,8 @@
       the Wavelet coloured by rank, seen along the axis it is split on from both sides: the
       piece nearest the eye covers the others (visibility order)
   check.py server  --data X.vti --scene mri
-      pvserver under mpiexec -n 2 with a Python client gives pvbatch -n 2's image
+      pvserver under mpiexec -n 2 with a python3 client, and a pvpython one where it can run
+      (root, in a mount namespace of its own), gives pvbatch -n 2's image
   check.py gui
       the paraview application (Qt) loads the plugin and draws the Wavelet with it
   check.py bench   --data X.vti --scene ct [--ranks 1 2 3] [--frames 10]
@@ -23,6 +24,7 @@ most six times); any other failure is a failure.
 import argparse
 import os
 import re
+import shutil
 import socket
 import subprocess
 import sys
@@ -223,7 +225,23 @@ def free_port():
         return s.getsockname()[1]
 
 
-def serve_and_render(options, arguments, out):
+def pvpython_command():
+    """Debian's pvpython, run where it can import ParaView's Python, or None.
+
+    It puts /usr/lib/python3/dist-packages first on its path, where python3-vtk9's vtkmodules
+    shadow ParaView's, and crashes on import. In a mount namespace of its own (root, unshare)
+    ParaView's vtkmodules are bound over VTK 9.1's for that process alone."""
+    python = os.environ.get("PYTHONPATH", "").split(os.pathsep)[0]
+    pvpython = os.path.normpath(os.path.join(python, "..", "..", "..", "bin", "pvpython"))
+    unshare = shutil.which("unshare")
+    if os.geteuid() != 0 or not unshare or not os.path.exists(pvpython):
+        return None
+    bind = " && ".join("mount --bind %s /usr/lib/python3/dist-packages/%s" % (
+        os.path.join(python, name), name) for name in ("vtkmodules", "vtk.py"))
+    return [unshare, "--mount", "sh", "-c", bind + ' && exec "$0" "$@"', pvpython]
+
+
+def serve_and_render(options, arguments, out, client_command):
     """Starts pvserver -n 2, renders with a Python client connected to it; the outputs of both
     and whether the client succeeded."""
     port = free_port()
@@ -237,7 +255,7 @@ def serve_and_render(options, arguments, out):
             lines.append(line)
             if "Accepting connection" in line:
                 client = subprocess.run(
-                    [sys.executable, RENDER, "--plugin", options.plugin, "--out", out,
+                    client_command + [RENDER, "--plugin", options.plugin, "--out", out,
                      "--connect", "localhost:%d" % port] + arguments,
                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
                 break
@@ -252,28 +270,38 @@ def serve_and_render(options, arguments, out):
 
 
 def command_server(options):
+    """pvserver -n 2 with a client, python3 (paraview.simple on PYTHONPATH) and pvpython where
+    it can run (pvpython_command), against pvbatch -n 2."""
     arguments = scene_arguments(options)
     batch, _ = pvbatch(options, 2, "server-pvbatch", arguments)
-    out = os.path.join(options.work, "server-client.png")
-    for attempt in range(1, ATTEMPTS + 1):
-        server_output, client_output, succeeded = serve_and_render(options, arguments, out)
-        if succeeded:
-            break
-        if X_FAILURE not in server_output + client_output or attempt == ATTEMPTS:
-            print(server_output[-4000:])
-            print(client_output[-4000:])
-            raise SystemExit("check.py: pvserver or its client failed")
-        log("pvserver or its client could not reach the X server; again (%d of %d)"
-            % (attempt + 1, ATTEMPTS))
-        time.sleep(2)
-    image = pngimage.read_png(out)
-    value = pngimage.psnr(batch, image)
-    log("pvserver -n 2 with a Python client against pvbatch -n 2: %.1f dB (floor %.1f)"
-        % (value, options.floor))
-    if value < options.floor:
-        return ["the client's image is %.1f dB from pvbatch's, under %.1f"
-                % (value, options.floor)]
-    return []
+    clients = [("python3", [sys.executable])]
+    pvpython = pvpython_command()
+    if pvpython:
+        clients.append(("pvpython", pvpython))
+    else:
+        log("pvpython is not run: it needs root and unshare for a mount namespace of its own")
+    failures = []
+    for name, command in clients:
+        out = os.path.join(options.work, "server-%s.png" % name)
+        for attempt in range(1, ATTEMPTS + 1):
+            server_output, client_output, succeeded = serve_and_render(
+                options, arguments, out, command)
+            if succeeded:
+                break
+            if X_FAILURE not in server_output + client_output or attempt == ATTEMPTS:
+                print(server_output[-4000:])
+                print(client_output[-4000:])
+                raise SystemExit("check.py: pvserver or its %s client failed" % name)
+            log("pvserver or its client could not reach the X server; again (%d of %d)"
+                % (attempt + 1, ATTEMPTS))
+            time.sleep(2)
+        value = pngimage.psnr(batch, pngimage.read_png(out))
+        log("pvserver -n 2 with a %s client against pvbatch -n 2: %.1f dB (floor %.1f)"
+            % (name, value, options.floor))
+        if value < options.floor:
+            failures.append("the %s client's image is %.1f dB from pvbatch's, under %.1f"
+                            % (name, value, options.floor))
+    return failures
 
 
 GUI_SCRIPT = """
