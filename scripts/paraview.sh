@@ -21,10 +21,11 @@
 #    wrapping hierarchy files, bin/pvpython) under /usr, and stops when they are missing. The
 #    plugin is configured against BUILD/paraview-prefix instead: a stand-in for /usr made of
 #    links to the real files, with python3-paraview's files where the config looks for them.
-#  - Debian's pvpython cannot run beside python3-vtk9: it puts /usr/lib/python3/dist-packages
-#    first on its path, where VTK 9.1's vtkmodules shadow ParaView's, and crashes on import.
-#    The client of the pvserver test is python3 with ParaView's Python on PYTHONPATH, the
-#    same paraview.simple that pvpython runs.
+#  - Debian's pvpython cannot run beside python3-vtk9 as it is: it puts
+#    /usr/lib/python3/dist-packages first on its path, where VTK 9.1's vtkmodules shadow
+#    ParaView's, and crashes on import. A ParaView client is python3 with ParaView's Python on
+#    PYTHONPATH (the same paraview.simple), or, as root, pvpython in a mount namespace of its
+#    own where ParaView's vtkmodules cover VTK 9.1's (the pvserver test runs both).
 set -euo pipefail
 # shellcheck source=scripts/setup.sh
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
@@ -56,6 +57,13 @@ install_paraview() {
   # --no-install-recommends keeps python3-paraview (and its conflict) out.
   as_root env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y --no-install-recommends "${PARAVIEW_PACKAGES[@]}"
+  # What SliceCast itself builds against must still be there.
+  for package in libvtk9-dev python3-vtk9; do
+    if [[ "$(dpkg-query -W -f='${db:Status-Status}' "$package" 2> /dev/null)" != installed ]]; then
+      log "installing ParaView removed $package"
+      return 1
+    fi
+  done
 }
 
 # python3-paraview of the installed ParaView's version, unpacked, not installed.
