@@ -25,6 +25,7 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -47,18 +48,31 @@ def log(message):
     print("check.py: " + message, flush=True)
 
 
-def run(command, timeout=300):
-    """Runs a command, again where it failed only to reach the X server; its output."""
+def run(command, timeout=120):
+    """Runs a command, again where it failed only to reach the X server; its output.
+
+    A run that has not ended after `timeout` seconds is killed with all it started (mpiexec's
+    ranks too), and counts as failing to reach the X server only where its output says so: a
+    rank that could not connect aborts, and the others can wait for it."""
     for attempt in range(1, ATTEMPTS + 1):
-        result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                text=True, timeout=timeout)
-        if result.returncode == 0:
-            return result.stdout
-        if X_FAILURE not in result.stdout or attempt == ATTEMPTS:
-            print(result.stdout[-6000:])
-            raise SystemExit("check.py: failed (exit %d): %s"
-                             % (result.returncode, " ".join(command)))
-        log("could not reach the X server; again (%d of %d)" % (attempt + 1, ATTEMPTS))
+        process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                   text=True, start_new_session=True)
+        try:
+            output, _ = process.communicate(timeout=timeout)
+            hung = False
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            output, _ = process.communicate()
+            hung = True
+        if not hung and process.returncode == 0:
+            return output
+        if X_FAILURE not in output or attempt == ATTEMPTS:
+            print(output[-6000:])
+            raise SystemExit("check.py: %s: %s" % (
+                "did not end in %d s" % timeout if hung else "failed (exit %d)" % process.returncode,
+                " ".join(command)))
+        log("could not reach the X server%s; again (%d of %d)"
+            % (" and hung" if hung else "", attempt + 1, ATTEMPTS))
         time.sleep(2)
     raise AssertionError("unreachable")
 
@@ -254,10 +268,17 @@ def serve_and_render(options, arguments, out, client_command):
         for line in server.stdout:
             lines.append(line)
             if "Accepting connection" in line:
-                client = subprocess.run(
-                    client_command + [RENDER, "--plugin", options.plugin, "--out", out,
-                     "--connect", "localhost:%d" % port] + arguments,
-                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+                try:
+                    client = subprocess.run(
+                        client_command + [RENDER, "--plugin", options.plugin, "--out", out,
+                         "--connect", "localhost:%d" % port] + arguments,
+                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                        timeout=120)
+                except subprocess.TimeoutExpired as hung:
+                    # Counted as failing; retried where the server's output names the X server.
+                    output = hung.stdout or ""
+                    client = subprocess.CompletedProcess(
+                        hung.cmd, 1, output if isinstance(output, str) else output.decode())
                 break
     finally:
         server.terminate()
