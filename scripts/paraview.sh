@@ -152,7 +152,6 @@ build_plugin() {
   }
   log "building $build_dir"
   ninja -C "$build_dir"
-  paraview_env > "$build_dir/paraview-env.sh"
 }
 
 if [[ "${1:-}" == --env ]]; then
