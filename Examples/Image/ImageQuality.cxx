@@ -1,6 +1,8 @@
 #include "ImageQuality.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace slicecast
@@ -63,6 +65,45 @@ double ImageSSIM(
       ++windows;
     }
   return total / windows;
+}
+
+std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h,
+  int regionX, int regionY, int regionWidth, int regionHeight)
+{
+  std::vector<unsigned char> out(std::size_t(w) * h * 3, 0);
+  auto texel = [&](int x, int y, int c) {
+    return double(image[(std::size_t(regionY + y) * w + regionX + x) * channels + c]);
+  };
+  // The rectangle, clamped to the image.
+  regionX = std::clamp(regionX, 0, w);
+  regionY = std::clamp(regionY, 0, h);
+  const int rw = std::clamp(regionWidth, 0, w - regionX);
+  const int rh = std::clamp(regionHeight, 0, h - regionY);
+  for (int y = 0; y < rh; ++y)
+  {
+    const double py = (y + 0.5) * (rh - 1) / rh;
+    const int y0 = static_cast<int>(py), y1 = std::min(y0 + 1, rh - 1);
+    const double fy = py - y0;
+    for (int x = 0; x < rw; ++x)
+    {
+      const double px = (x + 0.5) * (rw - 1) / rw;
+      const int x0 = static_cast<int>(px), x1 = std::min(x0 + 1, rw - 1);
+      const double fx = px - x0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
+          fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
+        out[(std::size_t(regionY + y) * w + regionX + x) * 3 + c] =
+          static_cast<unsigned char>(std::lround(v));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h)
+{
+  return AsDisplayed(image, channels, w, h, 0, 0, w, h);
 }
 
 } // namespace slicecast

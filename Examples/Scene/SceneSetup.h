@@ -8,9 +8,11 @@
 #include <vtkVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
+class vtkFixedPointVolumeRayCastMapper;
 class vtkRenderer;
 class vtkRenderWindow;
 class vtkVolume;
@@ -81,6 +83,16 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(
 
 /// Reads the window's colour buffer: RGB bytes, rows bottom to top.
 std::vector<unsigned char> ReadPixels(vtkRenderWindow* window);
+
+/// The fixed-point mapper's last ray-cast image, texel on pixel over a black background of
+/// width x height: RGB bytes, rows bottom to top, each channel its 15-bit fixed-point value
+/// scaled as VTK's display helper scales it (PixelScale 2, premultiplied). This is the image
+/// its rays computed; the window shows it resampled (AsDisplayed: squeezed by one texel and
+/// filtered). Empty when the ray image does not cover the window pixel for pixel (an
+/// ImageSampleDistance other than 1). The rectangle its rays cover, where given: x, y, width,
+/// height in pixels (AsDisplayed's region).
+std::vector<unsigned char> FixedPointRayImage(vtkFixedPointVolumeRayCastMapper* mapper, int width,
+  int height, std::array<int, 4>* region = nullptr);
 
 } // namespace slicecast
 

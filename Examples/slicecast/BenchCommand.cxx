@@ -153,8 +153,8 @@ double NamedSampleDistance(const std::string& name)
 }
 
 // Whether the engine's fine reference (RenderReference, unshaded) can stand for the case's
-// property; shaded cases and gradient opacity are compared with the fixed-point mapper at
-// SampleDistance 0.1 instead.
+// property; shaded cases and gradient opacity are compared with the fixed-point mapper's ray
+// image at SampleDistance 0.1 instead (FixedPointRayImage).
 bool EngineReferenceFits(vtkVolumeProperty* property)
 {
   return !property->GetShade() && !vtkSliceCastEngineAccess::UsesGradientOpacity(property);
@@ -253,6 +253,7 @@ void RenderReferences(
   {
     vtkCamera* cam = OrbitCamera(c, bc, o, view);
     const auto start = std::chrono::steady_clock::now();
+    double check = std::nan("");
     if (engine)
     {
       const Camera camera = vtkSliceCastEngineAccess::ToEngineCamera(
@@ -267,13 +268,32 @@ void RenderReferences(
       c.Volume->SetMapper(c.Fixed);
       c.Fixed->SetSampleDistance(0.1f);
       c.Window->Render();
-      size.References.push_back(ReadPixels(c.Window));
+      // The image its rays computed, texel on pixel, not the window's copy of it, which
+      // VTK's display helper squeezes by a texel and filters (AsDisplayed): the renderers
+      // are compared with what is rendered, as SliceCast draws its image texel on pixel.
+      std::array<int, 4> region;
+      std::vector<unsigned char> rays =
+        FixedPointRayImage(c.Fixed, size.Width, size.Height, &region);
+      const std::vector<unsigned char> window = ReadPixels(c.Window);
+      if (rays.empty())
+      {
+        std::printf("   reference: no ray image of the window's size; the window's image\n");
+        rays = window;
+      }
+      else
+        check = ImagePSNR(AsDisplayed(rays.data(), 3, size.Width, size.Height, region[0], region[1],
+                            region[2], region[3]),
+          window);
+      size.References.push_back(std::move(rays));
       c.Fixed->SetSampleDistance(sd);
       c.Volume->SetMapper(c.Ours);
     }
-    std::printf("   reference (%s) %s view %d: %.1f s\n",
-      engine ? "engine, 0.1 voxel" : "fixed-point mapper, SampleDistance 0.1", size.Text.c_str(),
-      view, MillisecondsSince(start) / 1000.0);
+    std::printf("   reference (%s) %s view %d: %.1f s",
+      engine ? "engine, 0.1 voxel" : "fixed-point mapper's ray image, SampleDistance 0.1",
+      size.Text.c_str(), view, MillisecondsSince(start) / 1000.0);
+    if (!std::isnan(check))
+      std::printf(" (as displayed against its window: %.1f dB)", check);
+    std::printf("\n");
     std::fflush(stdout);
   }
 }
@@ -510,7 +530,9 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     "volpack-dynamic, volpack-classified.\n"
     "The reference is the engine's fine ray caster (0.1 voxel steps) for unshaded cases and the "
     "fixed-point\n"
-    "mapper at SampleDistance 0.1 for shaded ones or with gradient opacity.\n"
+    "mapper's ray image (texel on pixel, not its window) at SampleDistance 0.1 for shaded ones or "
+    "with\n"
+    "gradient opacity.\n"
     "Writes DIR/bench.jsonl (one line per case, image size, renderer and thread count),\n"
     "DIR/bench.md (the paper's table) and DIR/bench.svg (time per frame, speed against PSNR).\n"
     "Each time is the median over the views, taken in each of N rounds (default 3) with the\n"

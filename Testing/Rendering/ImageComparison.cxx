@@ -85,33 +85,6 @@ std::vector<unsigned char> HullBoundaryBand(
   return mask;
 }
 
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h)
-{
-  std::vector<unsigned char> out(std::size_t(w) * h * 3);
-  auto texel = [&](int x, int y, int c) {
-    return double(image[(std::size_t(y) * w + x) * channels + c]);
-  };
-  for (int y = 0; y < h; ++y)
-  {
-    const double py = (y + 0.5) * (h - 1) / h;
-    const int y0 = static_cast<int>(py), y1 = std::min(y0 + 1, h - 1);
-    const double fy = py - y0;
-    for (int x = 0; x < w; ++x)
-    {
-      const double px = (x + 0.5) * (w - 1) / w;
-      const int x0 = static_cast<int>(px), x1 = std::min(x0 + 1, w - 1);
-      const double fx = px - x0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double v = (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
-          fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
-        out[(std::size_t(y) * w + x) * 3 + c] = static_cast<unsigned char>(std::lround(v));
-      }
-    }
-  }
-  return out;
-}
-
 bool ReadPNG(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height)
 {
   std::string error;

@@ -27,13 +27,6 @@ double MaskedPSNR(const std::vector<unsigned char>& a, std::vector<unsigned char
 std::vector<unsigned char> HullBoundaryBand(
   const std::vector<std::array<double, 2>>& points, int width, int height, double band);
 
-/// What vtkOpenGLRayCastImageDisplayHelper makes of an image of w x h pixels (RGBA or RGB,
-/// premultiplied) drawn over a w x h viewport on black, as the fixed-point mapper's images
-/// are shown: a linearly filtered texture whose coordinates run from the first texel centre
-/// to the last, so that screen pixel x samples the image at (x + 1/2)(w - 1)/w texels.
-/// (SliceCast draws its own texel on pixel.) Returns RGB bytes.
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h);
-
 /// Reads a PNG (ReadImageFile) into RGB bytes, rows bottom to top; false when it cannot.
 bool ReadPNG(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height);
 

@@ -1,6 +1,7 @@
 #include "MapperComparison.h"
 
 #include "ImageComparison.h"
+#include "ImageQuality.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
 
@@ -88,15 +89,21 @@ MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, 
   volume->SetMapper(reference);
   window->Render();
   r.Reference = ReadPixels(window);
+  // The rectangle of the window that the fixed-point mapper's rays covered (the whole window
+  // where its image is not of the window's size: ImageSampleDistance other than 1).
+  std::array<int, 4> region{ 0, 0, r.Width, r.Height };
+  auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(reference);
+  if (fixed)
+    FixedPointRayImage(fixed, r.Width, r.Height, &region);
   volume->SetMapper(candidate);
   window->Render();
   r.Candidate = ReadPixels(window);
   // The fixed-point mapper's image reaches the window resampled between texels by the display
   // helper, SliceCast's texel on pixel: the renderers are compared as the same display would
-  // show them, SliceCast's image resampled alike.
-  if (vtkFixedPointVolumeRayCastMapper::SafeDownCast(reference) &&
-    vtkSliceCastVolumeMapper::SafeDownCast(candidate))
-    r.Candidate = AsDisplayed(r.Candidate.data(), 3, r.Width, r.Height);
+  // show them, SliceCast's image resampled alike, over the same rectangle.
+  if (fixed && vtkSliceCastVolumeMapper::SafeDownCast(candidate))
+    r.Candidate = AsDisplayed(
+      r.Candidate.data(), 3, r.Width, r.Height, region[0], region[1], region[2], region[3]);
   r.WholePSNR = PSNR(r.Reference, r.Candidate, r.Width, r.Height);
 
   std::vector<std::array<double, 2>> corners;

@@ -48,8 +48,8 @@ HeadScene MakeHeadScene(int argc, char* argv[]);
 /// Renders `volume` in `window` with `reference` and then with `candidate` (both given the
 /// volume's input already) and compares the two images. Against the fixed-point mapper,
 /// SliceCast's image (drawn texel on pixel) is first resampled as the display helper shows
-/// the fixed-point mapper's (AsDisplayed), so that the renderers, not the displays, are
-/// compared.
+/// the fixed-point mapper's (AsDisplayed, over the rectangle its rays covered), so that the
+/// renderers, not the displays, are compared.
 MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
   vtkVolumeMapper* reference, vtkVolumeMapper* candidate);
 
