@@ -9,45 +9,79 @@ namespace slicecast
 namespace
 {
 
+// The stretch [First, Last] of voxel indices along one axis that node i of `size` voxels, widened
+// by `margin`, covers: its closed box [i, i + 1] * size, clamped to the volume's n voxels.
+struct Stretch
+{
+  int First = 0, Last = 0;
+};
+Stretch NodeStretch(int i, int size, int margin, int n)
+{
+  return { std::max(i * size - margin, 0), std::min(i * size + size + margin, n - 1) };
+}
+
+// Folds a row of n voxels into per-column extremes: lo[x] = min(lo[x], row[x]), hi likewise.
+// In T, not double (the conversion is monotonic, so the extremes are the same); NaN compares
+// false and is left out. Contiguous rows vectorise.
+template <class T>
+void FoldRow(const T* row, std::ptrdiff_t stride, int n, T* lo, T* hi)
+{
+  if (stride == 1)
+    for (int x = 0; x < n; ++x)
+    {
+      const T v = row[x];
+      lo[x] = v < lo[x] ? v : lo[x];
+      hi[x] = v > hi[x] ? v : hi[x];
+    }
+  else
+    for (int x = 0; x < n; ++x)
+    {
+      const T v = row[x * stride];
+      lo[x] = v < lo[x] ? v : lo[x];
+      hi[x] = v > hi[x] ? v : hi[x];
+    }
+}
+
+// The leaves' ranges, one row of leaves (fixed y and z leaf index) at a time: the voxel rows
+// of its stretches along y and z are folded column by column (FoldRow), then each leaf takes
+// the extremes of its stretch of columns.
 template <class T>
 void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
   const std::array<int, 3>& dims, std::vector<EntryRange>& ranges)
 {
+  using Limits = std::numeric_limits<T>;
+  constexpr T none = Limits::has_infinity ? Limits::infinity() : Limits::max();
+  constexpr T noneBelow = Limits::has_infinity ? -Limits::infinity() : Limits::lowest();
   const T* data = volume.First<T>();
   const auto& n = volume.Dimensions;
   const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
+  std::vector<T> lo(n[0]), hi(n[0]);
   for (int c = 0; c < dims[2]; ++c)
   {
-    const int z0 = std::max(c * leaf - margin, 0),
-              z1 = std::min(c * leaf + leaf + margin, n[2] - 1);
+    const Stretch zs = NodeStretch(c, leaf, margin, n[2]);
     for (int b = 0; b < dims[1]; ++b)
     {
-      const int y0 = std::max(b * leaf - margin, 0),
-                y1 = std::min(b * leaf + leaf + margin, n[1] - 1);
+      const Stretch ys = NodeStretch(b, leaf, margin, n[1]);
+      std::fill(lo.begin(), lo.end(), none);
+      std::fill(hi.begin(), hi.end(), noneBelow);
+      for (int z = zs.First; z <= zs.Last; ++z)
+        for (int y = ys.First; y <= ys.Last; ++y)
+          FoldRow(data + z * sz + y * sy, sx, n[0], lo.data(), hi.data());
       for (int a = 0; a < dims[0]; ++a)
       {
-        const int x0 = std::max(a * leaf - margin, 0),
-                  x1 = std::min(a * leaf + leaf + margin, n[0] - 1);
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (int z = z0; z <= z1; ++z)
+        const Stretch xs = NodeStretch(a, leaf, margin, n[0]);
+        T l = none, h = noneBelow;
+        for (int x = xs.First; x <= xs.Last; ++x)
         {
-          for (int y = y0; y <= y1; ++y)
-          {
-            const T* row = data + z * sz + y * sy;
-            for (int x = x0; x <= x1; ++x)
-            {
-              const double v = static_cast<double>(row[x * sx]);
-              lo = v < lo ? v : lo;
-              hi = v > hi ? v : hi;
-            }
-          }
+          l = lo[x] < l ? lo[x] : l;
+          h = hi[x] > h ? hi[x] : h;
         }
         EntryRange& r = ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a];
-        if (lo <= hi)
+        if (l <= h)
         {
-          r.Lo = static_cast<std::uint16_t>(std::max(mapping.IndexOf(lo) - 1, 0));
-          r.Hi =
-            static_cast<std::uint16_t>(std::min(mapping.IndexOf(hi) + 1, mapping.TableSize - 1));
+          r.Lo = static_cast<std::uint16_t>(std::max(mapping.IndexOf(double(l)) - 1, 0));
+          r.Hi = static_cast<std::uint16_t>(
+            std::min(mapping.IndexOf(double(h)) + 1, mapping.TableSize - 1));
         }
         else // all NaN: no sample of this leaf is ever visible
         {

@@ -11,21 +11,29 @@ std::array<double, 2> ScalarRange(const Volume& volume)
 {
   return DispatchScalarType(volume.Type, [&](auto tag) {
     using T = decltype(tag);
+    using Limits = std::numeric_limits<T>;
+    // In T, not double: the conversion is monotonic, so the extremes are the same, and a
+    // contiguous integer volume's loop vectorises.
     const T* data = volume.First<T>();
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
+    T lo = Limits::has_infinity ? Limits::infinity() : Limits::max();
+    T hi = Limits::has_infinity ? -Limits::infinity() : Limits::lowest();
     const std::size_t n = volume.Scalars ? volume.VoxelCount() : 0;
     const std::size_t step = volume.Components;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double v = static_cast<double>(data[i * step]);
-      if (std::isfinite(v))
-      {
-        lo = v < lo ? v : lo;
-        hi = v > hi ? v : hi;
-      }
-    }
-    return lo <= hi ? std::array<double, 2>{ lo, hi } : std::array<double, 2>{ 0.0, 0.0 };
+    auto take = [&](T v) {
+      if constexpr (Limits::has_infinity)
+        if (!std::isfinite(v))
+          return;
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    };
+    if (step == 1)
+      for (std::size_t i = 0; i < n; ++i)
+        take(data[i]);
+    else
+      for (std::size_t i = 0; i < n; ++i)
+        take(data[i * step]);
+    return lo <= hi ? std::array<double, 2>{ double(lo), double(hi) }
+                    : std::array<double, 2>{ 0.0, 0.0 };
   });
 }
 

@@ -109,7 +109,7 @@ TEST(MinMaxOctree, BoundsCoverStencilForEveryScalarType)
 // one voxel on every side.
 TEST(MinMaxOctree, MarginWidensTheStencilByOneVoxel)
 {
-  for (ScalarType type : { ScalarType::UInt8, ScalarType::Int16, ScalarType::Float32 })
+  for (ScalarType type : AllTypes)
     for (int leaf : { 2, 4, 8 })
     {
       const OwnedVolume vol = MakeVolume(type, { 19, 11, 14 }, 3u + leaf, true);
@@ -119,6 +119,50 @@ TEST(MinMaxOctree, MarginWidensTheStencilByOneVoxel)
       wide.Build(vol.View, m, leaf, 1);
       ExpectStencilRanges(vol, m, wide, leaf, 1);
     }
+}
+
+// A component of an interleaved volume (its voxels Components elements apart) gets the tree of
+// the same values stored alone, with and without a margin.
+TEST(MinMaxOctree, InterleavedComponentHasTheTreeOfItsValuesAlone)
+{
+  for (ScalarType type : { ScalarType::UInt8, ScalarType::UInt16, ScalarType::Float32 })
+  {
+    const OwnedVolume first = MakeVolume(type, { 23, 12, 9 }, 5u, true);
+    const OwnedVolume second = MakeVolume(type, { 23, 12, 9 }, 6u, true);
+    const std::size_t count = first.View.VoxelCount(), size = first.Bytes.size() / count;
+    std::vector<std::uint8_t> bytes(2 * count * size);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      std::copy_n(&first.Bytes[i * size], size, &bytes[2 * i * size]);
+      std::copy_n(&second.Bytes[i * size], size, &bytes[(2 * i + 1) * size]);
+    }
+    Volume both = second.View;
+    both.Scalars = bytes.data();
+    both.Components = 2;
+    const Volume interleaved = both.OfComponent(1);
+    const auto range = ScalarRange(interleaved);
+    ASSERT_EQ(range, ScalarRange(second.View));
+    const ScalarMapping m = ScalarMapping::ForRange(type, range[0], range[1]);
+    for (int leaf : { 2, 8 })
+      for (int margin : { 0, 1 })
+      {
+        MinMaxOctree alone, strided;
+        alone.Build(second.View, m, leaf, margin);
+        strided.Build(interleaved, m, leaf, margin);
+        ASSERT_EQ(alone.LevelCount(), strided.LevelCount());
+        for (int level = 0; level < alone.LevelCount(); ++level)
+        {
+          const auto& d = alone.LevelDimensions(level);
+          for (int k = 0; k < d[2]; ++k)
+            for (int j = 0; j < d[1]; ++j)
+              for (int i = 0; i < d[0]; ++i)
+              {
+                EXPECT_EQ(alone.Node(level, i, j, k).Lo, strided.Node(level, i, j, k).Lo);
+                EXPECT_EQ(alone.Node(level, i, j, k).Hi, strided.Node(level, i, j, k).Hi);
+              }
+        }
+      }
+  }
 }
 
 // Every bilinear or nearest sample inside a leaf classifies to an entry within the leaf's range.
