@@ -93,8 +93,8 @@ double LargestRaySpacing(const ViewSetup& view)
 }
 
 // Samples per slice spacing (N) and slices per sample (k) for RenderSettings::SampleDistance,
-// MidSlices and SliceStride at a ray spacing of `spacing`; samples between slices only where
-// `between` (composite, one component).
+// HalfwaySamples, MidSlices and SliceStride at a ray spacing of `spacing`; samples between
+// slices only where `between` (composite, one component).
 void ChooseSampling(
   const RenderSettings& settings, bool between, double spacing, int& perSlice, int& perSample)
 {
@@ -110,6 +110,8 @@ void ChooseSampling(
         std::min<double>(RenderSettings::MaximumSamplesPerSlice, std::ceil(ratio - 1e-9)));
     else
       perSample = std::max(perSample, static_cast<int>(std::floor(1.0 / ratio + 1e-9)));
+    if (settings.HalfwaySamples && perSample == 1)
+      perSlice = std::max(perSlice, 2);
   }
   if (settings.MidSlices)
   {
@@ -141,6 +143,7 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
   this->Weights = BetweenWeights(this->SamplesPerSlice);
   this->SampleDistance = settings.SampleDistance;
   this->MidSlices = settings.MidSlices;
+  this->HalfwaySamples = settings.HalfwaySamples;
   this->Threads = ResolveThreadCount(settings.Threads);
   this->UnitDistance = scene.Transfer().UnitDistance;
   this->Planes = this->View.SlicePlanes(scene.GetVolume(), settings.ClipPlanes);
@@ -188,7 +191,13 @@ void Frame::ComputePixelUnits(int t0, int t1)
   const int w = this->View.Width();
   const bool between = this->BetweenSlices();
   const double distance = this->SampleDistance > 0.0 ? this->SampleDistance : HUGE_VAL;
-  const int least = this->MidSlices ? 2 : 1;
+  // MidSlices, or HalfwaySamples where slices are not skipped (as ChooseSampling), give every
+  // ray two samples per spacing at least.
+  const int least = std::min(this->SamplesPerSlice,
+    this->MidSlices ||
+        (this->HalfwaySamples && this->SampleDistance > 0.0 && this->SampleDistance < HUGE_VAL)
+      ? 2
+      : 1);
   for (int t = t0; t < t1; ++t)
     for (int s = 0; s < w; ++s)
     {

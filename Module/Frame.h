@@ -30,7 +30,7 @@ const float* BetweenWeights(int perSlice);
 /// object-order renderer, and by the per-ray reference, so that both take the same samples
 /// with the same numbers.
 ///
-/// Sampling (RenderSettings::SampleDistance, MidSlices, SliceStride): a ray takes
+/// Sampling (RenderSettings::SampleDistance, HalfwaySamples, MidSlices, SliceStride): a ray takes
 /// `SamplesPerSlice` samples per slice spacing (the slice's and those between it and the
 /// previous slice: composite frames of one component only), or one every `SlicesPerSample`
 /// slices; each sample stands for `Share` slice spacings in the opacity correction.
@@ -101,6 +101,7 @@ private:
   double UnitDistance = 1.0;
   double SampleDistance = 0.0; // RenderSettings::SampleDistance
   bool MidSlices = false;      // RenderSettings::MidSlices
+  bool HalfwaySamples = false; // RenderSettings::HalfwaySamples
 };
 
 } // namespace slicecast

@@ -633,7 +633,7 @@ bool vtkSliceCastVolumeMapper::UpdateScene(vtkVolume* vol)
 }
 
 bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* cam,
-  int width, int height, double aspect, double sampleDistance, bool midSlices,
+  int width, int height, double aspect, double sampleDistance, bool interactive,
   vtkRenderWindow* abortWindow)
 {
   Internals& in = *this->Internal;
@@ -664,7 +664,10 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.TerminationOpacity = static_cast<float>(this->TerminationOpacity);
   settings.Threads = this->NumberOfThreads;
   settings.SampleDistance = sampleDistance;
-  settings.MidSlices = midSlices;
+  // MidSlices and the samples halfway between slices that lie about SampleDistance apart are
+  // for still frames; an interactive frame asks for speed.
+  settings.MidSlices = this->MidSlices && !interactive;
+  settings.HalfwaySamples = !interactive;
   settings.PreIntegrate = this->PreIntegration != 0;
   settings.Light = ToLighting(ren, cam, property);
   for (int k = 1; k < 4; ++k) // independent components' own materials
@@ -820,9 +823,8 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
-  const bool rendered =
-    this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h, ren->GetTiledAspectRatio(),
-      sampleDistance, this->MidSlices && !interactive, ren->GetRenderWindow());
+  const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h,
+    ren->GetTiledAspectRatio(), sampleDistance, interactive, ren->GetRenderWindow());
   limits.clear();
   if (!rendered)
   {
@@ -985,7 +987,7 @@ bool vtkSliceCastVolumeMapper::RenderImage(
   try
   {
     if (!this->RenderFrame(nullptr, vol, camera, width, height, static_cast<double>(width) / height,
-          this->NextSampleDistance(vol, false), this->MidSlices != 0, nullptr))
+          this->NextSampleDistance(vol, false), false, nullptr))
     {
       return false;
     }

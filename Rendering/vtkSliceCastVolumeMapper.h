@@ -58,7 +58,8 @@
  * the principal axis apart (up to 1.7 voxels). SampleDistance, as the fixed-point mapper's
  * (default 1, in the data's physical units, without the prop's matrix), is the most its
  * samples may lie apart: where the slices are further apart along a ray, it also samples
- * between them; where they are closer than half of it, it samples every k-th slice. Opacity
+ * between them; where they are closer than half of it, it samples every k-th slice; in between,
+ * still frames take the sample halfway between slices as well. Opacity
  * is corrected for the spacing each sample stands for, as the fixed-point mapper corrects
  * for its step.
  * The classification tables follow the fixed-point mapper's (one entry per integer value
@@ -204,7 +205,12 @@ public:
    * slices is not missed (composite blending of one component; the other blend modes and
    * several components take one sample per slice). Where the slices lie closer than half of it,
    * every k-th slice is sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper
-   * steps over voxels. Each sample's opacity is corrected for the spacing it stands for. A value of
+   * steps over voxels. In between (the slices lie between half of SampleDistance and all of it
+   * apart), a still frame takes N = 2, the sample halfway between slices as well: on the slices
+   * alone, the samples sit at the data's grid phase, where a steep transfer function aliases
+   * more than at the fixed-point mapper's steps, which drift against the grid; an interactive
+   * frame takes one sample per slice there. Each sample's opacity is corrected for the spacing it
+   * stands for. A value of
    * 0 or less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
    * and GetLastSliceStride give the N and k of the last frame (for perspective, N is that of
    * the image's corners; each ray takes the N of its own spacing).
@@ -433,11 +439,12 @@ private:
   // a VTK error and what SliceCast needs.
   void ReportOutOfMemory();
   // UpdateScene, then renders into Internal's byte image, samples at most `sampleDistance`
-  // apart (with MidSlices where `midSlices`); `ren` gives the lights (null for RenderImage, which
+  // apart (MidSlices and the halfway samples of still frames only where not `interactive`);
+  // `ren` gives the lights (null for RenderImage, which
   // lights with a headlight); with a window, its abort flag is checked before and during the frame
   // (an aborted frame returns false with Internal's Aborted set, and no error).
   bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtkCamera* camera, int width, int height,
-    double aspect, double sampleDistance, bool midSlices, vtkRenderWindow* abortWindow);
+    double aspect, double sampleDistance, bool interactive, vtkRenderWindow* abortWindow);
   // The sample distance of the next frame: SampleDistance, or InteractiveSampleDistance for
   // an interactive frame, or with LockSampleDistanceToInputSpacing the input's.
   double NextSampleDistance(vtkVolume* vol, bool interactive);

@@ -71,6 +71,40 @@ TEST(SampleDistance, ChoosesSamplesPerSliceAndStrides)
   EXPECT_EQ(s.PerSample, 3);
 }
 
+// HalfwaySamples: where one sample per slice would meet the distance (the slices 0.5 apart, a
+// distance from 0.5 to just under 1), two samples per spacing; where slices are skipped, or the
+// distance is 0, or it asks for more already, as without; only composite frames.
+TEST(SampleDistance, HalfwaySamplesWhereSlicesMeetTheDistance)
+{
+  const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
+  ASSERT_TRUE(block);
+  const struct
+  {
+    double Distance;
+    Sampling Expected;
+  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 2, 1 } }, { 0.9, { 2, 1 } }, { 0.99, { 2, 1 } },
+    { 1.0, { 1, 2 } }, { 1.6, { 1, 3 } }, { 0.4, { 2, 1 } }, { 0.2, { 3, 1 } },
+    { HUGE_VAL, { 1, 1 } } };
+  for (const auto& c : cases)
+  {
+    RenderSettings settings;
+    settings.SampleDistance = c.Distance;
+    settings.HalfwaySamples = true;
+    const Sampling s = SamplingFor(block->Scene, settings);
+    EXPECT_EQ(s.PerSlice, c.Expected.PerSlice) << "distance " << c.Distance;
+    EXPECT_EQ(s.PerSample, c.Expected.PerSample) << "distance " << c.Distance;
+    settings.Blend = BlendMode::Maximum;
+    EXPECT_EQ(SamplingFor(block->Scene, settings).PerSlice, 1) << "distance " << c.Distance;
+  }
+  RenderSettings settings;
+  settings.SampleDistance = 0.7;
+  settings.HalfwaySamples = true;
+  settings.SliceStride = 2; // skipping slices: no halfway samples
+  const Sampling s = SamplingFor(block->Scene, settings);
+  EXPECT_EQ(s.PerSlice, 1);
+  EXPECT_EQ(s.PerSample, 2);
+}
+
 // Perspective rays cross the slices at their own spacing, closest at the image's centre: each
 // takes the samples its spacing needs. The block seen along z with a 60 degree view: the
 // central rays cross 0.5 apart, the corners' about 0.6; at a distance of 0.52 the centre
@@ -96,6 +130,23 @@ TEST(SampleDistance, PerspectiveRaysTakeTheSamplesTheirSpacingNeeds)
   EXPECT_NEAR(frame.PixelUnits[0], frame.View.SampleSpacing(0, 0) / 2.0 / 2.0, 1e-6);
   // Both renderers take them so.
   ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, own samples");
+  // With HalfwaySamples the central rays, whose slices meet the distance, take two as well.
+  settings.HalfwaySamples = true;
+  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
+  frame.ComputePixelUnits(0, cam.Height);
+  EXPECT_EQ(frame.SamplesPerSlice, 2);
+  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 2);
+  EXPECT_EQ(frame.PixelSamples[0], 2);
+  EXPECT_NEAR(frame.PixelUnits[16 * 33 + 16], frame.View.SampleSpacing(16, 16) / 2.0 / 2.0, 1e-6);
+  ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, halfway samples");
+  // At 0.3 the central rays take two samples by the distance and the corners three; halfway
+  // samples change nothing.
+  settings.SampleDistance = 0.3;
+  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
+  frame.ComputePixelUnits(0, cam.Height);
+  EXPECT_EQ(frame.SamplesPerSlice, 3);
+  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 2);
+  EXPECT_EQ(frame.PixelSamples[0], 3);
 }
 
 // Independent of the renderer's other paths: the block is 10 slices 0.5 apart along z. With
@@ -153,11 +204,14 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
         tf.GradientOpacity[i] = std::min(1.0f, 0.2f + i / 64.0f);
     }
     ASSERT_TRUE(scene.SetTransferFunction(tf));
-    for (double distance : { 0.7, 0.4, 0.26, 3.0, 4.5 }) // N about 2, 3, 5; k 2 or 3
+    // N about 2, 3, 5; k 2 or 3; 1.2 with HalfwaySamples (the slices lie about 1 to 1.2
+    // apart along the rays: one sample per slice without, two with)
+    for (double distance : { 0.7, 0.4, 0.26, 3.0, 4.5, -1.2 })
       for (int axis = 0; axis < 3; ++axis)
       {
         RenderSettings settings;
-        settings.SampleDistance = distance;
+        settings.SampleDistance = std::abs(distance);
+        settings.HalfwaySamples = distance < 0.0;
         settings.Interpolate = k.Interpolate;
         settings.Nearest = k.Nearest;
         settings.EarlyTermination = k.Terminate;
@@ -175,7 +229,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
         const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, k.Parallel, 41, 37);
         const std::string what = std::string(ScalarTypeName(k.Type)) +
           (k.Parallel ? " parallel" : " perspective") + " axis " + std::to_string(axis) +
-          " distance " + std::to_string(distance);
+          " distance " + std::to_string(distance) + (distance < 0.0 ? " halfway" : "");
         FrameCounters sampled;
         ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 20, &sampled);
         // More samples than one per slice with samples between slices, fewer with a stride.
@@ -184,6 +238,7 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
         between += frame.SamplesPerSlice > 1;
         strided += frame.SlicesPerSample > 1;
         settings.SampleDistance = 0.0;
+        settings.HalfwaySamples = false;
         ObjectOrderRenderer one;
         RGBAImage image;
         ASSERT_TRUE(one.Render(scene, cam, settings, image));
