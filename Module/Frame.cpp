@@ -110,7 +110,7 @@ void ChooseSampling(
         std::min<double>(RenderSettings::MaximumSamplesPerSlice, std::ceil(ratio - 1e-9)));
     else
       perSample = std::max(perSample, static_cast<int>(std::floor(1.0 / ratio + 1e-9)));
-    if (settings.HalfwaySamples && perSample == 1)
+    if (settings.HalfwaySamples && perSample == 1 && ratio > RenderSettings::HalfwayFrom)
       perSlice = std::max(perSlice, 2);
   }
   if (settings.MidSlices)
@@ -191,13 +191,10 @@ void Frame::ComputePixelUnits(int t0, int t1)
   const int w = this->View.Width();
   const bool between = this->BetweenSlices();
   const double distance = this->SampleDistance > 0.0 ? this->SampleDistance : HUGE_VAL;
-  // MidSlices, or HalfwaySamples where slices are not skipped (as ChooseSampling), give every
-  // ray two samples per spacing at least.
-  const int least = std::min(this->SamplesPerSlice,
-    this->MidSlices ||
-        (this->HalfwaySamples && this->SampleDistance > 0.0 && this->SampleDistance < HUGE_VAL)
-      ? 2
-      : 1);
+  // MidSlices gives every ray two samples per spacing at least; HalfwaySamples those whose
+  // slices lie more than HalfwayFrom of the distance apart (as ChooseSampling).
+  const int least = std::min(this->SamplesPerSlice, this->MidSlices ? 2 : 1);
+  const bool halfway = this->HalfwaySamples && distance < HUGE_VAL;
   for (int t = t0; t < t1; ++t)
     for (int s = 0; s < w; ++s)
     {
@@ -210,8 +207,9 @@ void Frame::ComputePixelUnits(int t0, int t1)
       }
       // This ray's N, by the frame's rule (ChooseSampling) at its own spacing.
       const double ratio = spacing / distance;
-      const int n =
-        ratio > 1.0 + 1e-9 && ratio < HUGE_VAL ? static_cast<int>(std::ceil(ratio - 1e-9)) : 1;
+      const int n = ratio > 1.0 + 1e-9 && ratio < HUGE_VAL
+        ? static_cast<int>(std::ceil(ratio - 1e-9))
+        : (halfway && ratio > RenderSettings::HalfwayFrom ? 2 : 1);
       const int perSlice = std::clamp(n, least, this->SamplesPerSlice);
       this->PixelSamples[p] = static_cast<std::uint8_t>(perSlice);
       this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance / perSlice);

@@ -54,16 +54,19 @@ struct RenderSettings
   /// over the image's corners, edge midpoints and centre. (Frame::SamplesPerSlice,
   /// Frame::SlicesPerSample.)
   double SampleDistance = 0.0;
-  /// Where one sample per slice would meet SampleDistance (a ray's slices lie between half of it
-  /// and all of it apart), also the sample halfway between them, so that N = 2. Samples on the
-  /// slices alone sit at the data's grid phase, wherever SampleDistance puts them, and a steep
-  /// transfer function aliases there more than at 1-unit steps that drift against the grid (the
-  /// CT head's bone under skin, 0.99 voxels per slice along the rays: 32.7 dB against a fine
-  /// reference on slices alone, 41.7 with them, the fixed-point mapper's 1-unit steps 35.7 and
-  /// only 32.4 at 1.75-unit steps). vtkSliceCastVolumeMapper sets it in still frames; its
-  /// interactive frames, which ask for speed, sample as without. Ignored where slices are
-  /// skipped (the slices lie closer than half of SampleDistance) or SampleDistance is 0.
+  /// Where one sample per slice would nearly fill SampleDistance (a ray's slices lie more than
+  /// HalfwayFrom of it apart, and at most all of it), also the sample halfway between them, so
+  /// that N = 2. Samples on the slices alone sit at the data's grid phase, wherever
+  /// SampleDistance puts them, and a steep transfer function aliases there more than at steps
+  /// that drift against the grid: on the CT head's bone under skin, 0.99 voxels per slice along
+  /// the rays, 32.7 dB against a fine reference on the slices alone and 41.7 with the halfway
+  /// samples, where the fixed-point mapper's steps give 35.7 dB at 1 unit, 34.2 at 1.5 and 32.4
+  /// at 1.75; the slices alone are as close only where they lie under about 1 / 1.7 of its step
+  /// apart. vtkSliceCastVolumeMapper sets it in still frames; its interactive frames, which ask
+  /// for speed, sample as without. Ignored where slices are skipped (the slices lie closer than
+  /// half of SampleDistance) or SampleDistance is 0.
   bool HalfwaySamples = false;
+  static constexpr double HalfwayFrom = 0.6;
   /// At least two samples per slice spacing (the one halfway between slices): the effect of a
   /// SampleDistance of half the spacing, whatever SampleDistance says. Less aliasing of steep
   /// transfer functions and thin structures seen edge-on, for twice the samples.

@@ -71,9 +71,10 @@ TEST(SampleDistance, ChoosesSamplesPerSliceAndStrides)
   EXPECT_EQ(s.PerSample, 3);
 }
 
-// HalfwaySamples: where one sample per slice would meet the distance (the slices 0.5 apart, a
-// distance from 0.5 to just under 1), two samples per spacing; where slices are skipped, or the
-// distance is 0, or it asks for more already, as without; only composite frames.
+// HalfwaySamples: where one sample per slice would nearly fill the distance (the slices 0.5
+// apart, more than 0.6 of a distance from 0.5 to 0.83), two samples per spacing; from there to
+// 1 one sample per slice; where slices are skipped, or the distance is 0, or it asks for more
+// already, as without; only composite frames.
 TEST(SampleDistance, HalfwaySamplesWhereSlicesMeetTheDistance)
 {
   const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
@@ -82,8 +83,8 @@ TEST(SampleDistance, HalfwaySamplesWhereSlicesMeetTheDistance)
   {
     double Distance;
     Sampling Expected;
-  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 2, 1 } }, { 0.9, { 2, 1 } }, { 0.99, { 2, 1 } },
-    { 1.0, { 1, 2 } }, { 1.6, { 1, 3 } }, { 0.4, { 2, 1 } }, { 0.2, { 3, 1 } },
+  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 2, 1 } }, { 0.8, { 2, 1 } }, { 0.85, { 1, 1 } },
+    { 0.99, { 1, 1 } }, { 1.0, { 1, 2 } }, { 1.6, { 1, 3 } }, { 0.4, { 2, 1 } }, { 0.2, { 3, 1 } },
     { HUGE_VAL, { 1, 1 } } };
   for (const auto& c : cases)
   {
@@ -139,6 +140,15 @@ TEST(SampleDistance, PerspectiveRaysTakeTheSamplesTheirSpacingNeeds)
   EXPECT_EQ(frame.PixelSamples[0], 2);
   EXPECT_NEAR(frame.PixelUnits[16 * 33 + 16], frame.View.SampleSpacing(16, 16) / 2.0 / 2.0, 1e-6);
   ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, halfway samples");
+  // At 0.9 the central rays' slices lie 0.56 of it apart: one sample per slice; the corners'
+  // 0.67: two.
+  settings.SampleDistance = 0.9;
+  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
+  frame.ComputePixelUnits(0, cam.Height);
+  EXPECT_EQ(frame.SamplesPerSlice, 2);
+  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 1);
+  EXPECT_EQ(frame.PixelSamples[0], 2);
+  ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, halfway samples at the rim");
   // At 0.3 the central rays take two samples by the distance and the corners three; halfway
   // samples change nothing.
   settings.SampleDistance = 0.3;
