@@ -58,8 +58,8 @@
  * the principal axis apart (up to 1.7 voxels). SampleDistance, as the fixed-point mapper's
  * (default 1, in the data's physical units, without the prop's matrix), is the most its
  * samples may lie apart: where the slices are further apart along a ray, it also samples
- * between them; where they are closer than half of it, it samples every k-th slice; in between,
- * still frames take the sample halfway between slices as well. Opacity
+ * between them; where they are closer than half of it, it samples every k-th slice; from 0.6 of
+ * it to all of it, still frames take the sample halfway between slices as well. Opacity
  * is corrected for the spacing each sample stands for, as the fixed-point mapper corrects
  * for its step.
  * The classification tables follow the fixed-point mapper's (one entry per integer value
@@ -205,11 +205,11 @@ public:
    * slices is not missed (composite blending of one component; the other blend modes and
    * several components take one sample per slice). Where the slices lie closer than half of it,
    * every k-th slice is sampled, k = floor(SampleDistance / spacing), as the fixed-point mapper
-   * steps over voxels. In between (the slices lie between half of SampleDistance and all of it
-   * apart), a still frame takes N = 2, the sample halfway between slices as well: on the slices
-   * alone, the samples sit at the data's grid phase, where a steep transfer function aliases
-   * more than at the fixed-point mapper's steps, which drift against the grid; an interactive
-   * frame takes one sample per slice there. Each sample's opacity is corrected for the spacing it
+   * steps over voxels. Where the slices lie between 0.6 of SampleDistance and all of it apart, a
+   * still frame takes N = 2, the sample halfway between slices as well: on the slices alone,
+   * the samples sit at the data's grid phase, where a steep transfer function aliases more than
+   * at the fixed-point mapper's steps, which drift against the grid; an interactive frame takes
+   * one sample per slice there. Each sample's opacity is corrected for the spacing it
    * stands for. A value of
    * 0 or less: one sample per slice, as before SampleDistance was honoured. GetLastSamplesPerSlice
    * and GetLastSliceStride give the N and k of the last frame (for perspective, N is that of
