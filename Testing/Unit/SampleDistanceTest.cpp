@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace slicecast;
 using namespace slicecast::testing;
@@ -29,6 +30,29 @@ Sampling SamplingFor(const VolumeScene& scene, const RenderSettings& settings)
   return { frame.SamplesPerSlice, frame.SlicesPerSample };
 }
 
+struct DistanceCase
+{
+  double Distance;
+  Sampling Expected;
+};
+
+// Each case's sampling of the uniform block at its distance, with HalfwaySamples or without;
+// with a maximum-intensity blend, one sample per slice whatever the distance.
+void ExpectSamplings(const VolumeScene& scene, const std::vector<DistanceCase>& cases, bool halfway)
+{
+  for (const DistanceCase& c : cases)
+  {
+    RenderSettings settings;
+    settings.SampleDistance = c.Distance;
+    settings.HalfwaySamples = halfway;
+    const Sampling s = SamplingFor(scene, settings);
+    EXPECT_EQ(s.PerSlice, c.Expected.PerSlice) << "distance " << c.Distance;
+    EXPECT_EQ(s.PerSample, c.Expected.PerSample) << "distance " << c.Distance;
+    settings.Blend = BlendMode::Maximum;
+    EXPECT_EQ(SamplingFor(scene, settings).PerSlice, 1) << "distance " << c.Distance;
+  }
+}
+
 } // namespace
 
 // N = ceil(spacing / distance) samples per spacing where the slices lie further apart than
@@ -39,21 +63,11 @@ TEST(SampleDistance, ChoosesSamplesPerSliceAndStrides)
 {
   const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
   ASSERT_TRUE(block);
-  const struct
-  {
-    double Distance;
-    Sampling Expected;
-  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 1, 1 } }, { 0.4, { 2, 1 } }, { 0.25, { 2, 1 } },
-    { 0.2, { 3, 1 } }, { 0.5 / 3.0, { 3, 1 } }, { 0.9, { 1, 1 } }, { 1.0, { 1, 2 } },
-    { 1.6, { 1, 3 } }, { 1e-6, { 32, 1 } }, { HUGE_VAL, { 1, 1 } } };
-  for (const auto& c : cases)
-  {
-    RenderSettings settings;
-    settings.SampleDistance = c.Distance;
-    const Sampling s = SamplingFor(block->Scene, settings);
-    EXPECT_EQ(s.PerSlice, c.Expected.PerSlice) << "distance " << c.Distance;
-    EXPECT_EQ(s.PerSample, c.Expected.PerSample) << "distance " << c.Distance;
-  }
+  ExpectSamplings(block->Scene,
+    { { 0.0, { 1, 1 } }, { 0.5, { 1, 1 } }, { 0.4, { 2, 1 } }, { 0.25, { 2, 1 } },
+      { 0.2, { 3, 1 } }, { 0.5 / 3.0, { 3, 1 } }, { 0.9, { 1, 1 } }, { 1.0, { 1, 2 } },
+      { 1.6, { 1, 3 } }, { 1e-6, { 32, 1 } }, { HUGE_VAL, { 1, 1 } } },
+    false);
   RenderSettings settings;
   settings.SampleDistance = 1.0;
   settings.MidSlices = true;
@@ -79,24 +93,11 @@ TEST(SampleDistance, HalfwaySamplesWhereSlicesMeetTheDistance)
 {
   const std::unique_ptr<UniformBlock> block = MakeUniformBlock();
   ASSERT_TRUE(block);
-  const struct
-  {
-    double Distance;
-    Sampling Expected;
-  } cases[] = { { 0.0, { 1, 1 } }, { 0.5, { 2, 1 } }, { 0.8, { 2, 1 } }, { 0.85, { 1, 1 } },
-    { 0.99, { 1, 1 } }, { 1.0, { 1, 2 } }, { 1.6, { 1, 3 } }, { 0.4, { 2, 1 } }, { 0.2, { 3, 1 } },
-    { HUGE_VAL, { 1, 1 } } };
-  for (const auto& c : cases)
-  {
-    RenderSettings settings;
-    settings.SampleDistance = c.Distance;
-    settings.HalfwaySamples = true;
-    const Sampling s = SamplingFor(block->Scene, settings);
-    EXPECT_EQ(s.PerSlice, c.Expected.PerSlice) << "distance " << c.Distance;
-    EXPECT_EQ(s.PerSample, c.Expected.PerSample) << "distance " << c.Distance;
-    settings.Blend = BlendMode::Maximum;
-    EXPECT_EQ(SamplingFor(block->Scene, settings).PerSlice, 1) << "distance " << c.Distance;
-  }
+  ExpectSamplings(block->Scene,
+    { { 0.0, { 1, 1 } }, { 0.5, { 2, 1 } }, { 0.8, { 2, 1 } }, { 0.85, { 1, 1 } },
+      { 0.99, { 1, 1 } }, { 1.0, { 1, 2 } }, { 1.6, { 1, 3 } }, { 0.4, { 2, 1 } },
+      { 0.2, { 3, 1 } }, { HUGE_VAL, { 1, 1 } } },
+    true);
   RenderSettings settings;
   settings.SampleDistance = 0.7;
   settings.HalfwaySamples = true;
@@ -132,31 +133,25 @@ TEST(SampleDistance, PerspectiveRaysTakeTheSamplesTheirSpacingNeeds)
   // Both renderers take them so.
   ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, own samples");
   // With HalfwaySamples the central rays, whose slices meet the distance, take two as well.
+  // The frame's N and the central and corner rays' at a distance, with HalfwaySamples.
   settings.HalfwaySamples = true;
-  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
-  frame.ComputePixelUnits(0, cam.Height);
-  EXPECT_EQ(frame.SamplesPerSlice, 2);
-  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 2);
-  EXPECT_EQ(frame.PixelSamples[0], 2);
+  auto expectSamples = [&](double distance, int most, int centre, int corner, const char* what) {
+    settings.SampleDistance = distance;
+    ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
+    frame.ComputePixelUnits(0, cam.Height);
+    EXPECT_EQ(frame.SamplesPerSlice, most) << what;
+    EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], centre) << what;
+    EXPECT_EQ(frame.PixelSamples[0], corner) << what;
+    ExpectMatchesPerRayWalk(block->Scene, cam, settings, what);
+  };
+  expectSamples(0.52, 2, 2, 2, "perspective, halfway samples");
   EXPECT_NEAR(frame.PixelUnits[16 * 33 + 16], frame.View.SampleSpacing(16, 16) / 2.0 / 2.0, 1e-6);
-  ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, halfway samples");
   // At 0.9 the central rays' slices lie 0.56 of it apart: one sample per slice; the corners'
   // 0.67: two.
-  settings.SampleDistance = 0.9;
-  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
-  frame.ComputePixelUnits(0, cam.Height);
-  EXPECT_EQ(frame.SamplesPerSlice, 2);
-  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 1);
-  EXPECT_EQ(frame.PixelSamples[0], 2);
-  ExpectMatchesPerRayWalk(block->Scene, cam, settings, "perspective, halfway samples at the rim");
+  expectSamples(0.9, 2, 1, 2, "perspective, halfway samples at the rim");
   // At 0.3 the central rays take two samples by the distance and the corners three; halfway
   // samples change nothing.
-  settings.SampleDistance = 0.3;
-  ASSERT_TRUE(frame.Prepare(block->Scene, cam, settings));
-  frame.ComputePixelUnits(0, cam.Height);
-  EXPECT_EQ(frame.SamplesPerSlice, 3);
-  EXPECT_EQ(frame.PixelSamples[16 * 33 + 16], 2);
-  EXPECT_EQ(frame.PixelSamples[0], 3);
+  expectSamples(0.3, 3, 2, 3, "perspective, samples by the distance");
 }
 
 // Independent of the renderer's other paths: the block is 10 slices 0.5 apart along z. With
