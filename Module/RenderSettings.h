@@ -58,7 +58,7 @@ struct RenderSettings
   /// HalfwayFrom of it apart, and at most all of it), also the sample halfway between them, so
   /// that N = 2. Samples on the slices alone sit at the data's grid phase, wherever
   /// SampleDistance puts them, and a steep transfer function aliases there more than at steps
-  /// that drift against the grid: on the CT head's bone under skin, 0.99 voxels per slice along
+  /// that drift against the grid: on the CT head's bone under skin, slices 0.99 mm apart along
   /// the rays, 32.7 dB against a fine reference on the slices alone and 41.7 with the halfway
   /// samples, where the fixed-point mapper's steps give 35.7 dB at 1 unit, 34.2 at 1.5 and 32.4
   /// at 1.75; the slices alone are as close only where they lie under about 1 / 1.7 of its step
