@@ -92,6 +92,18 @@ double LargestRaySpacing(const ViewSetup& view)
   return largest > 0.0 ? largest : view.ParallelSpacing();
 }
 
+// N for a ray whose slices lie `ratio` sample distances apart, where slices are not skipped:
+// ceil(ratio) above 1 (with a hair of slack, so that a spacing equal to the distance is one
+// sample, not two; at most MaximumSamplesPerSlice), 2 above HalfwayFrom with `halfway`
+// (RenderSettings::HalfwaySamples), else 1.
+int SamplesForRatio(double ratio, bool halfway)
+{
+  if (ratio > 1.0 + 1e-9 && ratio < HUGE_VAL)
+    return static_cast<int>(
+      std::min<double>(RenderSettings::MaximumSamplesPerSlice, std::ceil(ratio - 1e-9)));
+  return halfway && ratio > RenderSettings::HalfwayFrom ? 2 : 1;
+}
+
 // Samples per slice spacing (N) and slices per sample (k) for RenderSettings::SampleDistance,
 // HalfwaySamples, MidSlices and SliceStride at a ray spacing of `spacing`; samples between
 // slices only where `between` (composite, one component).
@@ -103,15 +115,12 @@ void ChooseSampling(
   const double distance = settings.SampleDistance;
   if (distance > 0.0 && distance < HUGE_VAL && spacing > 0.0)
   {
-    // A hair of slack, so that a spacing equal to the distance is one sample, not two.
     const double ratio = spacing / distance;
-    if (ratio > 1.0 + 1e-9)
-      perSlice = static_cast<int>(
-        std::min<double>(RenderSettings::MaximumSamplesPerSlice, std::ceil(ratio - 1e-9)));
-    else
+    const bool samplesEach = ratio > 1.0 + 1e-9; // the slices lie further apart than the distance
+    if (!samplesEach)
       perSample = std::max(perSample, static_cast<int>(std::floor(1.0 / ratio + 1e-9)));
-    if (settings.HalfwaySamples && perSample == 1 && ratio > RenderSettings::HalfwayFrom)
-      perSlice = std::max(perSlice, 2);
+    if (samplesEach || perSample == 1)
+      perSlice = SamplesForRatio(ratio, settings.HalfwaySamples);
   }
   if (settings.MidSlices)
   {
@@ -207,10 +216,8 @@ void Frame::ComputePixelUnits(int t0, int t1)
       }
       // This ray's N, by the frame's rule (ChooseSampling) at its own spacing.
       const double ratio = spacing / distance;
-      const int n = ratio > 1.0 + 1e-9 && ratio < HUGE_VAL
-        ? static_cast<int>(std::ceil(ratio - 1e-9))
-        : (halfway && ratio > RenderSettings::HalfwayFrom ? 2 : 1);
-      const int perSlice = std::clamp(n, least, this->SamplesPerSlice);
+      const int perSlice =
+        std::clamp(SamplesForRatio(ratio, halfway), least, this->SamplesPerSlice);
       this->PixelSamples[p] = static_cast<std::uint8_t>(perSlice);
       this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance / perSlice);
     }
