@@ -67,18 +67,16 @@ double ImageSSIM(
   return total / windows;
 }
 
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h,
-  int regionX, int regionY, int regionWidth, int regionHeight)
+std::vector<unsigned char> AsDisplayed(
+  const unsigned char* image, int channels, int w, int h, const std::array<int, 4>& region)
 {
+  // The rectangle, clamped to the image.
+  const int regionX = std::clamp(region[0], 0, w), regionY = std::clamp(region[1], 0, h);
+  const int rw = std::clamp(region[2], 0, w - regionX), rh = std::clamp(region[3], 0, h - regionY);
   std::vector<unsigned char> out(std::size_t(w) * h * 3, 0);
   auto texel = [&](int x, int y, int c) {
     return double(image[(std::size_t(regionY + y) * w + regionX + x) * channels + c]);
   };
-  // The rectangle, clamped to the image.
-  regionX = std::clamp(regionX, 0, w);
-  regionY = std::clamp(regionY, 0, h);
-  const int rw = std::clamp(regionWidth, 0, w - regionX);
-  const int rh = std::clamp(regionHeight, 0, h - regionY);
   for (int y = 0; y < rh; ++y)
   {
     const double py = (y + 0.5) * (rh - 1) / rh;
@@ -99,11 +97,6 @@ std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels,
     }
   }
   return out;
-}
-
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h)
-{
-  return AsDisplayed(image, channels, w, h, 0, 0, w, h);
 }
 
 } // namespace slicecast

@@ -3,6 +3,7 @@
 #ifndef SliceCast_ImageQuality_h
 #define SliceCast_ImageQuality_h
 
+#include <array>
 #include <vector>
 
 namespace slicecast
@@ -18,16 +19,14 @@ double ImageSSIM(
 
 /// What vtkOpenGLRayCastImageDisplayHelper makes of a ray-cast image drawn over a w x h
 /// viewport on black, as the fixed-point mapper's images are shown. `image` is w x h pixels
-/// (RGBA or RGB, premultiplied, rows bottom to top), of which the rectangle of `regionWidth` x
-/// `regionHeight` pixels from (regionX, regionY) is the ray image; the helper draws that
+/// (RGBA or RGB, premultiplied, rows bottom to top), of which the rectangle `region` (x, y,
+/// width, height in pixels) is the ray image; the helper draws that
 /// rectangle as a linearly filtered texture whose coordinates run from its first texel centre
 /// to its last, so that screen pixel x of it samples the image at (x + 1/2)(n - 1)/n texels in
-/// (n its width; likewise in y). Black outside it. (SliceCast draws its own texel on pixel.)
-/// Returns RGB bytes.
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h,
-  int regionX, int regionY, int regionWidth, int regionHeight);
-/// The same with the whole viewport as the ray image.
-std::vector<unsigned char> AsDisplayed(const unsigned char* image, int channels, int w, int h);
+/// (n its width; likewise in y). Black outside it; the rectangle is clamped to the image.
+/// (SliceCast draws its own texel on pixel.) Returns RGB bytes.
+std::vector<unsigned char> AsDisplayed(
+  const unsigned char* image, int channels, int w, int h, const std::array<int, 4>& region);
 
 } // namespace slicecast
 

@@ -358,29 +358,41 @@ std::vector<unsigned char> ReadPixels(vtkRenderWindow* window)
   return std::vector<unsigned char>(p, p + std::size_t(size[0]) * size[1] * 3);
 }
 
-std::vector<unsigned char> FixedPointRayImage(
-  vtkFixedPointVolumeRayCastMapper* mapper, int width, int height, std::array<int, 4>* region)
+bool FixedPointRayRegion(
+  vtkFixedPointVolumeRayCastMapper* mapper, int width, int height, std::array<int, 4>& region)
 {
   vtkFixedPointRayCastImage* image = mapper ? mapper->GetRayCastImage() : nullptr;
   if (!image || !image->GetImage())
-    return {};
+    return false;
   const int* viewport = image->GetImageViewportSize();
   const int* memory = image->GetImageMemorySize();
   const int* used = image->GetImageInUseSize();
-  const int* origin = image->GetImageOrigin();
   if (viewport[0] != width || viewport[1] != height || used[0] > memory[0] || used[1] > memory[1])
+    return false;
+  const int* origin = image->GetImageOrigin();
+  region = { origin[0], origin[1], used[0], used[1] };
+  return true;
+}
+
+std::vector<unsigned char> FixedPointRayImage(
+  vtkFixedPointVolumeRayCastMapper* mapper, int width, int height, std::array<int, 4>* region)
+{
+  std::array<int, 4> rays;
+  if (!FixedPointRayRegion(mapper, width, height, rays))
     return {};
   if (region)
-    *region = { origin[0], origin[1], used[0], used[1] };
+    *region = rays;
+  vtkFixedPointRayCastImage* image = mapper->GetRayCastImage();
+  const int memoryWidth = image->GetImageMemorySize()[0];
   std::vector<unsigned char> rgb(std::size_t(width) * height * 3, 0);
   const unsigned short* texels = image->GetImage();
-  for (int j = 0; j < used[1]; ++j)
-    for (int i = 0; i < used[0]; ++i)
+  for (int j = 0; j < rays[3]; ++j)
+    for (int i = 0; i < rays[2]; ++i)
     {
-      const int x = origin[0] + i, y = origin[1] + j;
+      const int x = rays[0] + i, y = rays[1] + j;
       if (x < 0 || y < 0 || x >= width || y >= height)
         continue;
-      const unsigned short* texel = texels + (std::size_t(j) * memory[0] + i) * 4;
+      const unsigned short* texel = texels + (std::size_t(j) * memoryWidth + i) * 4;
       for (int c = 0; c < 3; ++c)
         rgb[(std::size_t(y) * width + x) * 3 + c] =
           static_cast<unsigned char>(std::lround(std::min(1.0, 2.0 * texel[c] / 65535.0) * 255.0));

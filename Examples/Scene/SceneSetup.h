@@ -89,10 +89,15 @@ std::vector<unsigned char> ReadPixels(vtkRenderWindow* window);
 /// scaled as VTK's display helper scales it (PixelScale 2, premultiplied). This is the image
 /// its rays computed; the window shows it resampled (AsDisplayed: squeezed by one texel and
 /// filtered). Empty when the ray image does not cover the window pixel for pixel (an
-/// ImageSampleDistance other than 1). The rectangle its rays cover, where given: x, y, width,
-/// height in pixels (AsDisplayed's region).
+/// ImageSampleDistance other than 1). The rectangle its rays cover, where given
+/// (FixedPointRayRegion).
 std::vector<unsigned char> FixedPointRayImage(vtkFixedPointVolumeRayCastMapper* mapper, int width,
   int height, std::array<int, 4>* region = nullptr);
+/// The rectangle the fixed-point mapper's last rays covered in a window of width x height: x, y,
+/// width, height in pixels (AsDisplayed's region); false, and `region` as it was, when its ray
+/// image does not cover the window pixel for pixel.
+bool FixedPointRayRegion(
+  vtkFixedPointVolumeRayCastMapper* mapper, int width, int height, std::array<int, 4>& region);
 
 } // namespace slicecast
 

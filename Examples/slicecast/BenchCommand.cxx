@@ -281,9 +281,7 @@ void RenderReferences(
         rays = window;
       }
       else
-        check = ImagePSNR(AsDisplayed(rays.data(), 3, size.Width, size.Height, region[0], region[1],
-                            region[2], region[3]),
-          window);
+        check = ImagePSNR(AsDisplayed(rays.data(), 3, size.Width, size.Height, region), window);
       size.References.push_back(std::move(rays));
       c.Fixed->SetSampleDistance(sd);
       c.Volume->SetMapper(c.Ours);

@@ -94,7 +94,7 @@ MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, 
   std::array<int, 4> region{ 0, 0, r.Width, r.Height };
   auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(reference);
   if (fixed)
-    FixedPointRayImage(fixed, r.Width, r.Height, &region);
+    FixedPointRayRegion(fixed, r.Width, r.Height, region);
   volume->SetMapper(candidate);
   window->Render();
   r.Candidate = ReadPixels(window);
@@ -102,8 +102,7 @@ MapperComparison CompareMappers(vtkRenderWindow* window, vtkRenderer* renderer, 
   // helper, SliceCast's texel on pixel: the renderers are compared as the same display would
   // show them, SliceCast's image resampled alike, over the same rectangle.
   if (fixed && vtkSliceCastVolumeMapper::SafeDownCast(candidate))
-    r.Candidate = AsDisplayed(
-      r.Candidate.data(), 3, r.Width, r.Height, region[0], region[1], region[2], region[3]);
+    r.Candidate = AsDisplayed(r.Candidate.data(), 3, r.Width, r.Height, region);
   r.WholePSNR = PSNR(r.Reference, r.Candidate, r.Width, r.Height);
 
   std::vector<std::array<double, 2>> corners;

@@ -52,9 +52,8 @@ int main(int argc, char* argv[])
       long lit = 0;
       for (unsigned char c : rays)
         lit += c > 8;
-      const double asShown = slicecast::ImagePSNR(
-        slicecast::AsDisplayed(rays.data(), 3, w, h, region[0], region[1], region[2], region[3]),
-        shown);
+      const double asShown =
+        slicecast::ImagePSNR(slicecast::AsDisplayed(rays.data(), 3, w, h, region), shown);
       const double itself = slicecast::ImagePSNR(rays, shown);
       const bool pass = asShown >= 60.0 && itself < 50.0 && lit > long(w) * h / 4;
       std::printf("%s, %s: rays over %dx%d from (%d, %d); as displayed against the window "
