@@ -262,7 +262,7 @@ def serve_and_render(options, arguments, out, client_command):
     server = subprocess.Popen(
         MPIEXEC + ["-n", "2", "pvserver", "--force-offscreen-rendering",
                    "--server-port=%d" % port],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     lines, client = [], None
     try:
         for line in server.stdout:
@@ -284,9 +284,13 @@ def serve_and_render(options, arguments, out, client_command):
         server.terminate()
         try:
             rest, _ = server.communicate(timeout=30)
-            lines.append(rest or "")
         except subprocess.TimeoutExpired:
-            server.kill()
+            # A rank that could not reach the X server aborts, and the other can wait for it
+            # in MPI, so that mpiexec does not end: kill them all, and keep what they printed
+            # (the line that names the X server is what lets the test try again).
+            os.killpg(server.pid, signal.SIGKILL)
+            rest, _ = server.communicate()
+        lines.append(rest or "")
     return "".join(lines), client.stdout if client else "", bool(client and client.returncode == 0)
 
 
