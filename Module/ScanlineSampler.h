@@ -122,7 +122,8 @@ void SampleRun(const SliceResampler<T, I>& resampler, const EntryLookup& lookup,
 }
 
 /// The same in AVX2 (ScanlineSamplerAVX2.cpp), for the types of HasVectorKernel. Writes
-/// entries (and values) up to n rounded up to a multiple of 8, so they must have that room.
+/// entries (and values) up to n rounded up to a multiple of 8, so they must have that room
+/// (the slots past n hold pixel s + n - 1's sample again).
 /// Voxel offsets within the slice are 32-bit: the slice must span fewer than 2^31 elements.
 template <class T, Interpolation I, bool Perspective>
 void SampleRunAVX2(const SliceResampler<T, I>& resampler, const EntryLookup& lookup, const T* slice,

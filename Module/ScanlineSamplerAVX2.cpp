@@ -205,6 +205,16 @@ SLICECAST_AVX2 inline __m256i Entries8(const EntryLookup& lookup, __m256 value)
   return e;
 }
 
+// The last pixel of a run of n from s, for every lane. The lanes of a run's last eight that lie
+// past its end sample that pixel again rather than the pixels beyond it: they are not used,
+// and under minification, where neighbouring pixels lie voxels apart, each of them would
+// otherwise read cache lines that nothing else needs (on the phantom at 200x680, about one
+// sample in a scanline's run, seven such reads for each).
+SLICECAST_AVX2 inline __m256 LastPixel(int s, int n)
+{
+  return _mm256_set1_ps(static_cast<float>(s + n - 1));
+}
+
 // The kernels themselves. Defined apart from SampleRunAVX2 and SampleBetweenRunAVX2, whose
 // declarations in the header (seen by code compiled for any CPU) carry no target attribute,
 // so that the attribute is the first these templates see.
@@ -213,9 +223,11 @@ SLICECAST_AVX2 void Kernel(const SliceResampler<T, I>& resampler, const EntryLoo
   const T* slice, const RowPoints& row, int s, int n, int* entries, float* values)
 {
   const __m256 lanes = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
+  const __m256 last = LastPixel(s, n);
   for (int i = 0; i < n; i += 8)
   {
-    const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes);
+    const __m256 x =
+      _mm256_min_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes), last);
     __m256 u, v, fu, fv;
     Points8<Perspective>(row, x, u, v);
     const __m256i offset = Stencil8(resampler, u, v, fu, fv);
@@ -235,9 +247,11 @@ SLICECAST_AVX2 void BetweenKernel(const SliceResampler<T, I>& resampler, const E
   const __m256 lanes = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
   const bool half = w == 0.5f;
   const T* nearest = NearestIsLater(resampler, dir, w) ? later : earlier;
+  const __m256 last = LastPixel(s, n);
   for (int i = 0; i < n; i += 8)
   {
-    const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes);
+    const __m256 x =
+      _mm256_min_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(s + i)), lanes), last);
     __m256 ua, va, ub, vb, fu, fv;
     Points8<Perspective>(from, x, ua, va);
     Points8<Perspective>(to, x, ub, vb);

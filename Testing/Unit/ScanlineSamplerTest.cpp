@@ -71,6 +71,14 @@ void ExpectKernelsAgree(const OwnedVolume& vol, std::mt19937& rng)
         ASSERT_EQ(scalar[i], vector[i])
           << ScalarTypeName(v.Type) << " axis " << axis << " pixel " << s + i;
       }
+      // The lanes of the last eight past the run sample its last pixel again, not the pixels
+      // beyond it (whose voxels, under minification, lie in cache lines nothing else reads).
+      for (int i = count; i < (count + 7) / 8 * 8; ++i)
+      {
+        ASSERT_EQ(0, std::memcmp(&vectorValues[count - 1], &vectorValues[i], sizeof(float)))
+          << ScalarTypeName(v.Type) << " axis " << axis << " slot " << i << " of " << count;
+        ASSERT_EQ(vector[count - 1], vector[i]);
+      }
     }
   }
 }
