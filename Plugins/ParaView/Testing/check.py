@@ -289,7 +289,10 @@ def serve_and_render(options, arguments, out, client_command):
             # in MPI, so that mpiexec does not end: kill them all, and keep what they printed
             # (the line that names the X server is what lets the test try again).
             os.killpg(server.pid, signal.SIGKILL)
-            rest, _ = server.communicate()
+            try:
+                rest, _ = server.communicate(timeout=30)
+            except subprocess.TimeoutExpired:  # a process outside the group holds the pipe
+                rest = ""
         lines.append(rest or "")
     return "".join(lines), client.stdout if client else "", bool(client and client.returncode == 0)
 
