@@ -161,27 +161,37 @@ bool ViewSetup::SegmentRows(
   int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
 {
   // The segment is flat: its four corners bound its projection, and its depth, a
-  // linear-fractional function of the point, takes its extremes there too.
-  const int a = this->Principal, au = this->AxisU(), av = this->AxisV();
+  // linear-fractional function of the point, takes its extremes there too. A corner's
+  // homogeneous point is P (c e_a + u e_u + v e_v + e_w): the slice's origin in P plus u and v
+  // times P's columns, of which only y, z and w are needed. (This form takes about a third of
+  // the multiplications of P times each corner; on a minified volume, where a segment holds
+  // one or two samples, SegmentRows was a seventh of the engine's time. The rows it gives
+  // bound the segment's pixels either way: the scanner decides which pixels are in it.)
+  const glm::dvec4 origin = this->P[3] + double(c) * this->P[this->Principal];
+  const glm::dvec4& alongU = this->P[this->AxisU()];
+  const glm::dvec4& alongV = this->P[this->AxisV()];
+  const double us[2] = { u0, u1 }, vs[2] = { v0, v1 };
   const double margin = 1e-9;
   double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
   bool depthInside = true;
-  for (int corner = 0; corner < 4; ++corner)
+  for (const double v : vs)
   {
-    glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
-    q[a] = c;
-    q[au] = (corner & 1) ? u1 : u0;
-    q[av] = (corner & 2) ? v1 : v0;
-    const glm::dvec4 p = this->P * q;
-    if (!(p.w > 0.0))
+    const double ry = origin.y + v * alongV.y, rz = origin.z + v * alongV.z,
+                 rw = origin.w + v * alongV.w;
+    for (const double u : us)
     {
-      t0 = 0; // part of the segment is behind the eye
-      t1 = this->H;
-      return false;
+      const double w = rw + u * alongU.w;
+      if (!(w > 0.0))
+      {
+        t0 = 0; // part of the segment is behind the eye
+        t1 = this->H;
+        return false;
+      }
+      const double y = (ry + u * alongU.y) / w;
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+      depthInside = depthInside && std::abs((rz + u * alongU.z) / w) < 1.0 - margin;
     }
-    y0 = std::min(y0, p.y / p.w);
-    y1 = std::max(y1, p.y / p.w);
-    depthInside = depthInside && std::abs(p.z / p.w) < 1.0 - margin;
   }
   t0 = Floor(y0 - 0.5, 0, this->H);
   t1 = Floor(y1 + 1.5, 0, this->H);
