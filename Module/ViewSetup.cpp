@@ -33,6 +33,16 @@ int Floor(double x, int lo, int hi)
   return x >= hi ? hi : static_cast<int>(std::floor(x));
 }
 
+// ceil(x) clamped to [lo, hi]; hi for NaN.
+int Ceil(double x, int lo, int hi)
+{
+  return -Floor(-x, -hi, -lo);
+}
+
+// SegmentRows' margin, in pixels: far beyond the round-off of the corners' projections and of
+// the scanner's crossings (about 1e-13 pixels at image coordinates in the thousands).
+constexpr double RowMargin = 1e-3;
+
 } // namespace
 
 bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
@@ -193,8 +203,11 @@ bool ViewSetup::SegmentRows(
       depthInside = depthInside && std::abs((rz + u * alongU.z) / w) < 1.0 - margin;
     }
   }
-  t0 = Floor(y0 - 0.5, 0, this->H);
-  t1 = Floor(y1 + 1.5, 0, this->H);
+  // The rows whose centres t + 1/2 lie in [y0, y1], widened by RowMargin against round-off
+  // (more would add rows that the scanner finds empty: on a minified volume, where a segment
+  // spans three or four rows, a row more on each side doubled the rows scanned).
+  t0 = Ceil(y0 - 0.5 - RowMargin, 0, this->H);
+  t1 = Floor(y1 - 0.5 + RowMargin, -1, this->H - 1) + 1;
   return depthInside;
 }
 
