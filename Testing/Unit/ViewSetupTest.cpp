@@ -225,3 +225,81 @@ TEST(SegmentScanner, SegmentsTileTheSliceExactly)
     EXPECT_GT(assigned, 0);
   }
 }
+
+namespace
+{
+
+// Every row with a pixel of the segment (slice c, [u0, u1] x [v0, v1]) lies in SegmentRows'
+// [t0, t1), and the rows there are those whose centres lie in the projected span of the
+// segment's corners, widened by no more than a thousandth of a pixel.
+template <bool Perspective>
+void CheckSegmentRows(const ViewSetup& view, int width, int height, int c, double u0, double u1,
+  double v0, double v1, int& rowsWithPixels)
+{
+  int t0, t1;
+  const bool depthInside = view.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+  const SegmentScanner<Perspective> scanner(view.Slice(c), width, u0, u1, v0, v1, depthInside);
+  for (int t = 0; t < height; ++t)
+  {
+    int s0, s1;
+    scanner.Interval(t, s0, s1);
+    if (s0 < s1)
+    {
+      ++rowsWithPixels;
+      EXPECT_TRUE(t >= t0 && t < t1)
+        << "slice " << c << " row " << t << " has pixels, rows [" << t0 << ", " << t1 << ")";
+    }
+  }
+  double y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
+    q[view.Axis()] = c;
+    q[view.AxisU()] = corner & 1 ? u1 : u0;
+    q[view.AxisV()] = corner & 2 ? v1 : v0;
+    const glm::dvec4 p = view.IndexToDisplay() * q;
+    if (!(p.w > 0.0))
+      return; // behind the eye: every row
+    y0 = std::min(y0, p.y / p.w);
+    y1 = std::max(y1, p.y / p.w);
+  }
+  if (t0 < t1)
+  {
+    EXPECT_GE(t0 + 0.5, y0 - 1e-3 - 1e-9) << "slice " << c;
+    EXPECT_LE(t1 - 0.5, y1 + 1e-3 + 1e-9) << "slice " << c;
+  }
+}
+
+} // namespace
+
+// SegmentRows bounds a segment's rows tightly: minified and magnified views, parallel and
+// perspective, the eye near the volume, segments of whole and fractional voxels.
+TEST(ViewSetup, SegmentRowsHoldEveryRowOfTheSegmentAndNoMore)
+{
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> d(-1.0, 1.0), corner(0.0, 20.0), side(0.2, 8.0);
+  const Volume vol = BoxVolume({ 24, 20, 16 });
+  int rowsWithPixels = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const bool parallel = trial % 2 == 0;
+    // Small images minify (a pixel spans voxels); large ones magnify; a short distance
+    // brings the eye close.
+    const int size = trial % 4 < 2 ? 9 : 71;
+    const Camera cam = MakeCamera(
+      WorldCentre(vol), { d(rng), d(rng), d(rng) }, trial < 8 ? 14.0 : 45.0, parallel, size, size);
+    ViewSetup view;
+    ASSERT_TRUE(view.Compute(vol, cam));
+    for (int segment = 0; segment < 30; ++segment)
+    {
+      const int c = static_cast<int>(rng() % view.SliceCount());
+      const double u0 = corner(rng), v0 = corner(rng);
+      const double u1 = u0 + (segment % 3 ? side(rng) : 8.0), v1 = v0 + side(rng);
+      if (parallel)
+        CheckSegmentRows<false>(view, size, size, c, u0, u1, v0, v1, rowsWithPixels);
+      else
+        CheckSegmentRows<true>(view, size, size, c, u0, u1, v0, v1, rowsWithPixels);
+    }
+  }
+  EXPECT_GT(rowsWithPixels, 500);
+}
