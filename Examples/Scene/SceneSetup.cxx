@@ -340,7 +340,8 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(0.0, 0.0, 0.0);
-  renderer->AddVolume(volume);
+  if (volume)
+    renderer->AddVolume(volume);
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(offscreen ? 1 : 0);
   window->SetMultiSamples(0);

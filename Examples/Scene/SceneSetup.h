@@ -77,7 +77,7 @@ vtkSmartPointer<vtkImageData> MakePhantom(int shrink = 1);
 vtkSmartPointer<vtkImageData> MakePlates();
 
 /// A render window of the given size (offscreen when asked) with one renderer, black
-/// background, holding `volume`.
+/// background, holding `volume` (none when it is null).
 vtkSmartPointer<vtkRenderWindow> MakeWindow(
   vtkVolume* volume, int width, int height, bool offscreen);
 

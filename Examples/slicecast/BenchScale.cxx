@@ -83,8 +83,11 @@ vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error)
   return out;
 }
 
-// One mapper, thread count and shading on one volume, from a fresh mapper and window.
-ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade, int views)
+// One mapper, thread count and shading on one volume, from a fresh mapper, volume and camera,
+// in `window` (one window for the whole table: a window each, opened and closed one after
+// another, made Xlib's XOpenDisplay fail now and then under Xvfb, and VTK abort).
+ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind, int threads,
+  bool shade, int views)
 {
   ScaleRow row;
   row.Volume = v.Name;
@@ -101,8 +104,9 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
   volume->SetMapper(mapper);
   volume->SetProperty(MakeProperty(v.TransferFunction, true));
   volume->GetProperty()->SetShade(shade ? 1 : 0);
-  vtkSmartPointer<vtkRenderWindow> window = MakeWindow(volume, 512, 512, true);
   vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  renderer->AddVolume(volume);
+  renderer->SetActiveCamera(vtkSmartPointer<vtkCamera>::New());
   SetupCamera(renderer, volume, 30.0, 15.0, false);
   // The window's own start (its context, its buffers) before the volume is drawn.
   volume->VisibilityOff();
@@ -140,6 +144,8 @@ ScaleRow Measure(const ScaleVolume& v, MapperKind kind, int threads, bool shade,
   start = std::chrono::steady_clock::now();
   window->Render();
   row.EditMs = MillisecondsSince(start);
+  volume->ReleaseGraphicsResources(window);
+  renderer->RemoveVolume(volume);
   return row;
 }
 
@@ -167,15 +173,18 @@ int RunScaleTable(const BenchOptions& o)
   volumes.push_back({ named("CT head resampled", ct), ct, Preset::CTSkin });
   vtkSmartPointer<vtkImageData> phantom = MakePhantom(shrink);
   volumes.push_back({ named("phantom", phantom), phantom, Preset::PhantomSkin });
-  // A throw-away round on a small volume first: the first textured frame of a process
-  // allocates tens of MB of the OpenGL library's own, which would count against whichever
-  // mapper came first.
+  // A throw-away round on a small volume first, each mapper unshaded and shaded: the first
+  // textured frame of a process allocates tens of MB of the OpenGL library's own, and a
+  // mapper's first frame its image buffers (SliceCast's 512 x 512 floats, 4 MB), which would
+  // count against whichever row came first; later rows reuse what earlier ones freed.
+  vtkSmartPointer<vtkRenderWindow> window = MakeWindow(nullptr, 512, 512, true);
   {
     auto small = vtkSmartPointer<vtkImageData>::New();
     small->DeepCopy(MakePhantom(16));
     const ScaleVolume warm{ "warm-up", small, Preset::PhantomSkin };
-    for (MapperKind kind : { MapperKind::SliceCast, MapperKind::FixedPoint })
-      Measure(warm, kind, 1, true, 1);
+    for (bool shade : { false, true })
+      for (MapperKind kind : { MapperKind::SliceCast, MapperKind::FixedPoint })
+        Measure(window, warm, kind, 1, shade, 1);
   }
   std::ofstream jsonl(o.Output + "/scale.jsonl");
   std::vector<ScaleRow> rows;
@@ -184,7 +193,7 @@ int RunScaleTable(const BenchOptions& o)
       for (int threads : o.Threads)
         for (MapperKind kind : { MapperKind::SliceCast, MapperKind::FixedPoint })
         {
-          const ScaleRow r = Measure(v, kind, threads, shade, 6);
+          const ScaleRow r = Measure(window, v, kind, threads, shade, 6);
           rows.push_back(r);
           const nlohmann::ordered_json line = { { "volume", r.Volume }, { "mapper", r.Mapper },
             { "threads", r.Threads }, { "shade", r.Shade }, { "first_frame_ms", r.FirstMs },
