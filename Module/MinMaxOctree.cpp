@@ -199,4 +199,60 @@ void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptin
   }
 }
 
+void FlatNodes::Build(
+  const MinMaxOctree& dilated, const SolidNodes& solid, const FlatRangeTable& flat)
+{
+  // 1. AllFlat, leaves up: a leaf by its dilated range, a node when every child (those that
+  // exist: nodes at the far faces have fewer) is.
+  const int levels = dilated.LevelCount();
+  this->Dims.assign(levels, { 0, 0, 0 });
+  this->Bits.assign(levels, {});
+  for (int l = 0; l < levels; ++l)
+  {
+    const std::array<int, 3>& d = dilated.LevelDimensions(l);
+    this->Dims[l] = d;
+    this->Bits[l].resize(std::size_t(d[0]) * d[1] * d[2]);
+    for (int k = 0; k < d[2]; ++k)
+      for (int j = 0; j < d[1]; ++j)
+        for (int i = 0; i < d[0]; ++i)
+        {
+          bool all = true;
+          if (l == 0)
+          {
+            const EntryRange& r = dilated.Node(0, i, j, k);
+            all = flat.IsFlat(r.Lo, r.Hi);
+          }
+          else
+          {
+            const std::array<int, 3>& c = this->Dims[l - 1];
+            for (int z = 2 * k; all && z < std::min(2 * k + 2, c[2]); ++z)
+              for (int y = 2 * j; all && y < std::min(2 * j + 2, c[1]); ++y)
+                for (int x = 2 * i; all && x < std::min(2 * i + 2, c[0]); ++x)
+                  all = this->AllFlat(l - 1, x, y, z);
+          }
+          this->Flags(l, i, j, k) = all ? AllBit : 0;
+        }
+  }
+  // 2. LeafSampledFlat: AllFlat of each leaf's block, the largest solid node of at most
+  // SolidBlockSize voxels above it (a solid node's children are solid), or the leaf itself.
+  int top = 0; // the highest level whose nodes may be rendered as blocks
+  while (top + 1 < levels && dilated.NodeSize(top + 1) <= SolidBlockSize)
+    ++top;
+  const std::array<int, 3>& leaves = this->Dims[0];
+  for (int k = 0; k < leaves[2]; ++k)
+    for (int j = 0; j < leaves[1]; ++j)
+      for (int i = 0; i < leaves[0]; ++i)
+      {
+        bool sampledFlat = this->AllFlat(0, i, j, k);
+        for (int l = top; l > 0; --l)
+          if (solid.IsSolid(l, i >> l, j >> l, k >> l))
+          {
+            sampledFlat = this->AllFlat(l, i >> l, j >> l, k >> l);
+            break;
+          }
+        if (sampledFlat)
+          this->Flags(0, i, j, k) |= SampledBit;
+      }
+}
+
 } // namespace slicecast
