@@ -225,16 +225,32 @@ public:
     auto classified = [&](int e, const float* alphas, int i) {
       return Perspective ? Premultiplied(table, e, alphas[i]) : table.Corrected[e];
     };
-    // Which pixels of the row meet slice c - dir at all (WholeSliceInterval, SliceRows): the
-    // calls stay on slice c, its rows one after another.
+    // Which pixels of the row meet slice c - dir at all (WholeSliceInterval): that slice's
+    // scanner kept while the calls stay on slice c (its rows come one after another), each
+    // row's interval found once, when needed.
     auto meetsEarlier = [&](int s) {
       if (this->Settings.Crop.On)
         return MemberOfSlice<Perspective>(view, this->Resampler.LastOfU(),
           this->Resampler.LastOfV(), this->F.Planes, this->Settings.Crop, c - dir, t, s);
-      int s0, s1;
-      this->Earlier.Interval(view, this->Resampler.LastOfU(), this->Resampler.LastOfV(),
-        this->F.Planes, c - dir, t, s0, s1);
-      return s >= s0 && s < s1;
+      EarlierSlice& known = this->Earlier;
+      if (known.Slice != c - dir)
+      {
+        known.Slice = c - dir;
+        known.Row = -1;
+        if (previousExists)
+          known.Scanner.emplace(WholeSliceScanner<Perspective>(
+            view, this->Resampler.LastOfU(), this->Resampler.LastOfV(), this->F.Planes, c - dir));
+        else
+          known.Scanner.reset();
+      }
+      if (known.Row != t)
+      {
+        known.Row = t;
+        known.S0 = known.S1 = 0;
+        if (known.Scanner)
+          known.Scanner->Interval(t, known.S0, known.S1);
+      }
+      return s >= known.S0 && s < known.S1;
     };
     if constexpr (Segments)
     {
@@ -556,7 +572,11 @@ private:
   const CorrectMeansRunFunction CorrectMeans;
   // Between: the whole of slice Slice's scanner (none outside the volume), and the pixels
   // [S0, S1) of its row Row (WholeSliceInterval), the last found.
-  SliceRows<Perspective> Earlier;
+  struct EarlierSlice
+  {
+    int Slice = INT_MIN, Row = -1, S0 = 0, S1 = 0;
+    std::optional<SegmentScanner<Perspective>> Scanner;
+  } Earlier;
   const IntensityProjection Projection;
   // Maximum and minimum: space leaping and closing by channel 0's entries (not for several
   // independent components, each of which has its own extreme).

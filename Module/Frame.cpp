@@ -192,31 +192,11 @@ bool Frame::Prepare(const VolumeScene& scene, const Camera& camera, const Render
     if (this->BetweenSlices())
       this->PixelSamples.resize(this->PixelUnits.size());
   }
-
-  // 4. Adaptive sampling: the frame of the flat blocks, one sample per slice.
-  this->Flatness = nullptr;
-  if (settings.AdaptiveSamples && this->SamplesPerSlice > 1 && !this->PreIntegrated &&
-    channels == 1 && settings.Blend == BlendMode::Composite &&
-    scene.Transfer().GradientOpacity.empty() && !settings.Crop.On)
-  {
-    RenderSettings one = settings;
-    one.SampleDistance = 0.0;
-    one.HalfwaySamples = false;
-    one.MidSlices = false;
-    one.SliceStride = 1;
-    one.AdaptiveSamples = false;
-    if (!this->Flat)
-      this->Flat = std::make_unique<Frame>();
-    if (this->Flat->Prepare(scene, camera, one))
-      this->Flatness = &scene.Flatness(settings.FlatTolerance);
-  }
   return true;
 }
 
 void Frame::ComputePixelUnits(int t0, int t1)
 {
-  if (this->Flatness)
-    this->Flat->ComputePixelUnits(t0, t1);
   const int w = this->View.Width();
   const bool between = this->BetweenSlices();
   const double distance = this->SampleDistance > 0.0 ? this->SampleDistance : HUGE_VAL;

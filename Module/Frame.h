@@ -63,12 +63,6 @@ public:
   /// Whether samples are taken between slices (SamplesPerSlice above 1), or the samples on
   /// slices need the slice before them (PreIntegrated).
   bool BetweenSlices() const { return this->SamplesPerSlice > 1 || this->PreIntegrated; }
-  /// Adaptive sampling (RenderSettings::AdaptiveSamples, where it applies): the frame that
-  /// flat blocks are sampled with, one sample per slice, with its own tables and pixel units
-  /// (prepared from the same scene and camera, so its view is this one's), and which blocks
-  /// are flat (the scene's FlatNodes). Flatness is null where it does not apply.
-  std::unique_ptr<Frame> Flat;
-  const FlatNodes* Flatness = nullptr;
   /// The largest data-space distance between consecutive slices along a ray of the view.
   double LargestSpacing = 1.0;
   int Threads = 1; // RenderSettings::Threads resolved (ResolveThreadCount)

@@ -5,7 +5,7 @@
 namespace slicecast
 {
 
-const std::array<FrameCounters::Field, 16> FrameCounters::Fields = { {
+const std::array<FrameCounters::Field, 15> FrameCounters::Fields = { {
   { "nodes_visited", &FrameCounters::NodesVisited },
   { "skipped_empty", &FrameCounters::NodesSkippedEmpty },
   { "skipped_opaque", &FrameCounters::NodesSkippedOpaque },
@@ -14,7 +14,6 @@ const std::array<FrameCounters::Field, 16> FrameCounters::Fields = { {
   { "clipped", &FrameCounters::NodesClipped },
   { "range_queries", &FrameCounters::RangeQueries },
   { "leaves", &FrameCounters::LeavesRendered },
-  { "flat_blocks", &FrameCounters::FlatBlocks },
   { "slice_segments", &FrameCounters::SliceSegments },
   { "scanlines", &FrameCounters::Scanlines },
   { "scanlines_opaque", &FrameCounters::ScanlinesOpaque },
@@ -25,7 +24,7 @@ const std::array<FrameCounters::Field, 16> FrameCounters::Fields = { {
 } };
 // A counter added to the struct but not to the list would be neither summed nor reported.
 static_assert(
-  sizeof(FrameCounters) == 16 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
+  sizeof(FrameCounters) == 15 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
 
 std::string FrameCounters::ToString() const
 {

@@ -21,7 +21,6 @@ struct FrameCounters
   std::uint64_t NodesClipped = 0;          // wholly outside a clipping plane or the cropped regions
   std::uint64_t RangeQueries = 0;          // 2D range-tree queries
   std::uint64_t LeavesRendered = 0;        // leaves, or solid nodes rendered as one block
-  std::uint64_t FlatBlocks = 0; // of those, flat ones: no samples between slices (adaptive)
   std::uint64_t SliceSegments = 0;
   std::uint64_t Scanlines = 0;          // rows of slice segments with at least one pixel
   std::uint64_t ScanlinesOpaque = 0;    // of those, rows whose pixels were all opaque already
@@ -37,7 +36,7 @@ struct FrameCounters
     const char* Name;
     std::uint64_t FrameCounters::*Member;
   };
-  static const std::array<Field, 16> Fields;
+  static const std::array<Field, 15> Fields;
 
   /// "name=value" for every field, separated by spaces.
   std::string ToString() const;

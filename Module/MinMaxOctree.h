@@ -63,16 +63,10 @@ private:
   std::vector<Level> Levels;
 };
 
-/// Solid nodes of up to this many voxels a side are rendered as one block (SolidNodes). On the
-/// CT head at 512x512 (leaves of 8) this cut the scanlines of a frame from 408 k to 292 k and
-/// the time by about a tenth; 64 saved few more scanlines and lost range-tree culling, and
-/// leaves of 4 with blocks of 16 to 64 were no faster.
-constexpr int SolidBlockSize = 32;
-
 /// The octree nodes none of whose leaves is transparent, for one transfer function. The
 /// renderer would visit and render every leaf of such a node, so it may render the node's box
-/// as one block instead (up to SolidBlockSize): the same samples in the same order along each
-/// ray, in fewer and longer scanlines.
+/// as one block instead: the same samples in the same order along each ray, in fewer and
+/// longer scanlines.
 ///
 /// Memory layout: per level of the octree, one byte per node in the octree's order (x
 /// fastest). Rebuilt when the transfer function changes, in O(nodes).
@@ -89,44 +83,6 @@ public:
 private:
   std::vector<std::array<int, 3>> Dims;
   std::vector<std::vector<std::uint8_t>> Solid;
-};
-
-/// Adaptive sampling (RenderSettings::FlatTolerance): which blocks the traversal samples
-/// without samples between slices. A leaf is flat when the transfer function is flat
-/// (FlatRangeTable) over its dilated range, which bounds every sample its slices take, those
-/// between slices included. The traversal renders a block, a leaf or a solid node
-/// (SolidNodes, at most SolidBlockSize voxels a side), as flat when every leaf in it is
-/// (AllFlat); so a leaf is sampled as flat (LeafSampledFlat, what the per-ray reference asks)
-/// when every leaf of its block is: the largest solid node of at most SolidBlockSize voxels
-/// that holds it, or the leaf alone. Solid blocks stay whole, their leaves flat or not.
-///
-/// Memory layout: per level of the octree, one byte per node in the octree's order (x
-/// fastest): bit 0 AllFlat, and at level 0 bit 1 LeafSampledFlat. Rebuilt when the transfer
-/// function changes, in O(nodes).
-class FlatNodes
-{
-public:
-  void Build(const MinMaxOctree& dilated, const SolidNodes& solid, const FlatRangeTable& flat);
-  bool AllFlat(int level, int i, int j, int k) const
-  {
-    return this->Flags(level, i, j, k) & AllBit;
-  }
-  bool LeafSampledFlat(int i, int j, int k) const { return this->Flags(0, i, j, k) & SampledBit; }
-
-private:
-  static constexpr std::uint8_t AllBit = 1, SampledBit = 2;
-  std::uint8_t Flags(int level, int i, int j, int k) const
-  {
-    const std::array<int, 3>& d = this->Dims[level];
-    return this->Bits[level][(std::size_t(k) * d[1] + j) * d[0] + i];
-  }
-  std::uint8_t& Flags(int level, int i, int j, int k)
-  {
-    const std::array<int, 3>& d = this->Dims[level];
-    return this->Bits[level][(std::size_t(k) * d[1] + j) * d[0] + i];
-  }
-  std::vector<std::array<int, 3>> Dims;
-  std::vector<std::vector<std::uint8_t>> Bits;
 };
 
 } // namespace slicecast

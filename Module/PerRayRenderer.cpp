@@ -5,7 +5,6 @@
 #include "SegmentScanner.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <type_traits>
 
@@ -13,48 +12,6 @@ namespace slicecast
 {
 namespace
 {
-
-// Adaptive sampling: whether the ray of pixel (s, t), which meets slice c, meets it in a leaf
-// sampled as flat (FlatNodes::LeafSampledFlat) of leaves of `leaf` voxels: the leaf whose slice
-// segment holds the pixel as the traversal's SegmentScanner decides it, among the leaves
-// around the ray's point on the slice. Its rectangle's edges are the forms the traversal's blocks
-// share with their neighbours (the depth and clipping conditions, which the pixel meets already,
-// left out).
-template <bool Perspective>
-bool InFlatLeaf(const ViewSetup& view, const FlatNodes& flat, const std::array<int, 3>& dims,
-  int leaf, int c, int t, int s)
-{
-  const int a = view.Axis(), au = view.AxisU(), av = view.AxisV();
-  const int lastU = dims[au] - 1, lastV = dims[av] - 1;
-  const int leavesU = (lastU + leaf - 1) / leaf, leavesV = (lastV + leaf - 1) / leaf;
-  float u, v;
-  RowPoints(view.Slice(c), t, Perspective).At<Perspective>(s, u, v);
-  auto near = [leaf](float x, int count) {
-    return std::isfinite(x) ? static_cast<int>(std::clamp(std::floor(x / leaf), 0.0f, count - 1.0f))
-                            : 0;
-  };
-  const int ci = near(u, leavesU), cj = near(v, leavesV);
-  for (int di : { 0, -1, 1 })
-    for (int dj : { 0, -1, 1 })
-    {
-      const int i = ci + di, j = cj + dj;
-      if (i < 0 || i >= leavesU || j < 0 || j >= leavesV)
-        continue;
-      const SegmentScanner<Perspective> scanner(view.Slice(c), view.Width(), i * leaf,
-        std::min(i * leaf + leaf, lastU), j * leaf, std::min(j * leaf + leaf, lastV), true);
-      int s0, s1;
-      scanner.Interval(t, s0, s1);
-      if (s >= s0 && s < s1)
-      {
-        int index[3];
-        index[a] = c / leaf;
-        index[au] = i;
-        index[av] = j;
-        return flat.LeafSampledFlat(index[0], index[1], index[2]);
-      }
-    }
-  return false;
-}
 
 template <class T, Interpolation I, bool Perspective>
 void WalkRays(
@@ -191,14 +148,6 @@ void WalkRays(
         const bool meetsEarlier = (perSlice > 1 || segments) &&
           MemberOfSlice<Perspective>(
             view, resampler.LastOfU(), resampler.LastOfV(), planes, settings.Crop, c - dir, t, s);
-        // Adaptive sampling: a ray that meets slice c - dir takes one sample for the spacing
-        // in a flat leaf, classified for it; one that does not samples as without.
-        const bool flat = frame.Flatness && meetsEarlier &&
-          InFlatLeaf<Perspective>(
-            view, *frame.Flatness, volume.Dimensions, scene.Octree().LeafSize(), c, t, s);
-        const ClassificationTable& sampleTable = flat ? frame.Flat->Table : table;
-        const float sampleUnits = Perspective && flat ? frame.Flat->PixelUnits[p] : units;
-        const int samples = flat ? 1 : perSlice;
         int front = -1;
         if (segments && meetsEarlier)
         {
@@ -209,7 +158,7 @@ void WalkRays(
         auto add = [&](int e, const LightFactors* lit) {
           if (!segments)
             return AccumulateSample<Perspective>(
-              sampleTable, e, sampleUnits, lit, pixel, terminate, threshold, transparent);
+              table, e, units, lit, pixel, terminate, threshold, transparent);
           const int from = front;
           front = e;
           return e >= 0 &&
@@ -219,14 +168,14 @@ void WalkRays(
         };
         // Between slices: the samples back to slice c - dir, nearest it first, trilinear at
         // their own points.
-        if (samples > 1 && meetsEarlier)
+        if (perSlice > 1 && meetsEarlier)
         {
           const RowPoints from(view.Slice(c - dir), t, Perspective),
             to(view.Slice(c), t, Perspective);
           const std::ptrdiff_t earlier = (c - dir) * volume.Stride(a), later = c * volume.Stride(a);
-          for (int j = 1; j < samples; ++j)
+          for (int j = 1; j < perSlice; ++j)
           {
-            const float w = BetweenWeight(j, samples);
+            const float w = BetweenWeight(j, perSlice);
             float u, v;
             BetweenPoint<Perspective>(from, to, s, w, u, v);
             const LightFactors between = light.IsOn()

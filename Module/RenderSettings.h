@@ -67,18 +67,6 @@ struct RenderSettings
   /// half of SampleDistance) or SampleDistance is 0.
   bool HalfwaySamples = false;
   static constexpr double HalfwayFrom = 0.6;
-  /// Adaptive sampling: leave out the samples between slices in the octree's leaves over
-  /// whose range of values the transfer function is flat, its opacity per unit distance and
-  /// its premultiplied colour each varying by at most FlatTolerance (FlatRangeTable over the
-  /// dilated octree's leaves, FlatNodes). There a sample between two slices adds about what
-  /// the slice sample's wider spacing adds instead; where the function is steep, at the
-  /// edges of structures, the leaves keep them. The per-ray reference decides leaf by leaf as
-  /// the traversal does. Applies to composite frames of one component that sample between
-  /// slices (Frame::SamplesPerSlice above 1), not pre-integrated, without gradient opacity
-  /// (which makes opacity follow the gradient, not the value) and without cropping.
-  bool AdaptiveSamples = false;
-  static constexpr float DefaultFlatTolerance = 0.01f;
-  float FlatTolerance = DefaultFlatTolerance;
   /// At least two samples per slice spacing (the one halfway between slices): the effect of a
   /// SampleDistance of half the spacing, whatever SampleDistance says. Less aliasing of steep
   /// transfer functions and thin structures seen edge-on, for twice the samples.

@@ -10,12 +10,9 @@
 #include "SliceResampler.h"
 #include "ViewSetup.h"
 
-#include <climits>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <type_traits>
-#include <vector>
 
 namespace slicecast
 {
@@ -156,42 +153,6 @@ bool WholeSliceInterval(const ViewSetup& view, int lastU, int lastV,
   WholeSliceScanner<Perspective>(view, lastU, lastV, planes, c).Interval(t, s0, s1);
   return true;
 }
-
-/// The pixels of rows of one slice whose rays meet it (WholeSliceInterval), for callers that
-/// ask row after row: the slice's scanner kept while the slice stays the same, each row's
-/// interval found once.
-template <bool Perspective>
-class SliceRows
-{
-public:
-  /// [s0, s1) of row t on slice c (empty for a slice outside the volume).
-  void Interval(const ViewSetup& view, int lastU, int lastV, const std::vector<glm::dvec4>& planes,
-    int c, int t, int& s0, int& s1)
-  {
-    if (this->Slice != c)
-    {
-      this->Slice = c;
-      this->Row = -1;
-      if (c >= 0 && c < view.SliceCount())
-        this->Scanner.emplace(WholeSliceScanner<Perspective>(view, lastU, lastV, planes, c));
-      else
-        this->Scanner.reset();
-    }
-    if (this->Row != t)
-    {
-      this->Row = t;
-      this->S0 = this->S1 = 0;
-      if (this->Scanner)
-        this->Scanner->Interval(t, this->S0, this->S1);
-    }
-    s0 = this->S0;
-    s1 = this->S1;
-  }
-
-private:
-  int Slice = INT_MIN, Row = -1, S0 = 0, S1 = 0;
-  std::optional<SegmentScanner<Perspective>> Scanner;
-};
 
 /// Whether the ray of pixel (s, t) meets slice c inside the clipping planes and a drawn
 /// cropping region: the whole slice's SegmentScanner interval, or with cropping the union of

@@ -1,9 +1,7 @@
 #include "TransferFunction.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <deque>
 
 namespace slicecast
 {
@@ -14,65 +12,6 @@ void OpacityRangeTable::Build(const TransferFunction& tf)
   for (std::size_t i = 0; i < tf.Opacity.size(); ++i)
   {
     this->VisibleBefore[i + 1] = this->VisibleBefore[i] + (tf.Opacity[i] > 0.0f ? 1 : 0);
-  }
-}
-
-void FlatRangeTable::Build(const TransferFunction& tf, float tolerance, double distance)
-{
-  // The four quantities per entry, and two pointers over the entries: for each lo the window
-  // [lo, hi] grows while every quantity's maximum less minimum stays within the tolerance,
-  // the extremes kept in monotone queues of entry indices.
-  const int n = tf.Size();
-  const float units = static_cast<float>(distance / tf.UnitDistance);
-  std::vector<float> opacity(n);
-  for (int e = 0; e < n; ++e)
-  {
-    const float alpha = std::clamp(tf.Opacity[e], 0.0f, 1.0f);
-    opacity[e] = alpha > 0.0f ? 1.0f - std::pow(1.0f - alpha, units) : 0.0f;
-  }
-  auto quantity = [&](
-                    int q, int e) { return q == 0 ? opacity[e] : opacity[e] * tf.Color[e][q - 1]; };
-  this->FlatUntil.assign(n, 0);
-  this->Built = tolerance;
-  std::array<std::deque<int>, 4> highest, lowest;
-  int hi = -1; // the window is [lo, hi]
-  auto fits = [&](int e) {
-    for (int q = 0; q < 4; ++q)
-    {
-      const float x = quantity(q, e);
-      const float top = highest[q].empty() ? x : std::max(x, quantity(q, highest[q].front()));
-      const float bottom = lowest[q].empty() ? x : std::min(x, quantity(q, lowest[q].front()));
-      if (top - bottom > tolerance)
-        return false;
-    }
-    return true;
-  };
-  for (int lo = 0; lo < n; ++lo)
-  {
-    for (int q = 0; q < 4; ++q)
-    {
-      while (!highest[q].empty() && highest[q].front() < lo)
-        highest[q].pop_front();
-      while (!lowest[q].empty() && lowest[q].front() < lo)
-        lowest[q].pop_front();
-    }
-    if (hi < lo)
-      hi = lo - 1;
-    while (hi + 1 < n && fits(hi + 1))
-    {
-      ++hi;
-      for (int q = 0; q < 4; ++q)
-      {
-        const float x = quantity(q, hi);
-        while (!highest[q].empty() && quantity(q, highest[q].back()) <= x)
-          highest[q].pop_back();
-        highest[q].push_back(hi);
-        while (!lowest[q].empty() && quantity(q, lowest[q].back()) >= x)
-          lowest[q].pop_back();
-        lowest[q].push_back(hi);
-      }
-    }
-    this->FlatUntil[lo] = std::max(hi, lo);
   }
 }
 

@@ -45,25 +45,6 @@ private:
   std::vector<int> VisibleBefore;
 };
 
-/// Answers "does the transfer function stay within `tolerance` over every entry in [lo, hi]?"
-/// in O(1), for adaptive sampling (RenderSettings::FlatTolerance): per entry, the last entry
-/// up to which the opacity over `distance` data units (the volume's finest voxel spacing, so
-/// that the answer does not depend on ScalarOpacityUnitDistance) and the premultiplied colour
-/// (that opacity times each colour channel) each vary by at most the tolerance. Built in
-/// O(entries) with a sliding window's minima and maxima; rebuilt when the transfer function
-/// changes.
-class FlatRangeTable
-{
-public:
-  void Build(const TransferFunction& tf, float tolerance, double distance = 1.0);
-  bool IsFlat(int lo, int hi) const { return hi <= this->FlatUntil[lo]; }
-  float Tolerance() const { return this->Built; }
-
-private:
-  std::vector<int> FlatUntil; // Size() long; FlatUntil[lo] >= lo
-  float Built = -1.0f;        // the tolerance it was built with (-1: not built)
-};
-
 /// What a sample of one table entry adds to a ray, for one sample spacing: premultiplied
 /// colour and opacity corrected as alpha' = 1 - (1 - alpha)^(spacing / unit distance).
 /// For perspective views the spacing differs from ray to ray, so the table keeps

@@ -66,7 +66,6 @@ public:
                                                    : SamplePath::Plain)
     , Stride(frame.SlicesPerSample)
     , Compose(scene, settings, frame, rays, band, Resampler, Lookup, Leaping)
-    , Flatness(frame.Flatness)
     , Progress(progress)
     , Reporting(progress.Reporting())
     , Caller(caller)
@@ -79,10 +78,6 @@ public:
       this->Offsets[k] = scene.ChannelVolume(k).Component - scene.GetVolume().Component;
       this->MaxOffset = std::max(this->MaxOffset, this->Offsets[k]);
     }
-    // Adaptive sampling: flat blocks are composited with the frame of one sample per slice.
-    if (this->Flatness)
-      this->ComposeFlat.emplace(
-        scene, settings, *frame.Flat, rays, band, this->Resampler, this->Lookup, Leaping);
   }
 
   void Run()
@@ -160,17 +155,14 @@ private:
       ++count.NodesSkippedIntensity;
       return;
     }
-    // A leaf, or a node of solid leaves small enough to render as one block
-    // (SolidBlockSize). (Rendering minified non-solid nodes whole, to save the per-segment
-    // work of their children, took more time in transparent samples than it saved on the
-    // phantom.) (Not for maximum and minimum intensity, whose skipping needs the finer nodes.)
-    // With adaptive sampling the block is flat when all its leaves are (FlatNodes).
+    // A leaf, or a node of solid leaves small enough to render as one block (MaxBlock).
+    // (Rendering minified non-solid nodes whole, to save the per-segment work of their
+    // children, took more time in transparent samples than it saved on the phantom.)
+    // (Not for maximum and minimum intensity, whose skipping needs the finer nodes.)
     if (level == 0 ||
-      (!this->Projection.IsExtreme() && size <= SolidBlockSize &&
+      (!this->Projection.IsExtreme() && size <= MaxBlock &&
         this->Scene.Solid().IsSolid(level, i, j, k)))
     {
-      this->InFlatBlock = this->Flatness && this->Flatness->AllFlat(level, i, j, k);
-      this->B.Count.FlatBlocks += this->InFlatBlock;
       this->RenderBlock(lo, size);
       return;
     }
@@ -399,8 +391,6 @@ private:
     const bool saturate = this->Settings.Blend != BlendMode::Average;
     const bool closing =
       (this->Settings.EarlyTermination && saturate) || this->Settings.DepthLimits;
-    // A flat block's runs go to FlatRun (adaptive sampling).
-    const bool flat = this->InFlatBlock;
     RunSamples& samples = this->Compose.Samples;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->F.Planes, c));
@@ -426,11 +416,6 @@ private:
         for (int first = s; first < end; first += RunSamples::Chunk)
         {
           const int n = std::min(RunSamples::Chunk, end - first);
-          if (flat)
-          {
-            this->FlatRun(c, dir, t, first, n, plane, points, pixels, bandRow, sampleRun);
-            continue;
-          }
           switch (this->Path)
           {
             case SamplePath::Plain:
@@ -468,39 +453,6 @@ private:
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
     }
-  }
-
-  // Adaptive sampling: pixels [first, first + n) of row t in a flat block. The rays that meet
-  // slice c - dir take one sample for the spacing, classified by the flat frame; the others,
-  // which enter the volume (or its part inside the clipping planes) after that slice, sample
-  // as the frame does, their first sample standing for its share of the spacing, as without
-  // adaptive sampling: so rays that enter a flat region through the volume's faces gain no
-  // opacity there.
-  void FlatRun(int c, int dir, int t, int first, int n, const T* plane, const RowPoints& points,
-    glm::vec4* pixels, int bandRow, SampleRunFunction<T, I, Perspective> sampleRun)
-  {
-    int e0, e1;
-    this->Earlier.Interval(this->View, this->Resampler.LastOfU(), this->Resampler.LastOfV(),
-      this->F.Planes, c - dir, t, e0, e1);
-    const int end = first + n;
-    const int a = std::clamp(e0, first, end), b = std::clamp(e1, a, end);
-    const std::size_t row = std::size_t(t) * this->View.Width();
-    const bool lit = this->F.Light.IsOn();
-    auto part = [&](Compositors<T, I, Perspective>& compose, const Frame& frame, int from, int to) {
-      if (from >= to)
-        return;
-      sampleRun(this->Resampler, this->Lookup, plane, points, from, to - from,
-        compose.Samples.Entries, nullptr);
-      const float* units = Perspective ? &frame.PixelUnits[row] : nullptr;
-      if (lit)
-        compose.template Composite<true>(
-          from, to - from, pixels, units, bandRow, points, c * this->SliceStride);
-      else
-        compose.template Composite<false>(from, to - from, pixels, units, bandRow, points, 0);
-    };
-    part(this->Compose, this->F, first, a);
-    part(*this->ComposeFlat, *this->F.Flat, a, b);
-    part(this->Compose, this->F, b, end);
   }
 
   // The compositor of samples between slices for the frame: lit or not, pre-integrated or
@@ -557,6 +509,12 @@ private:
         samples.ChannelEntries[k - 1], samples.ChannelValues[k - 1]);
   }
 
+  // Solid nodes of up to this many voxels a side are rendered as one block. On the CT head at
+  // 512x512 (leaves of 8) this cut the scanlines of a frame from 408 k to 292 k and the time
+  // by about a tenth; 64 saved few more scanlines and lost range-tree culling, and leaves of
+  // 4 with blocks of 16 to 64 were no faster.
+  static constexpr int MaxBlock = 32;
+
   // Several components: channels 1 ..'s lookups and offsets.
   std::vector<EntryLookup> Lookups;
   std::ptrdiff_t Offsets[4] = { 0, 0, 0, 0 };
@@ -601,13 +559,6 @@ private:
   const int Stride; // slices per sample (Frame::SlicesPerSample)
   // The run's samples and what they do to their pixels.
   Compositors<T, I, Perspective> Compose;
-  // Adaptive sampling (Frame::Flatness, null without): which nodes are flat, the compositor
-  // of the flat frame, whether the block being rendered is flat, and which pixels of a row
-  // meet the slice before its slice (FlatRun).
-  const FlatNodes* Flatness;
-  std::optional<Compositors<T, I, Perspective>> ComposeFlat;
-  bool InFlatBlock = false;
-  SliceRows<Perspective> Earlier;
 
   // Progress and abort between nodes (RenderSettings::Progress). The walk's position in its
   // band: each node stands for an eighth of its parent's share, whether it is rendered or

@@ -1,7 +1,6 @@
 #include "VolumeScene.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace slicecast
 {
@@ -21,10 +20,6 @@ bool VolumeScene::SetVolume(
     const std::lock_guard<std::mutex> lock(this->GradientLock);
     this->Field = GradientField{};
     this->ChannelFields = {};
-  }
-  {
-    const std::lock_guard<std::mutex> lock(this->FlatLock);
-    this->FlatRanges = FlatRangeTable{};
   }
   auto fail = [&](const char* reason) {
     if (why)
@@ -103,23 +98,6 @@ const MinMaxOctree& VolumeScene::DilatedOctree() const
     this->WideBuilt = true;
   }
   return this->WideTree;
-}
-
-const FlatNodes& VolumeScene::Flatness(float tolerance) const
-{
-  const MinMaxOctree& dilated = this->DilatedOctree();
-  const std::lock_guard<std::mutex> lock(this->FlatLock);
-  if (this->FlatRanges.Tolerance() != tolerance)
-  {
-    // Opacities over the finest voxel spacing.
-    double finest = HUGE_VAL;
-    for (int a = 0; a < 3; ++a)
-      finest = std::min(finest, glm::length(glm::dvec3(this->Data.IndexToData[a])));
-    this->FlatRanges.Build(
-      this->Function, tolerance, std::isfinite(finest) && finest > 0.0 ? finest : 1.0);
-    this->Flats.Build(dilated, this->Solids, this->FlatRanges);
-  }
-  return this->Flats;
 }
 
 const GradientField& VolumeScene::ChannelGradients(int k, int threads) const
@@ -252,10 +230,6 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
   }
   this->Empty.Build(tf);
   this->Solids.Build(this->Tree, this->Empty);
-  {
-    const std::lock_guard<std::mutex> lock(this->FlatLock);
-    this->FlatRanges = FlatRangeTable{};
-  }
   return true;
 }
 

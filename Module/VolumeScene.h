@@ -111,11 +111,6 @@ public:
   const GradientField& ChannelGradients(int k, int threads = 1) const;
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
-  /// Adaptive sampling: per node of the dilated octree, whether the transfer function is flat
-  /// within `tolerance` over its leaves' ranges (FlatNodes). Built on first use, under a lock,
-  /// with the dilated octree, and kept until the transfer function, the volume or the
-  /// tolerance changes.
-  const FlatNodes& Flatness(float tolerance) const;
   const SolidNodes& Solid() const { return this->Solids; }
 
 private:
@@ -136,9 +131,6 @@ private:
   TransferFunction Function;
   OpacityRangeTable Empty;
   SolidNodes Solids;
-  mutable std::mutex FlatLock;
-  mutable FlatRangeTable FlatRanges; // not built (Tolerance() -1) until Flatness is asked
-  mutable FlatNodes Flats;
   struct Channel
   {
     Volume View;

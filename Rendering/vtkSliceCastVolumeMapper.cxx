@@ -669,8 +669,6 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   settings.MidSlices = this->MidSlices && !interactive;
   settings.HalfwaySamples = !interactive;
   settings.PreIntegrate = this->PreIntegration != 0;
-  settings.AdaptiveSamples = this->AdaptiveSampling && !interactive;
-  settings.FlatTolerance = static_cast<float>(this->AdaptiveTolerance);
   settings.Light = ToLighting(ren, cam, property);
   for (int k = 1; k < 4; ++k) // independent components' own materials
     settings.ChannelMaterials[k - 1] = glm::dvec4(property->GetAmbient(k), property->GetDiffuse(k),
@@ -1025,8 +1023,6 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FixedPointNearest: " << (this->FixedPointNearest ? "On" : "Off") << "\n";
   os << indent << "MidSlices: " << (this->MidSlices ? "On" : "Off") << "\n";
   os << indent << "PreIntegration: " << (this->PreIntegration ? "On" : "Off") << "\n";
-  os << indent << "AdaptiveSampling: " << (this->AdaptiveSampling ? "On" : "Off") << "\n";
-  os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
   os << indent
      << "IntermixIntersectingGeometry: " << (this->IntermixIntersectingGeometry ? "On" : "Off")
      << "\n";

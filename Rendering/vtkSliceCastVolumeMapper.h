@@ -265,23 +265,6 @@ public:
 
   ///@{
   /**
-   * Adaptive sampling, off by default: in still frames that sample between slices (the
-   * slices lie further apart along the rays than SampleDistance, or nearly as far), leave out
-   * the samples between slices in the octree's leaves over whose range of values the
-   * transfer function is flat (opacity per unit distance and premultiplied colour each
-   * varying by at most AdaptiveTolerance, default 0.01); leaves where it is steep, at the
-   * edges of structures, keep them. Composite blending of one component, without gradient
-   * opacity and without cropping; ignored otherwise.
-   */
-  vtkSetMacro(AdaptiveSampling, vtkTypeBool);
-  vtkGetMacro(AdaptiveSampling, vtkTypeBool);
-  vtkBooleanMacro(AdaptiveSampling, vtkTypeBool);
-  vtkSetClampMacro(AdaptiveTolerance, double, 0.0, 1.0);
-  vtkGetMacro(AdaptiveTolerance, double);
-  ///@}
-
-  ///@{
-  /**
    * Image sample distance, as in vtkFixedPointVolumeRayCastMapper: the image is computed
    * at (viewport size / ImageSampleDistance) pixels and stretched over the viewport.
    * Default 1.
@@ -428,8 +411,6 @@ protected:
   vtkTypeBool FixedPointNearest = 1;
   vtkTypeBool MidSlices = 0;
   vtkTypeBool PreIntegration = 0;
-  vtkTypeBool AdaptiveSampling = 0;
-  double AdaptiveTolerance = 0.01; // RenderSettings::DefaultFlatTolerance
   vtkTypeBool IntermixIntersectingGeometry = 1;
   vtkTypeBool AutoAdjustSampleDistances = 1;
   double MinimumImageSampleDistance = 1.0;

@@ -142,8 +142,8 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
 }
 
 const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-slices",
-  "slicecast-pi-slices", "slicecast-pi", "slicecast-adaptive", "slicecast-mid", "slicecast-sd0.5",
-  "slicecast-sd0.25", "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
+  "slicecast-pi-slices", "slicecast-pi", "slicecast-mid", "slicecast-sd0.5", "slicecast-sd0.25",
+  "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
 
 // The SampleDistance of a RenderImage renderer's name ("slicecast-sd0.5"); 0 for the others.
 double NamedSampleDistance(const std::string& name)
@@ -209,7 +209,6 @@ bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height,
   c.Volume->SetProperty(MakeProperty(bc.TransferFunction, true));
   c.Ours = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
   c.Ours->SetInputData(c.Image);
-  c.Ours->SetAdaptiveTolerance(o.AdaptiveTolerance);
   c.FixedMapper = MakeMapper(MapperKind::FixedPoint);
   c.Fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(c.FixedMapper);
   c.Fixed->SetInputData(c.Image);
@@ -320,14 +319,12 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
       rgb = ReadPixels(c.Window);
   }
   else if (name == "slicecast-nogl" || name == "slicecast-slices" || name == "slicecast-mid" ||
-    name == "slicecast-pi-slices" || name == "slicecast-pi" || name == "slicecast-adaptive" ||
-    NamedSampleDistance(name) > 0)
+    name == "slicecast-pi-slices" || name == "slicecast-pi" || NamedSampleDistance(name) > 0)
   {
     auto out = vtkSmartPointer<vtkImageData>::New();
     const float sd = c.Ours->GetSampleDistance();
     c.Ours->SetMidSlices(name == "slicecast-mid");
     c.Ours->SetPreIntegration(name == "slicecast-pi-slices" || name == "slicecast-pi");
-    c.Ours->SetAdaptiveSampling(name == "slicecast-adaptive");
     if (NamedSampleDistance(name) > 0)
       c.Ours->SetSampleDistance(static_cast<float>(NamedSampleDistance(name)));
     if (name == "slicecast-slices" || name == "slicecast-pi-slices")
@@ -335,7 +332,6 @@ TimedView RenderView(CaseSetup& c, const SizeSetup& size, const std::string& nam
     c.Ours->RenderImage(c.Volume, cam, w, h, out);
     c.Ours->SetMidSlices(false);
     c.Ours->SetPreIntegration(false);
-    c.Ours->SetAdaptiveSampling(false);
     c.Ours->SetSampleDistance(sd);
     result.Milliseconds = MillisecondsSince(start);
     if (keepImage)
@@ -442,7 +438,7 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
             result.SSIM.push_back(
               ImageSSIM(size.References[view], frame.RGB, size.Width, size.Height));
           }
-          if (first && view == 0 && (name == "slicecast-nogl" || name == "slicecast-adaptive"))
+          if (first && view == 0 && name == "slicecast-nogl")
             result.Counters = CountersJson(vtkSliceCastEngineAccess::LastCounters(c.Ours));
           if (first && view == 0 &&
             name == "octree3d") // the counters it keeps (ImageOrderRenderer)
@@ -513,10 +509,6 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
      "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
     ->delimiter(',')
     ->check(CLI::IsMember(AllRenderers));
-  c.add_option("--adaptive-tolerance", o.AdaptiveTolerance,
-     "slicecast-adaptive's AdaptiveTolerance (how flat a leaf's values must be)")
-    ->check(CLI::Range(0.0, 1.0))
-    ->capture_default_str();
   c.add_flag("--scale", o.Scale,
     "instead of the cases: the scale and latency table (a CT-sized volume and the phantom, "
     "each mapper from fresh: first frame, frames, first frame after an edit, memory), in "
@@ -530,9 +522,7 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     "SampleDistance 0:\n"
     "one sample per slice, as Lee and Ihm sample), slicecast-pi-slices and slicecast-pi "
     "(RenderImage,\n"
-    "PreIntegration on, SampleDistance 0 or 1), slicecast-adaptive (RenderImage, "
-    "AdaptiveSampling on),\n"
-    "slicecast-mid (RenderImage, MidSlices on),\n"
+    "PreIntegration on, SampleDistance 0 or 1), slicecast-mid (RenderImage, MidSlices on),\n"
     "slicecast-sd0.5 and slicecast-sd0.25 (RenderImage, SampleDistance 0.5 or 0.25), fixedpoint, "
     "octree3d,\n"
     "volpack-dynamic, volpack-classified.\n"

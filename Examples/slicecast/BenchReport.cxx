@@ -33,7 +33,7 @@ nlohmann::ordered_json RowJson(
 const std::vector<std::string>& QualityLadder()
 {
   static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-pi-slices",
-    "slicecast-adaptive", "slicecast-nogl", "slicecast-pi", "slicecast-sd0.5", "slicecast-sd0.25" };
+    "slicecast-nogl", "slicecast-pi", "slicecast-sd0.5", "slicecast-sd0.25" };
   return ladder;
 }
 

@@ -122,13 +122,6 @@ void AddRenderOptions(CLI::App& c, RenderOptions& o)
   c.add_flag("--mid-slices", o.MidSlices, "also sample halfway between slices (slicecast only)");
   c.add_flag("--pre-integrate", o.PreIntegrate,
     "pre-integrated classification: each sample adds its segment's integral (slicecast only)");
-  c.add_flag("--adaptive", o.Adaptive,
-    "adaptive sampling: no samples between slices where the transfer function is flat "
-    "(slicecast only)");
-  c.add_option("--adaptive-tolerance", o.AdaptiveTolerance,
-     "how flat: the largest change of opacity and premultiplied colour over a leaf's values")
-    ->check(CLI::Range(0.0, 1.0))
-    ->capture_default_str();
   c.add_option("--sample-distance", o.SampleDistance,
      "step along each ray in world units (either mapper's SampleDistance; 0: one sample per "
      "slice, slicecast only)")
@@ -154,8 +147,6 @@ bool CheckRenderOptions(const RenderOptions& o, std::string& error)
     error = "--mid-slices works with the slicecast mapper only";
   else if (o.PreIntegrate && o.Mapper != MapperKind::SliceCast)
     error = "--pre-integrate works with the slicecast mapper only";
-  else if (o.Adaptive && o.Mapper != MapperKind::SliceCast)
-    error = "--adaptive works with the slicecast mapper only";
   else if (o.SampleDistance < 1e-3 && o.Mapper != MapperKind::SliceCast)
     error = "a --sample-distance below 0.001 works with the slicecast mapper only";
   return error.empty();
@@ -260,8 +251,6 @@ int RunRender(const RenderOptions& o)
     ours->SetNumberOfThreads(o.Threads);
     ours->SetMidSlices(o.MidSlices);
     ours->SetPreIntegration(o.PreIntegrate);
-    ours->SetAdaptiveSampling(o.Adaptive);
-    ours->SetAdaptiveTolerance(o.AdaptiveTolerance);
     ours->SetSampleDistance(o.SampleDistance);
   }
   if (auto* fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper))

@@ -32,8 +32,6 @@ struct RenderOptions
   bool NoGL = false;
   bool MidSlices = false;
   bool PreIntegrate = false;
-  bool Adaptive = false;
-  double AdaptiveTolerance = 0.01;
   double SampleDistance = 1.0; // vtkVolumeMapper SampleDistance of either mapper (world units)
   bool Shade = false;
   int Blend = 0;    // vtkVolumeMapper::COMPOSITE_BLEND

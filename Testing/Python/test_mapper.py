@@ -1,14 +1,12 @@
 """vtkSliceCastVolumeMapper from Python (Debian's python3-vtk9): the import styles, a
 pipeline fed by a VTK reader against vtkFixedPointVolumeRayCastMapper in one window, the
-GL-free RenderImage, pre-integration against a fine image, adaptive sampling, setters and
-getters, PrintSelf,
+GL-free RenderImage, pre-integration against a fine image, setters and getters, PrintSelf,
 and a VTK error (not a crash) with no input.
 
     PYTHONPATH=build/lib/python3/dist-packages:Examples/Python xvfb-run -a /usr/bin/python3 \
         test_mapper.py COLIN27
 """
 import math
-import re
 import sys
 import unittest
 
@@ -17,7 +15,6 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow, vtkVolume,
                                          vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingVolume import (vtkFixedPointVolumeRayCastMapper,
@@ -143,46 +140,12 @@ class MapperTest(unittest.TestCase):
         self.assertGreater(int((fine[:, 3] > 8).sum()), 160 * 160 // 10)
         self.assertGreater(pre_db, plain_db + 3.0)
 
-    def test_adaptive_sampling_takes_fewer_samples_for_about_the_same_image(self):
-        """A plateau of the transfer function (one opacity and colour above a ramp at 5 to 15),
-        SampleDistance 0.5: with AdaptiveSampling the leaves whose values lie on the plateau take
-        no samples between slices, and the image stays close to the one sampled between slices
-        everywhere."""
-        mapper = vtkSliceCastVolumeMapper()
-        scene = Scene(mapper)
-        plateau = vtkPiecewiseFunction()
-        for value, alpha in ((0, 0.0), (5, 0.0), (15, 0.02), (255, 0.02)):
-            plateau.AddPoint(value, alpha)
-        color = vtkColorTransferFunction()
-        color.AddRGBPoint(0, 0.9, 0.6, 0.4)
-        color.AddRGBPoint(255, 0.9, 0.6, 0.4)
-        scene.volume.GetProperty().SetScalarOpacity(plateau)
-        scene.volume.GetProperty().SetColor(color)
-        camera = scene.renderer.GetActiveCamera()
-        mapper.SetSampleDistance(0.5)
-
-        def render(adaptive):
-            mapper.SetAdaptiveSampling(adaptive)
-            image = vtkImageData()
-            self.assertTrue(mapper.RenderImage(scene.volume, camera, 160, 160, image))
-            samples = int(re.search(r"\bsamples=(\d+)", mapper.GetLastCounterSummary()).group(1))
-            return vtk_to_numpy(image.GetPointData().GetScalars()).copy(), samples
-
-        full, full_samples = render(0)
-        adaptive, adaptive_samples = render(1)
-        print(f"\nplateau, SampleDistance 0.5: {full_samples} samples, {adaptive_samples} adaptive, "
-              f"{psnr(full, adaptive):.2f} dB apart")
-        self.assertGreater(int((full[:, 3] > 8).sum()), 160 * 160 // 10)
-        self.assertLess(adaptive_samples, 0.9 * full_samples)
-        self.assertGreater(psnr(full, adaptive), 40.0)
-
     def test_setters_and_getters_round_trip(self):
         mapper = vtkSliceCastVolumeMapper()
         values = {
             "LeafSize": 4, "EarlyRayTermination": 0, "TerminationOpacity": 0.9,
             "NumberOfThreads": 3, "FixedPointNearest": 0, "IntermixIntersectingGeometry": 0,
-            "MidSlices": 1, "PreIntegration": 1, "AdaptiveSampling": 1, "AdaptiveTolerance": 0.05,
-            "ImageSampleDistance": 2.5,
+            "MidSlices": 1, "PreIntegration": 1, "ImageSampleDistance": 2.5,
             "AutoAdjustSampleDistances": 0,
             "MinimumImageSampleDistance": 0.75, "MaximumImageSampleDistance": 6.0,
             "InteractiveSampleDistance": 3.0, "FinalColorWindow": 0.8,
@@ -199,8 +162,6 @@ class MapperTest(unittest.TestCase):
         self.assertEqual(mapper.GetTerminationOpacity(), 1.0)
         mapper.SetImageSampleDistance(0.0)
         self.assertAlmostEqual(mapper.GetImageSampleDistance(), 0.1)
-        mapper.SetAdaptiveTolerance(-1.0)
-        self.assertEqual(mapper.GetAdaptiveTolerance(), 0.0)
         mapper.SetCroppingRegionPlanes(1, 2, 3, 4, 5, 6)
         self.assertEqual(mapper.GetCroppingRegionPlanes(), (1, 2, 3, 4, 5, 6))
 
@@ -210,7 +171,6 @@ class MapperTest(unittest.TestCase):
         text = str(mapper)
         self.assertIn("vtkSliceCastVolumeMapper", text)
         for line in ("LeafSize: 4", "EarlyRayTermination: On", "MidSlices: Off", "PreIntegration: Off",
-                     "AdaptiveSampling: Off", "AdaptiveTolerance: 0.01",
                      "ImageSampleDistance:", "FinalColorWindow:", "LastFrame:"):
             self.assertIn(line, text)
 

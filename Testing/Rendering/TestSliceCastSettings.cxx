@@ -41,18 +41,17 @@ int main()
       m->GetMaximumImageSampleDistance() == 10.0 && m->GetInteractiveSampleDistance() == 2.0f &&
       m->GetSampleDistance() == 1.0f && m->GetLockSampleDistanceToInputSpacing() == 0 &&
       m->GetLastSliceStride() == 1 && m->GetLastSamplesPerSlice() == 1 &&
-      m->GetFinalColorWindow() == 1.0 && m->GetFinalColorLevel() == 0.5 &&
-      m->GetAdaptiveSampling() == 0 && m->GetAdaptiveTolerance() == 0.01,
+      m->GetFinalColorWindow() == 1.0 && m->GetFinalColorLevel() == 0.5,
     "defaults");
   const std::string defaults = Printed(m);
-  for (const char* line : { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0",
-         "FixedPointNearest: On", "MidSlices: Off", "PreIntegration: Off", "AdaptiveSampling: Off",
-         "AdaptiveTolerance: 0.01", "IntermixIntersectingGeometry: On", "ImageSampleDistance: 1",
-         "TerminationOpacity: ", "AutoAdjustSampleDistances: On", "MinimumImageSampleDistance: 1",
-         "MaximumImageSampleDistance: 10", "LastImageSampleDistance: 1", " SampleDistance: 1",
-         "InteractiveSampleDistance: 2", "LockSampleDistanceToInputSpacing: Off",
-         "LastSamplesPerSlice: 1", "LastSliceStride: 1", "FinalColorWindow: 1",
-         "FinalColorLevel: 0.5", "LastFrame: " })
+  for (const char* line :
+    { "LeafSize: 8", "EarlyRayTermination: On", "NumberOfThreads: 0", "FixedPointNearest: On",
+      "MidSlices: Off", "PreIntegration: Off", "IntermixIntersectingGeometry: On",
+      "ImageSampleDistance: 1", "TerminationOpacity: ", "AutoAdjustSampleDistances: On",
+      "MinimumImageSampleDistance: 1", "MaximumImageSampleDistance: 10",
+      "LastImageSampleDistance: 1", " SampleDistance: 1", "InteractiveSampleDistance: 2",
+      "LockSampleDistanceToInputSpacing: Off", "LastSamplesPerSlice: 1", "LastSliceStride: 1",
+      "FinalColorWindow: 1", "FinalColorLevel: 0.5", "LastFrame: " })
     Check(defaults.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 
   m->SetLeafSize(4);
@@ -61,8 +60,6 @@ int main()
   m->FixedPointNearestOff();
   m->MidSlicesOn();
   m->PreIntegrationOn();
-  m->AdaptiveSamplingOn();
-  m->SetAdaptiveTolerance(0.05);
   m->IntermixIntersectingGeometryOff();
   m->SetImageSampleDistance(2.5);
   m->SetTerminationOpacity(0.9);
@@ -82,16 +79,15 @@ int main()
   Check(m->GetLeafSize() == 4 && m->GetEarlyRayTermination() == 0 && m->GetNumberOfThreads() == 3 &&
       m->GetFixedPointNearest() == 0 && m->GetMidSlices() == 1 && m->GetPreIntegration() == 1 &&
       m->GetIntermixIntersectingGeometry() == 0 && m->GetImageSampleDistance() == 2.5 &&
-      m->GetTerminationOpacity() == 0.9 && m->GetAdaptiveSampling() == 1 &&
-      m->GetAdaptiveTolerance() == 0.05,
+      m->GetTerminationOpacity() == 0.9,
     "set and get");
   const std::string set = Printed(m);
   for (const char* line :
     { "LeafSize: 4", "EarlyRayTermination: Off", "NumberOfThreads: 3", "FixedPointNearest: Off",
-      "MidSlices: On", "PreIntegration: On", "AdaptiveSampling: On", "AdaptiveTolerance: 0.05",
-      "IntermixIntersectingGeometry: Off", "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9",
-      "AutoAdjustSampleDistances: Off", "MinimumImageSampleDistance: 2",
-      "MaximumImageSampleDistance: 6", "InteractiveSampleDistance: 3", " SampleDistance: 0.25",
+      "MidSlices: On", "PreIntegration: On", "IntermixIntersectingGeometry: Off",
+      "ImageSampleDistance: 2.5", "TerminationOpacity: 0.9", "AutoAdjustSampleDistances: Off",
+      "MinimumImageSampleDistance: 2", "MaximumImageSampleDistance: 6",
+      "InteractiveSampleDistance: 3", " SampleDistance: 0.25",
       "LockSampleDistanceToInputSpacing: On", "FinalColorWindow: -0.75", "FinalColorLevel: 0.25" })
     Check(set.find(line) != std::string::npos, std::string("PrintSelf has '") + line + "'");
 

@@ -1,6 +1,5 @@
 # Engine unit tests: GoogleTest, no VTK, one binary.
 add_executable(SliceCastEngineTests
-  AdaptiveSamplingTest.cpp
   BlendModeTest.cpp
   ComponentsTest.cpp
   EngineTestData.cpp

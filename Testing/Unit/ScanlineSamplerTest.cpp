@@ -121,8 +121,8 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
 
 // Whole frames are the same bytes with the AVX2 kernels and without them: every scalar type
 // (those without a kernel fall back), all six principal axes, both projections and
-// interpolations, samples between slices, pre-integration (half the views), adaptive sampling
-// (the other half), NaN voxels, and the slices at the volume's end.
+// interpolations, samples between slices, pre-integration (half the views), NaN voxels, and
+// the slices at the volume's end.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
   if (!HasAVX2())
@@ -153,9 +153,6 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 settings.Interpolate = interpolation;
                 settings.SampleDistance = distance;
                 settings.PreIntegrate = (axis + (sign > 0)) % 2 == 1; // half the views
-                // The other half adaptive, a loose tolerance making flat and other blocks.
-                settings.AdaptiveSamples = true;
-                settings.FlatTolerance = 0.2f;
                 settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
                 ObjectOrderRenderer renderer;
                 ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
@@ -165,8 +162,7 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 (parallel ? " parallel" : " perspective") +
                 (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
                 std::to_string(axis) + (sign > 0 ? "+" : "-") + " distance " +
-                std::to_string(distance) +
-                ((axis + (sign > 0)) % 2 == 1 ? " pre-integrated" : " adaptive");
+                std::to_string(distance) + ((axis + (sign > 0)) % 2 == 1 ? " pre-integrated" : "");
               EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
               EXPECT_EQ(0,
                 std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),

@@ -48,16 +48,6 @@
           component).
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SliceCastAdaptiveSampling"
-        command="SetAdaptiveSampling"
-        number_of_elements="1"
-        default_values="0">
-        <BooleanDomain name="bool" />
-        <Documentation>
-          In still frames, no samples between slices where the transfer function is flat over
-          an octree leaf's values (composite, one component, no gradient opacity).
-        </Documentation>
-      </IntVectorProperty>
     </RepresentationProxy>
 
     <!-- The representation as a type of the image data's representation, "SliceCast Volume",
@@ -78,7 +68,6 @@
           <Property name="SliceCastSampleDistance" />
           <Property name="SliceCastEarlyRayTermination" />
           <Property name="SliceCastPreIntegration" />
-          <Property name="SliceCastAdaptiveSampling" />
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -75,16 +75,6 @@ int vtkSliceCastVolumeRepresentation::GetPreIntegration()
   return this->SliceCastMapper->GetPreIntegration();
 }
 
-void vtkSliceCastVolumeRepresentation::SetAdaptiveSampling(int on)
-{
-  this->SliceCastMapper->SetAdaptiveSampling(on);
-}
-
-int vtkSliceCastVolumeRepresentation::GetAdaptiveSampling()
-{
-  return this->SliceCastMapper->GetAdaptiveSampling();
-}
-
 int vtkSliceCastVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

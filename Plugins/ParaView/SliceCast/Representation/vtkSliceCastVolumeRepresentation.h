@@ -20,8 +20,8 @@
  *
  * SliceCast's own settings are forwarded to the mapper: NumberOfThreads (threads of each
  * rank: with several ranks on one machine, give each rank its share of the cores),
- * SampleDistance, EarlyRayTermination, PreIntegration and AdaptiveSampling, as
- * vtkSliceCastVolumeMapper documents them.
+ * SampleDistance, EarlyRayTermination and PreIntegration, as vtkSliceCastVolumeMapper
+ * documents them.
  *
  * Not supported here: ParaView's RequestedRenderMode, 2D transfer functions, the blend modes
  * Isosurface and Slice (the mapper's VTK error; ParaView 5.11 offers no other besides
@@ -53,8 +53,7 @@ public:
   ///@{
   /**
    * Forwarded to vtkSliceCastVolumeMapper: threads per rank (0: one per hardware thread),
-   * SampleDistance in the data's units, early ray termination, pre-integration, adaptive
-   * sampling.
+   * SampleDistance in the data's units, early ray termination, pre-integration.
    */
   void SetNumberOfThreads(int threads);
   int GetNumberOfThreads();
@@ -64,8 +63,6 @@ public:
   int GetEarlyRayTermination();
   void SetPreIntegration(int on);
   int GetPreIntegration();
-  void SetAdaptiveSampling(int on);
-  int GetAdaptiveSampling();
   ///@}
 
   /**
