@@ -199,4 +199,75 @@ void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptin
   }
 }
 
+void LeafSliceRanges::Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize)
+{
+  const std::lock_guard<std::mutex> lock(this->Lock);
+  this->Leaves = std::size_t(leafDims[0]) * leafDims[1] * leafDims[2];
+  this->Leaf = leafSize;
+  this->TableSize = std::max(tableSize, 1);
+  this->Step = (this->TableSize + 255) / 256;
+  for (PerAxis& a : this->Axes)
+  {
+    a.State.reset();
+    a.Ranges = {};
+  }
+}
+
+void LeafSliceRanges::Prepare(int axis)
+{
+  const std::lock_guard<std::mutex> lock(this->Lock);
+  PerAxis& a = this->Axes[axis];
+  if (a.State)
+    return;
+  a.Ranges.assign(this->Leaves * this->Leaf * 2, 0);
+  a.State = std::make_unique<std::atomic<std::uint8_t>[]>(this->Leaves);
+  for (std::size_t i = 0; i < this->Leaves; ++i)
+    a.State[i].store(0, std::memory_order_relaxed);
+}
+
+const std::uint8_t* LeafSliceRanges::Ready(int axis, std::size_t leaf) const
+{
+  const PerAxis& a = this->Axes[axis];
+  return a.State[leaf].load(std::memory_order_acquire) == 2 ? &a.Ranges[leaf * this->Leaf * 2]
+                                                            : nullptr;
+}
+
+bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
+{
+  std::uint8_t expected = 0;
+  return this->Axes[axis].State[leaf].compare_exchange_strong(
+    expected, 1, std::memory_order_acq_rel);
+}
+
+std::uint8_t* LeafSliceRanges::Slots(int axis, std::size_t leaf)
+{
+  return &this->Axes[axis].Ranges[leaf * this->Leaf * 2];
+}
+
+void LeafSliceRanges::Publish(int axis, std::size_t leaf)
+{
+  this->Axes[axis].State[leaf].store(2, std::memory_order_release);
+}
+
+void LeafSliceRanges::Quantize(int lo, int hi, std::uint8_t* pair) const
+{
+  if (lo > hi)
+  {
+    pair[0] = 1;
+    pair[1] = 0;
+    return;
+  }
+  pair[0] = static_cast<std::uint8_t>(lo / this->Step);
+  pair[1] = static_cast<std::uint8_t>(hi / this->Step);
+}
+
+std::size_t LeafSliceRanges::MemoryBytes() const
+{
+  std::size_t bytes = 0;
+  for (const PerAxis& a : this->Axes)
+    if (a.State)
+      bytes += a.Ranges.size() + this->Leaves;
+  return bytes;
+}
+
 } // namespace slicecast

@@ -4,8 +4,12 @@
 #include "TransferFunction.h"
 #include "Volume.h"
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace slicecast
@@ -83,6 +87,59 @@ public:
 private:
   std::vector<std::array<int, 3>> Dims;
   std::vector<std::vector<std::uint8_t>> Solid;
+};
+
+/// Emptiness inside a leaf: per leaf, the range of table entries of each of its slices along
+/// one axis, the slice's part of the leaf's closed box widened by one voxel in the slice's
+/// plane (what its samples, and the samples between it and the next slice, can read there).
+/// The traversal skips a leaf's slice segment whose range (and, with samples between slices,
+/// the range of the slice before it in the leaf) is transparent: exact, as skipping a node
+/// is. The ranges depend on the data only, so a transfer-function edit keeps them.
+///
+/// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
+/// along that axis (Claim, Slots, Publish; a walk that finds a leaf being built by another
+/// thread renders it without skipping). Memory layout: per axis, on its first use, one
+/// state byte per leaf and LeafSize pairs of bytes per leaf (x fastest, as the octree), the
+/// entries quantized to 256 steps, widened outward: 2 bytes a slice of a leaf.
+class LeafSliceRanges
+{
+public:
+  /// Forgets every range, for a volume whose octree has `leafDims` leaves of `leafSize` voxels,
+  /// its table `tableSize` entries.
+  void Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize);
+  /// Makes room for the ranges along `axis` (on its first use); any thread.
+  void Prepare(int axis);
+  /// Leaf `leaf`'s LeafSize pairs (quantized lo, hi; lo above hi: no visible value) along
+  /// `axis` once published, or null.
+  const std::uint8_t* Ready(int axis, std::size_t leaf) const;
+  /// True for the one caller that is to build leaf `leaf` along `axis`: it fills Slots and
+  /// calls Publish.
+  bool Claim(int axis, std::size_t leaf);
+  std::uint8_t* Slots(int axis, std::size_t leaf);
+  void Publish(int axis, std::size_t leaf);
+  /// Entries [lo, hi] (inclusive, unquantized) as a quantized pair, widened outward.
+  void Quantize(int lo, int hi, std::uint8_t* pair) const;
+  /// Whether every entry a quantized pair stands for is transparent.
+  bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* pair) const
+  {
+    return pair[0] > pair[1] ||
+      empty.IsTransparent(
+        pair[0] * this->Step, std::min(pair[1] * this->Step + this->Step - 1, this->TableSize - 1));
+  }
+  std::size_t MemoryBytes() const;
+
+private:
+  struct PerAxis
+  {
+    std::unique_ptr<std::atomic<std::uint8_t>[]> State; // 0 not built, 1 building, 2 built
+    std::vector<std::uint8_t> Ranges;
+  };
+  std::array<PerAxis, 3> Axes;
+  std::mutex Lock;
+  std::size_t Leaves = 0;
+  int Leaf = 8;
+  int Step = 1; // entries per quantized step
+  int TableSize = 1;
 };
 
 } // namespace slicecast

@@ -66,6 +66,8 @@ public:
                                                    : SamplePath::Plain)
     , Stride(frame.SlicesPerSample)
     , Compose(scene, settings, frame, rays, band, Resampler, Lookup, Leaping)
+    , SkipSlices(
+        !Multi && (settings.Blend == BlendMode::Composite || settings.Blend == BlendMode::Additive))
     , Progress(progress)
     , Reporting(progress.Reporting())
     , Caller(caller)
@@ -78,6 +80,8 @@ public:
       this->Offsets[k] = scene.ChannelVolume(k).Component - scene.GetVolume().Component;
       this->MaxOffset = std::max(this->MaxOffset, this->Offsets[k]);
     }
+    if (this->SkipSlices)
+      scene.SliceEmptiness().Prepare(frame.View.Axis());
   }
 
   void Run()
@@ -163,6 +167,10 @@ private:
       (!this->Projection.IsExtreme() && size <= MaxBlock &&
         this->Scene.Solid().IsSolid(level, i, j, k)))
     {
+      // A leaf's slices may be skipped one by one (LeafSliceRanges); a solid block's are not.
+      const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
+      this->CurrentLeaf = level == 0 ? (std::size_t(k) * leaves[1] + j) * leaves[0] + i : NoLeaf;
+      this->CurrentSlices = nullptr;
       this->RenderBlock(lo, size);
       return;
     }
@@ -365,6 +373,11 @@ private:
   void RenderSegment(int c, int dir, double u0, double u1, double v0, double v1)
   {
     FrameCounters& count = this->B.Count;
+    if (this->SkipSlices && this->CurrentLeaf != NoLeaf && this->TransparentSlice(c, dir))
+    {
+      ++count.SegmentsSkippedEmpty;
+      return;
+    }
     int t0, t1;
     const bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
     t0 = std::max(t0, this->B.Y0);
@@ -455,6 +468,82 @@ private:
     }
   }
 
+  // Whether every sample of the current leaf's slice c is transparent: its range, and with
+  // samples between slices the range of slice c - dir when that is in the leaf too
+  // (LeafSliceRanges; a leaf another thread is building is not skipped).
+  bool TransparentSlice(int c, int dir)
+  {
+    if (!this->CurrentSlices)
+      this->CurrentSlices = this->LeafSlices();
+    if (!this->CurrentSlices)
+      return false;
+    const int L = this->Tree.LeafSize();
+    const int q = c - c / L * L; // the slice within the leaf (c >= 0)
+    const LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    if (!ranges.IsTransparent(empty, this->CurrentSlices + 2 * q))
+      return false;
+    if (!this->Between)
+      return true;
+    const int p = q - dir;
+    return p >= 0 && p < L && ranges.IsTransparent(empty, this->CurrentSlices + 2 * p);
+  }
+
+  // The current leaf's slice ranges along the view's axis, built here on its first use.
+  const std::uint8_t* LeafSlices()
+  {
+    LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
+    const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
+    if (const std::uint8_t* ready = ranges.Ready(a, this->CurrentLeaf))
+      return ready;
+    if (!ranges.Claim(a, this->CurrentLeaf))
+      return nullptr;
+    // The leaf's index and box: slices [c0, c0 + L) along a, and its closed box widened by
+    // one voxel in the slice's plane (NodeStretch's margin of 1) along u and v.
+    const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
+    const int L = this->Tree.LeafSize();
+    int index[3];
+    index[0] = static_cast<int>(this->CurrentLeaf % leaves[0]);
+    index[1] = static_cast<int>(this->CurrentLeaf / leaves[0] % leaves[1]);
+    index[2] = static_cast<int>(this->CurrentLeaf / leaves[0] / leaves[1]);
+    const int uFirst = std::max(index[au] * L - 1, 0),
+              uLast = std::min(index[au] * L + L + 1, this->Dims[au] - 1);
+    const int vFirst = std::max(index[av] * L - 1, 0),
+              vLast = std::min(index[av] * L + L + 1, this->Dims[av] - 1);
+    const Volume& volume = this->Scene.GetVolume();
+    const ScalarMapping& mapping = this->Scene.Mapping();
+    const std::ptrdiff_t sa = volume.Stride(a), su = volume.Stride(au), sv = volume.Stride(av);
+    std::uint8_t* slots = ranges.Slots(a, this->CurrentLeaf);
+    for (int q = 0; q < L; ++q)
+    {
+      const int c = index[a] * L + q;
+      // Extremes in T, as the octree takes them (NaN compares false and is left out).
+      bool any = false;
+      T lo{}, hi{};
+      if (c < this->Dims[a])
+        for (int v = vFirst; v <= vLast; ++v)
+        {
+          const T* row = this->Data + c * sa + v * sv;
+          for (int u = uFirst; u <= uLast; ++u)
+          {
+            const T x = row[u * su];
+            if (!(x == x))
+              continue;
+            lo = any && lo < x ? lo : x;
+            hi = any && hi > x ? hi : x;
+            any = true;
+          }
+        }
+      if (any)
+        ranges.Quantize(std::max(mapping.IndexOf(double(lo)) - 1, 0),
+          std::min(mapping.IndexOf(double(hi)) + 1, mapping.TableSize - 1), slots + 2 * q);
+      else
+        ranges.Quantize(1, 0, slots + 2 * q);
+    }
+    ranges.Publish(a, this->CurrentLeaf);
+    return slots;
+  }
+
   // The compositor of samples between slices for the frame: lit or not, pre-integrated or
   // not, two samples per spacing or any number.
   void BetweenSlices(int c, int dir, int t, int first, int n, glm::vec4* pixels, const float* units,
@@ -515,6 +604,12 @@ private:
   // 4 with blocks of 16 to 64 were no faster.
   static constexpr int MaxBlock = 32;
 
+  // Emptiness inside leaves (LeafSliceRanges): whether it applies (composite or additive, one
+  // component), the leaf being rendered (NoLeaf for a solid block) and its slices' ranges.
+  static constexpr std::size_t NoLeaf = ~std::size_t(0);
+  std::size_t CurrentLeaf = NoLeaf;
+  const std::uint8_t* CurrentSlices = nullptr;
+
   // Several components: channels 1 ..'s lookups and offsets.
   std::vector<EntryLookup> Lookups;
   std::ptrdiff_t Offsets[4] = { 0, 0, 0, 0 };
@@ -559,6 +654,7 @@ private:
   const int Stride; // slices per sample (Frame::SlicesPerSample)
   // The run's samples and what they do to their pixels.
   Compositors<T, I, Perspective> Compose;
+  const bool SkipSlices;
 
   // Progress and abort between nodes (RenderSettings::Progress). The walk's position in its
   // band: each node stands for an eighth of its parent's share, whether it is rendered or

@@ -69,6 +69,7 @@ bool VolumeScene::SetVolume(
   this->Map = ScalarMapping::ForRange(volume.Type, range[0], range[1]);
   this->NonFinite = CountNonFinite(volume.OfComponent(first));
   this->Tree.Build(this->Data, this->Map, leafSize);
+  this->SliceRanges.Reset(this->Tree.LevelDimensions(0), leafSize, this->Map.TableSize);
   for (int k = 1; k < volume.Components; ++k)
   {
     Channel c;

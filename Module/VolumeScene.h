@@ -112,6 +112,9 @@ public:
   const TransferFunction& Transfer() const { return this->Function; }
   const OpacityRangeTable& Emptiness() const { return this->Empty; }
   const SolidNodes& Solid() const { return this->Solids; }
+  /// Channel 0's ranges of each leaf's slices (LeafSliceRanges), built by the walks that use
+  /// them, leaf by leaf, and kept until the volume changes.
+  LeafSliceRanges& SliceEmptiness() const { return this->SliceRanges; }
 
 private:
   Volume Data;
@@ -125,6 +128,7 @@ private:
   mutable std::mutex WideLock;
   mutable bool WideBuilt = false;
   mutable MinMaxOctree WideTree;
+  mutable LeafSliceRanges SliceRanges;
   mutable std::mutex GradientLock;
   mutable GradientField Field;
   mutable std::array<GradientField, 3> ChannelFields; // channels 1 .. 3

@@ -1,5 +1,6 @@
 # Engine unit tests: GoogleTest, no VTK, one binary.
 add_executable(SliceCastEngineTests
+  LeafSliceRangesTest.cpp
   BlendModeTest.cpp
   ComponentsTest.cpp
   EngineTestData.cpp
