@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace slicecast
 {
@@ -20,9 +21,9 @@ Stretch NodeStretch(int i, int size, int margin, int n)
   return { std::max(i * size - margin, 0), std::min(i * size + size + margin, n - 1) };
 }
 
-// Folds a row of n voxels into per-column extremes: lo[x] = min(lo[x], row[x]), hi likewise.
-// In T, not double (the conversion is monotonic, so the extremes are the same); NaN compares
-// false and is left out. Contiguous rows vectorise.
+// Folds a row of n voxels into per-column extremes: lo[x] = min(lo[x], row[x * stride]), hi
+// likewise, as VoxelExtremes::Add does (NaN left out). The extremes are kept apart, lo and hi,
+// so that contiguous rows vectorise.
 template <class T>
 void FoldRow(const T* row, std::ptrdiff_t stride, int n, T* lo, T* hi)
 {
@@ -49,12 +50,10 @@ template <class T>
 void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
   const std::array<int, 3>& dims, std::vector<EntryRange>& ranges)
 {
-  using Limits = std::numeric_limits<T>;
-  constexpr T none = Limits::has_infinity ? Limits::infinity() : Limits::max();
-  constexpr T noneBelow = Limits::has_infinity ? -Limits::infinity() : Limits::lowest();
   const T* data = volume.First<T>();
   const auto& n = volume.Dimensions;
   const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
+  const VoxelExtremes<T> none;
   std::vector<T> lo(n[0]), hi(n[0]);
   for (int c = 0; c < dims[2]; ++c)
   {
@@ -62,32 +61,18 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
     for (int b = 0; b < dims[1]; ++b)
     {
       const Stretch ys = NodeStretch(b, leaf, margin, n[1]);
-      std::fill(lo.begin(), lo.end(), none);
-      std::fill(hi.begin(), hi.end(), noneBelow);
+      std::fill(lo.begin(), lo.end(), none.Lo);
+      std::fill(hi.begin(), hi.end(), none.Hi);
       for (int z = zs.First; z <= zs.Last; ++z)
         for (int y = ys.First; y <= ys.Last; ++y)
           FoldRow(data + z * sz + y * sy, sx, n[0], lo.data(), hi.data());
       for (int a = 0; a < dims[0]; ++a)
       {
         const Stretch xs = NodeStretch(a, leaf, margin, n[0]);
-        T l = none, h = noneBelow;
+        VoxelExtremes<T> box;
         for (int x = xs.First; x <= xs.Last; ++x)
-        {
-          l = lo[x] < l ? lo[x] : l;
-          h = hi[x] > h ? hi[x] : h;
-        }
-        EntryRange& r = ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a];
-        if (l <= h)
-        {
-          r.Lo = static_cast<std::uint16_t>(std::max(mapping.IndexOf(double(l)) - 1, 0));
-          r.Hi = static_cast<std::uint16_t>(
-            std::min(mapping.IndexOf(double(h)) + 1, mapping.TableSize - 1));
-        }
-        else // all NaN: no sample of this leaf is ever visible
-        {
-          r.Lo = 1;
-          r.Hi = 0;
-        }
+          box.Merge(lo[x], hi[x]);
+        ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a] = box.Entries(mapping);
       }
     }
   }
@@ -152,16 +137,6 @@ void MinMaxOctree::BuildParents()
         }
     this->Levels.push_back(std::move(parent));
   }
-}
-
-std::size_t MinMaxOctree::MemoryBytes() const
-{
-  std::size_t bytes = 0;
-  for (const Level& l : this->Levels)
-  {
-    bytes += l.Ranges.size() * sizeof(EntryRange);
-  }
-  return bytes;
 }
 
 void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptiness)
@@ -239,6 +214,14 @@ bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
     expected, 1, std::memory_order_acq_rel);
 }
 
+const std::uint8_t* LeafSliceRanges::Await(int axis, std::size_t leaf) const
+{
+  const std::uint8_t* ready = this->Ready(axis, leaf);
+  for (; !ready; ready = this->Ready(axis, leaf))
+    std::this_thread::yield();
+  return ready;
+}
+
 std::uint8_t* LeafSliceRanges::Slots(int axis, std::size_t leaf)
 {
   return &this->Axes[axis].Ranges[leaf * this->Leaf * 2];
@@ -249,25 +232,16 @@ void LeafSliceRanges::Publish(int axis, std::size_t leaf)
   this->Axes[axis].State[leaf].store(2, std::memory_order_release);
 }
 
-void LeafSliceRanges::Quantize(int lo, int hi, std::uint8_t* pair) const
+void LeafSliceRanges::Quantize(const EntryRange& entries, std::uint8_t* pair) const
 {
-  if (lo > hi)
+  if (entries.Lo > entries.Hi)
   {
     pair[0] = 1;
     pair[1] = 0;
     return;
   }
-  pair[0] = static_cast<std::uint8_t>(lo / this->Step);
-  pair[1] = static_cast<std::uint8_t>(hi / this->Step);
-}
-
-std::size_t LeafSliceRanges::MemoryBytes() const
-{
-  std::size_t bytes = 0;
-  for (const PerAxis& a : this->Axes)
-    if (a.State)
-      bytes += a.Ranges.size() + this->Leaves;
-  return bytes;
+  pair[0] = static_cast<std::uint8_t>(entries.Lo / this->Step);
+  pair[1] = static_cast<std::uint8_t>(entries.Hi / this->Step);
 }
 
 } // namespace slicecast

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -20,6 +22,49 @@ struct EntryRange
 {
   std::uint16_t Lo = 0;
   std::uint16_t Hi = 0;
+};
+
+/// The extremes of a box of voxels in T, folded voxel by voxel or row by row, and the range of
+/// table entries they span: what the octree's leaves and LeafSliceRanges' slices both take.
+/// In T, not double (the conversion is monotonic, so the extremes are the same); NaN compares
+/// false and is left out.
+template <class T>
+struct VoxelExtremes
+{
+  using Limits = std::numeric_limits<T>;
+  /// Starts above every value (Lo) and below every value (Hi): no voxel yet.
+  T Lo = Limits::has_infinity ? Limits::infinity() : Limits::max();
+  T Hi = Limits::has_infinity ? -Limits::infinity() : Limits::lowest();
+
+  void Add(T v)
+  {
+    this->Lo = v < this->Lo ? v : this->Lo;
+    this->Hi = v > this->Hi ? v : this->Hi;
+  }
+  /// Extremes another fold took (Lo above Hi: none).
+  void Merge(T lo, T hi)
+  {
+    this->Lo = lo < this->Lo ? lo : this->Lo;
+    this->Hi = hi > this->Hi ? hi : this->Hi;
+  }
+  /// The n voxels row[0], row[stride], ...
+  void AddRow(const T* row, std::ptrdiff_t stride, int n)
+  {
+    for (int x = 0; x < n; ++x)
+      this->Add(row[x * stride]);
+  }
+  /// The entries [Lo, Hi] reach, widened by one each way so that float round-off in
+  /// interpolation never takes a sample outside them; Lo above Hi when no voxel was added or
+  /// every voxel was NaN (no sample is ever visible).
+  EntryRange Entries(const ScalarMapping& mapping) const
+  {
+    if (!(this->Lo <= this->Hi))
+      return EntryRange{ 1, 0 };
+    return EntryRange{ static_cast<std::uint16_t>(
+                         std::max(mapping.IndexOf(double(this->Lo)) - 1, 0)),
+      static_cast<std::uint16_t>(
+        std::min(mapping.IndexOf(double(this->Hi)) + 1, mapping.TableSize - 1)) };
+  }
 };
 
 /// A complete min-max pyramid over the volume.
@@ -53,7 +98,6 @@ public:
   }
   /// Edge of a level-l node in voxels.
   int NodeSize(int level) const { return this->Leaf << level; }
-  std::size_t MemoryBytes() const;
 
 private:
   struct Level
@@ -98,7 +142,8 @@ private:
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
 /// along that axis (Claim, Slots, Publish; a walk that finds a leaf being built by another
-/// thread renders it without skipping). Memory layout: per axis, on its first use, one
+/// thread waits for it, Await, so that what is skipped does not depend on the threads'
+/// timing). Memory layout: per axis, on its first use, one
 /// state byte per leaf and LeafSize pairs of bytes per leaf (x fastest, as the octree), the
 /// entries quantized to 256 steps, widened outward: 2 bytes a slice of a leaf.
 class LeafSliceRanges
@@ -115,10 +160,14 @@ public:
   /// True for the one caller that is to build leaf `leaf` along `axis`: it fills Slots and
   /// calls Publish.
   bool Claim(int axis, std::size_t leaf);
+  /// Leaf `leaf`'s pairs along `axis` once the thread that claimed it publishes them (a few
+  /// hundred voxel reads away).
+  const std::uint8_t* Await(int axis, std::size_t leaf) const;
   std::uint8_t* Slots(int axis, std::size_t leaf);
   void Publish(int axis, std::size_t leaf);
-  /// Entries [lo, hi] (inclusive, unquantized) as a quantized pair, widened outward.
-  void Quantize(int lo, int hi, std::uint8_t* pair) const;
+  /// Entries [lo, hi] (inclusive, unquantized; lo above hi: none) as a quantized pair,
+  /// widened outward.
+  void Quantize(const EntryRange& entries, std::uint8_t* pair) const;
   /// Whether every entry a quantized pair stands for is transparent.
   bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* pair) const
   {
@@ -126,7 +175,6 @@ public:
       empty.IsTransparent(
         pair[0] * this->Step, std::min(pair[1] * this->Step + this->Step - 1, this->TableSize - 1));
   }
-  std::size_t MemoryBytes() const;
 
 private:
   struct PerAxis

@@ -470,13 +470,11 @@ private:
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
   // samples between slices the range of slice c - dir when that is in the leaf too
-  // (LeafSliceRanges; a leaf another thread is building is not skipped).
+  // (LeafSliceRanges).
   bool TransparentSlice(int c, int dir)
   {
     if (!this->CurrentSlices)
       this->CurrentSlices = this->LeafSlices();
-    if (!this->CurrentSlices)
-      return false;
     const int L = this->Tree.LeafSize();
     const int q = c - c / L * L; // the slice within the leaf (c >= 0)
     const LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
@@ -489,7 +487,8 @@ private:
     return p >= 0 && p < L && ranges.IsTransparent(empty, this->CurrentSlices + 2 * p);
   }
 
-  // The current leaf's slice ranges along the view's axis, built here on its first use.
+  // The current leaf's slice ranges along the view's axis, built here on its first use (or
+  // awaited from the thread that is building them).
   const std::uint8_t* LeafSlices()
   {
     LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
@@ -497,7 +496,7 @@ private:
     if (const std::uint8_t* ready = ranges.Ready(a, this->CurrentLeaf))
       return ready;
     if (!ranges.Claim(a, this->CurrentLeaf))
-      return nullptr;
+      return ranges.Await(a, this->CurrentLeaf);
     // The leaf's index and box: slices [c0, c0 + L) along a, and its closed box widened by
     // one voxel in the slice's plane (NodeStretch's margin of 1) along u and v.
     const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
@@ -517,28 +516,11 @@ private:
     for (int q = 0; q < L; ++q)
     {
       const int c = index[a] * L + q;
-      // Extremes in T, as the octree takes them (NaN compares false and is left out).
-      bool any = false;
-      T lo{}, hi{};
+      VoxelExtremes<T> slice;
       if (c < this->Dims[a])
         for (int v = vFirst; v <= vLast; ++v)
-        {
-          const T* row = this->Data + c * sa + v * sv;
-          for (int u = uFirst; u <= uLast; ++u)
-          {
-            const T x = row[u * su];
-            if (!(x == x))
-              continue;
-            lo = any && lo < x ? lo : x;
-            hi = any && hi > x ? hi : x;
-            any = true;
-          }
-        }
-      if (any)
-        ranges.Quantize(std::max(mapping.IndexOf(double(lo)) - 1, 0),
-          std::min(mapping.IndexOf(double(hi)) + 1, mapping.TableSize - 1), slots + 2 * q);
-      else
-        ranges.Quantize(1, 0, slots + 2 * q);
+          slice.AddRow(this->Data + c * sa + v * sv + uFirst * su, su, uLast - uFirst + 1);
+      ranges.Quantize(slice.Entries(mapping), slots + 2 * q);
     }
     ranges.Publish(a, this->CurrentLeaf);
     return slots;

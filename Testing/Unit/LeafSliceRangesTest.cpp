@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 using namespace slicecast;
 using namespace slicecast::testing;
@@ -83,7 +86,8 @@ TEST(LeafSliceRanges, CoverEveryVoxelOfTheWidenedSlice)
               if (std::isnan(x))
                 continue;
               std::uint8_t pair[2];
-              probe.Quantize(mapping.IndexOf(x), mapping.IndexOf(x), pair);
+              const auto entry = static_cast<std::uint16_t>(mapping.IndexOf(x));
+              probe.Quantize(EntryRange{ entry, entry }, pair);
               ASSERT_LE(pairs[2 * q], pair[0]) << ScalarTypeName(type) << " leaf " << leaf;
               ASSERT_GE(pairs[2 * q + 1], pair[1]) << ScalarTypeName(type) << " leaf " << leaf;
             }
@@ -132,4 +136,77 @@ TEST(LeafSliceRanges, SkippedSlicesLeaveTheImageAsThePerRayWalkDrawsIt)
       ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
       EXPECT_GT(counters.SegmentsSkippedEmpty, 0u) << what;
     }
+}
+
+// Threads that meet a leaf another thread is building wait for its ranges: what a frame skips,
+// and so its counters, do not depend on the threads' timing. Each run starts from a fresh scene,
+// whose ranges no walk has built yet. Two bands' walks meet a leaf at the same moment only now
+// and then, so this catches a change of rule rarely; AwaitReturnsOnlyOncePublished tests the
+// waiting itself. (A leaf is walked once per band it spans, so the count of skipped segments
+// depends on the number of threads, as slice_segments does; the samples taken do not.)
+TEST(LeafSliceRanges, ThreadsSkipTheSameWhateverTheirTiming)
+{
+  const OwnedVolume vol = MakeSmoothVolume({ 121, 113, 97 });
+  const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, false, 160, 150);
+  auto render = [&](int threads, FrameCounters& counters, RGBAImage& image) {
+    VolumeScene scene;
+    ASSERT_TRUE(scene.SetVolume(vol.View, 8));
+    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 9u, false);
+    for (int e = 0; e < tf.Size() / 3; ++e)
+      tf.Opacity[e] = 0.0f;
+    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    RenderSettings settings;
+    settings.SampleDistance = 0.6;
+    settings.Threads = threads;
+    ObjectOrderRenderer renderer;
+    ASSERT_TRUE(renderer.Render(scene, cam, settings, image));
+    counters = renderer.Counters();
+  };
+  FrameCounters one, first;
+  RGBAImage oneImage, image;
+  render(1, one, oneImage);
+  ASSERT_GT(one.SegmentsSkippedEmpty, 0u);
+  render(8, first, image);
+  for (int run = 0; run < 24; ++run)
+  {
+    FrameCounters many;
+    render(8, many, image);
+    EXPECT_EQ(many.SegmentsSkippedEmpty, first.SegmentsSkippedEmpty) << "run " << run;
+    EXPECT_EQ(many.SliceSegments, first.SliceSegments) << "run " << run;
+    EXPECT_EQ(many.Samples, one.Samples) << "run " << run;
+    EXPECT_TRUE(image.Pixels == oneImage.Pixels) << "run " << run;
+  }
+}
+
+// The protocol the walks share: one thread claims a leaf; another that needs it waits in Await
+// until it is published, and reads what the first wrote.
+TEST(LeafSliceRanges, AwaitReturnsOnlyOncePublished)
+{
+  LeafSliceRanges ranges;
+  ranges.Reset({ 3, 2, 2 }, 4, 4096);
+  ranges.Prepare(1);
+  const std::size_t leaf = 7;
+  ASSERT_TRUE(ranges.Claim(1, leaf));
+  EXPECT_FALSE(ranges.Claim(1, leaf)); // one builder only
+  EXPECT_EQ(ranges.Ready(1, leaf), nullptr);
+  std::atomic<bool> published{ false };
+  std::atomic<bool> sawPublished{ false };
+  const std::uint8_t* awaited = nullptr;
+  std::thread waiter([&] {
+    awaited = ranges.Await(1, leaf);
+    sawPublished = published.load();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::uint8_t* slots = ranges.Slots(1, leaf);
+  for (int q = 0; q < 4; ++q)
+    ranges.Quantize(
+      EntryRange{ std::uint16_t(100 * q), std::uint16_t(100 * q + 50) }, slots + 2 * q);
+  published = true;
+  ranges.Publish(1, leaf);
+  waiter.join();
+  EXPECT_TRUE(sawPublished);
+  ASSERT_EQ(awaited, slots);
+  EXPECT_EQ(awaited[2 * 3], 300 / 16); // 4096 entries in 256 steps of 16
+  EXPECT_EQ(awaited[2 * 3 + 1], 350 / 16);
+  EXPECT_EQ(ranges.Ready(1, leaf), slots);
 }
