@@ -469,12 +469,12 @@ private:
   }
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
-  // samples between slices the range of slice c - dir when that is in the leaf too
-  // (LeafSliceRanges).
+  // samples between slices the range of slice c - dir, in this leaf or in the next one along
+  // the axis, whose range for that slice covers the same widened box (LeafSliceRanges).
   bool TransparentSlice(int c, int dir)
   {
     if (!this->CurrentSlices)
-      this->CurrentSlices = this->LeafSlices();
+      this->CurrentSlices = this->LeafSlices(this->CurrentLeaf);
     const int L = this->Tree.LeafSize();
     const int q = c - c / L * L; // the slice within the leaf (c >= 0)
     const LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
@@ -484,27 +484,38 @@ private:
     if (!this->Between)
       return true;
     const int p = q - dir;
-    return p >= 0 && p < L && ranges.IsTransparent(empty, this->CurrentSlices + 2 * p);
+    if (p >= 0 && p < L)
+      return ranges.IsTransparent(empty, this->CurrentSlices + 2 * p);
+    // The slice before is the last (or first) of the neighbouring leaf; a ray that enters the
+    // volume at slice c has no samples before it.
+    if (c - dir < 0 || c - dir >= this->Dims[this->View.Axis()])
+      return false;
+    const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
+    const std::size_t step[3] = { 1, std::size_t(leaves[0]), std::size_t(leaves[0]) * leaves[1] };
+    const std::size_t axisStep = step[this->View.Axis()];
+    const std::size_t neighbour =
+      dir > 0 ? this->CurrentLeaf - axisStep : this->CurrentLeaf + axisStep;
+    return ranges.IsTransparent(empty, this->LeafSlices(neighbour) + 2 * (p < 0 ? L - 1 : 0));
   }
 
-  // The current leaf's slice ranges along the view's axis, built here on its first use (or
+  // Leaf `leaf`'s slice ranges along the view's axis, built here on their first use (or
   // awaited from the thread that is building them).
-  const std::uint8_t* LeafSlices()
+  const std::uint8_t* LeafSlices(std::size_t leaf)
   {
     LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
     const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
-    if (const std::uint8_t* ready = ranges.Ready(a, this->CurrentLeaf))
+    if (const std::uint8_t* ready = ranges.Ready(a, leaf))
       return ready;
-    if (!ranges.Claim(a, this->CurrentLeaf))
-      return ranges.Await(a, this->CurrentLeaf);
+    if (!ranges.Claim(a, leaf))
+      return ranges.Await(a, leaf);
     // The leaf's index and box: slices [c0, c0 + L) along a, and its closed box widened by
     // one voxel in the slice's plane (NodeStretch's margin of 1) along u and v.
     const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
     const int L = this->Tree.LeafSize();
     int index[3];
-    index[0] = static_cast<int>(this->CurrentLeaf % leaves[0]);
-    index[1] = static_cast<int>(this->CurrentLeaf / leaves[0] % leaves[1]);
-    index[2] = static_cast<int>(this->CurrentLeaf / leaves[0] / leaves[1]);
+    index[0] = static_cast<int>(leaf % leaves[0]);
+    index[1] = static_cast<int>(leaf / leaves[0] % leaves[1]);
+    index[2] = static_cast<int>(leaf / leaves[0] / leaves[1]);
     const int uFirst = std::max(index[au] * L - 1, 0),
               uLast = std::min(index[au] * L + L + 1, this->Dims[au] - 1);
     const int vFirst = std::max(index[av] * L - 1, 0),
@@ -512,7 +523,7 @@ private:
     const Volume& volume = this->Scene.GetVolume();
     const ScalarMapping& mapping = this->Scene.Mapping();
     const std::ptrdiff_t sa = volume.Stride(a), su = volume.Stride(au), sv = volume.Stride(av);
-    std::uint8_t* slots = ranges.Slots(a, this->CurrentLeaf);
+    std::uint8_t* slots = ranges.Slots(a, leaf);
     for (int q = 0; q < L; ++q)
     {
       const int c = index[a] * L + q;
@@ -522,7 +533,7 @@ private:
           slice.AddRow(this->Data + c * sa + v * sv + uFirst * su, su, uLast - uFirst + 1);
       ranges.Quantize(slice.Entries(mapping), slots + 2 * q);
     }
-    ranges.Publish(a, this->CurrentLeaf);
+    ranges.Publish(a, leaf);
     return slots;
   }
 
