@@ -24,7 +24,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
-#include <unistd.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
@@ -41,13 +41,14 @@ namespace slicecast
 namespace
 {
 
-// Resident memory in bytes (/proc/self/statm).
-double ResidentBytes()
+// Bytes the heap holds in use now (malloc'd and not freed, mmap'd chunks included). Not the
+// resident memory: that keeps what earlier rows freed, which later rows then reuse for free.
+// Complete only with one arena (RunScaleTable sets it before any thread allocates), since
+// mallinfo2 counts the main arena alone.
+double HeapBytesInUse()
 {
-  std::ifstream statm("/proc/self/statm");
-  double pages = 0.0, resident = 0.0;
-  statm >> pages >> resident;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
 struct ScaleVolume
@@ -112,12 +113,10 @@ ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind,
   volume->VisibilityOff();
   window->Render();
   volume->VisibilityOn();
-  const double before = ResidentBytes();
+  const double before = HeapBytesInUse();
   auto start = std::chrono::steady_clock::now();
   window->Render();
   row.FirstMs = MillisecondsSince(start);
-  const int* d = v.Image->GetDimensions();
-  row.ExtraBytesPerVoxel = (ResidentBytes() - before) / (double(d[0]) * d[1] * d[2]);
   std::vector<double> frames;
   for (int k = 0; k < views; ++k)
   {
@@ -127,6 +126,10 @@ ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind,
     frames.push_back(MillisecondsSince(start));
   }
   row.FrameMs = Median(frames);
+  // After the orbit, not the first frame: what a mapper builds lazily for the views it meets
+  // (SliceCast's slice ranges, one set per principal axis) counts too.
+  const int* d = v.Image->GetDimensions();
+  row.ExtraBytesPerVoxel = (HeapBytesInUse() - before) / (double(d[0]) * d[1] * d[2]);
   // A transfer-function edit that leaves what is transparent as it was (so that the frame
   // after it has the same work): the first point of some opacity lowered by a tenth.
   vtkPiecewiseFunction* opacity = volume->GetProperty()->GetScalarOpacity();
@@ -153,6 +156,8 @@ ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind,
 
 int RunScaleTable(const BenchOptions& o)
 {
+  // One arena for every thread, so that HeapBytesInUse sees what the mappers' threads allocate.
+  mallopt(M_ARENA_MAX, 1);
   std::filesystem::create_directories(o.Output);
   std::vector<ScaleVolume> volumes;
   std::string error;

@@ -11,7 +11,8 @@ struct BenchOptions;
 /// Visible-Human-sized phantom (both divided by the options' PhantomShrink), unshaded and shaded,
 /// per thread count of the options, each mapper from fresh: the first frame after loading (octree,
 /// gradients), the median of six frames after it, the first frame after a transfer-function edit,
-/// and the resident memory the first frame added, in bytes per voxel. Writes scale.jsonl and
+/// and the heap memory in use that the first frame and the six after it added, in bytes per
+/// voxel. Writes scale.jsonl and
 /// scale.md into the output folder and prints the table; returns the exit code.
 int RunScaleTable(const BenchOptions& options);
 
