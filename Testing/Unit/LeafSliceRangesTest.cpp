@@ -28,6 +28,18 @@ double Voxel(const Volume& v, int i, int j, int k)
   });
 }
 
+// A smooth volume's scene with leaves of 8, transparent below a third of the range: the blobs'
+// edges cut through leaves, so some of their slices are transparent and some not.
+bool MakeBlobScene(const Volume& volume, VolumeScene& scene)
+{
+  if (!scene.SetVolume(volume, 8))
+    return false;
+  TransferFunction tf = MakeTransferFunction(scene.Mapping(), 9u, false);
+  for (int e = 0; e < tf.Size() / 3; ++e)
+    tf.Opacity[e] = 0.0f;
+  return scene.SetTransferFunction(tf);
+}
+
 } // namespace
 
 // Every leaf slice that a walk built holds the entries of every voxel of the slice's part of
@@ -105,12 +117,7 @@ TEST(LeafSliceRanges, SkippedSlicesLeaveTheImageAsThePerRayWalkDrawsIt)
 {
   const OwnedVolume vol = MakeSmoothVolume({ 45, 39, 33 });
   VolumeScene scene;
-  ASSERT_TRUE(scene.SetVolume(vol.View, 8));
-  // Transparent below a third of the range: the blobs' edges cut through leaves.
-  TransferFunction tf = MakeTransferFunction(scene.Mapping(), 9u, false);
-  for (int e = 0; e < tf.Size() / 3; ++e)
-    tf.Opacity[e] = 0.0f;
-  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  ASSERT_TRUE(MakeBlobScene(vol.View, scene));
   const struct
   {
     double Distance;
@@ -150,11 +157,7 @@ TEST(LeafSliceRanges, ThreadsSkipTheSameWhateverTheirTiming)
   const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, false, 160, 150);
   auto render = [&](int threads, FrameCounters& counters, RGBAImage& image) {
     VolumeScene scene;
-    ASSERT_TRUE(scene.SetVolume(vol.View, 8));
-    TransferFunction tf = MakeTransferFunction(scene.Mapping(), 9u, false);
-    for (int e = 0; e < tf.Size() / 3; ++e)
-      tf.Opacity[e] = 0.0f;
-    ASSERT_TRUE(scene.SetTransferFunction(tf));
+    ASSERT_TRUE(MakeBlobScene(vol.View, scene));
     RenderSettings settings;
     settings.SampleDistance = 0.6;
     settings.Threads = threads;
