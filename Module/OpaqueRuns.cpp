@@ -1,5 +1,7 @@
-// Reset and path compression of the scanline next-pointers; see OpaqueRuns.h.
+// Reset of the scanline opaque masks; see OpaqueRuns.h.
 #include "OpaqueRuns.h"
+
+#include <algorithm>
 
 namespace slicecast
 {
@@ -9,35 +11,10 @@ void OpaqueRuns::Reset(int width, int height)
   assert(width >= 0 && height >= 0);
   this->ImageWidth = width;
   this->ImageHeight = height;
+  this->RowWords = static_cast<std::size_t>(width) / 64 + 1;
   // resize never gives capacity back, so frames of the same size reuse the array.
-  this->Next.resize(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y)
-  {
-    std::int32_t* row = this->Row(y);
-    for (int x = 0; x <= width; ++x)
-    {
-      row[x] = x;
-    }
-  }
-}
-
-int OpaqueRuns::FindAndCompress(std::int32_t* row, int x)
-{
-  // 1. Find the root: the first open pixel at or after x (the sentinel at Width()
-  //    is always open, so this stops).
-  int open = x;
-  while (row[open] != open)
-  {
-    open = row[open];
-  }
-  // 2. Compress: everything on the path is opaque up to `open`, so point it there.
-  while (row[x] != open)
-  {
-    const int next = row[x];
-    row[x] = open;
-    x = next;
-  }
-  return open;
+  this->Bits.resize(this->RowWords * static_cast<std::size_t>(height));
+  std::fill(this->Bits.begin(), this->Bits.end(), std::uint64_t(0));
 }
 
 } // namespace slicecast

@@ -6,10 +6,6 @@
 #include <cstdint>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace slicecast
 {
 
@@ -19,19 +15,15 @@ namespace slicecast
 ///
 ///   for (int x = runs.NextOpen(x0, y); x < x1; x = runs.NextOpen(x + 1, y)) ...
 ///
-/// Memory layout: one flat `std::vector<int32_t>` of Height() rows of Width() + 1
-/// next-pointers (4 * (W + 1) * H bytes: about 1 MiB for 512x512). Entry `x` of a
-/// row is `x` itself while pixel x is open, and some x' > x with [x, x') all opaque
-/// once it is opaque; entry `Width()` is a sentinel that is always open. The rows
-/// are disjoint-set forests whose roots are the open pixels: marking links a pixel
-/// to its right neighbour, NextOpen finds the root and compresses the path to it.
-/// Why this shape rather than an explicit run list: marking is O(1) with no
-/// allocation and no merging of runs, and a scan jumps over a whole opaque run in
-/// one step once its path has been compressed (amortised near O(1) per call).
+/// Memory layout: one flat `std::vector<uint64_t>` of Height() rows of Width() / 64 + 1
+/// words, bit x of a row set once pixel x is opaque (about 36 KiB for 512x512). Bit
+/// Width() of each row is never set: a sentinel that ends every scan. Why a bit mask
+/// rather than a run list or next-pointers: marking is one OR with no allocation, and a
+/// scan jumps over up to 64 opaque pixels per word it reads (a count of trailing zeros);
+/// a query writes nothing.
 ///
-/// Limits: NextOpen writes (path compression), so one object must not be used by
-/// several threads at once, even for queries (one per image tile). Reset rewrites
-/// every entry, O(W * H).
+/// Limits: MarkOpaque and Reset need exclusive access (one object per image tile);
+/// queries may run concurrently. Reset clears every word, O(W * H / 64).
 class OpaqueRuns
 {
 public:
@@ -45,20 +37,22 @@ public:
   /// Marks pixel (x, y) opaque; marking an opaque pixel again does nothing.
   void MarkOpaque(int x, int y)
   {
-    std::int32_t& next = this->Row(y)[this->Checked(x, y)];
-    if (next == x)
-    {
-      next = x + 1;
-    }
+    this->Row(y)[this->Checked(x, y) >> 6] |= std::uint64_t(1) << (x & 63);
   }
 
   /// Smallest x' >= x such that (x', y) is not opaque, or Width() if there is none.
   /// x may be Width() itself (the end of a scan).
-  int NextOpen(int x, int y)
+  int NextOpen(int x, int y) const
   {
     assert(x >= 0 && x <= this->ImageWidth && y >= 0 && y < this->ImageHeight);
-    std::int32_t* row = this->Row(y);
-    return row[x] == x ? x : FindAndCompress(row, x);
+    const std::uint64_t* row = this->Row(y);
+    std::size_t word = static_cast<std::size_t>(x) >> 6;
+    std::uint64_t open = ~row[word] & (~std::uint64_t(0) << (x & 63));
+    while (open == 0) // the sentinel bit stops this within the row
+    {
+      open = ~row[++word];
+    }
+    return static_cast<int>(word * 64 + __builtin_ctzll(open));
   }
 
   /// The end of the open run that starts at the open pixel x: the first x' in [x, limit)
@@ -66,50 +60,41 @@ public:
   int OpenRunEnd(int x, int limit, int y) const
   {
     assert(x >= 0 && limit <= this->ImageWidth && y >= 0 && y < this->ImageHeight);
-    const std::int32_t* row = this->Row(y);
-#if defined(__SSE2__)
-    // Four entries at a time against their own indices.
-    for (; x + 4 <= limit; x += 4)
+    if (x >= limit)
     {
-      const __m128i entries = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
-      const __m128i self = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
-      const int open = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(entries, self)));
-      if (open != 0xF)
+      return limit;
+    }
+    const std::uint64_t* row = this->Row(y);
+    std::size_t word = static_cast<std::size_t>(x) >> 6;
+    std::uint64_t opaque = row[word] & (~std::uint64_t(0) << (x & 63));
+    while (opaque == 0)
+    {
+      if (static_cast<int>(++word * 64) >= limit)
       {
-        return x + __builtin_ctz(~open);
+        return limit;
       }
+      opaque = row[word];
     }
-#endif
-    while (x < limit && row[x] == x)
-    {
-      ++x;
-    }
-    return x;
+    const int end = static_cast<int>(word * 64 + __builtin_ctzll(opaque));
+    return end < limit ? end : limit;
   }
 
   bool IsOpaque(int x, int y) const
   {
-    return this->Row(y)[this->Checked(x, y)] != x;
+    return (this->Row(y)[this->Checked(x, y) >> 6] >> (x & 63)) & 1u;
   }
 
-  /// Bytes held by the next-pointer array (its capacity).
-  std::size_t MemoryBytes() const
-  {
-    return this->Next.capacity() * sizeof(std::int32_t);
-  }
+  /// Bytes held by the bit array (its capacity).
+  std::size_t MemoryBytes() const { return this->Bits.capacity() * sizeof(std::uint64_t); }
 
 private:
-  std::size_t RowStart(int y) const
+  std::uint64_t* Row(int y)
   {
-    return static_cast<std::size_t>(y) * (static_cast<std::size_t>(this->ImageWidth) + 1);
+    return this->Bits.data() + static_cast<std::size_t>(y) * this->RowWords;
   }
-  std::int32_t* Row(int y)
+  const std::uint64_t* Row(int y) const
   {
-    return this->Next.data() + this->RowStart(y);
-  }
-  const std::int32_t* Row(int y) const
-  {
-    return this->Next.data() + this->RowStart(y);
+    return this->Bits.data() + static_cast<std::size_t>(y) * this->RowWords;
   }
   int Checked(int x, int y) const
   {
@@ -118,13 +103,10 @@ private:
     return x;
   }
 
-  // Follows next-pointers from the opaque pixel x to the first open one, then points
-  // every entry on the way straight at it.
-  static int FindAndCompress(std::int32_t* row, int x);
-
   int ImageWidth = 0;
   int ImageHeight = 0;
-  std::vector<std::int32_t> Next;
+  std::size_t RowWords = 1; // Width() / 64 + 1: room for the sentinel bit
+  std::vector<std::uint64_t> Bits;
 };
 
 } // namespace slicecast

@@ -25,35 +25,51 @@ std::size_t RoundUpToPowerOfTwo(int n)
 void RangeTree2D::Reset(int width, int height)
 {
   assert(width >= 0 && height >= 0);
-  assert(static_cast<unsigned long long>(width) * static_cast<unsigned long long>(height) <
-    (1ull << 32));
   this->ImageWidth = width;
   this->ImageHeight = height;
   this->PaddedWidth = RoundUpToPowerOfTwo(width);
   this->PaddedHeight = RoundUpToPowerOfTwo(height);
-  this->Stride = 2 * this->PaddedWidth;
+  this->RowWords = (2 * this->PaddedWidth + 63) / 64;
   // resize never gives capacity back, so a frame of the same (or smaller) size
   // reuses the array; only the part in use is cleared.
-  this->Counts.resize(2 * this->PaddedHeight * this->Stride);
-  std::fill(this->Counts.begin(), this->Counts.end(), 0u);
+  this->Bits.resize(2 * this->PaddedHeight * this->RowWords);
+  std::fill(this->Bits.begin(), this->Bits.end(), std::uint64_t(0));
 }
 
 void RangeTree2D::MarkOpaque(int x, int y)
 {
   assert(x >= 0 && x < this->ImageWidth && y >= 0 && y < this->ImageHeight);
   const std::size_t leafColumn = this->PaddedWidth + static_cast<std::size_t>(x);
-  const std::size_t leafRow = this->PaddedHeight + static_cast<std::size_t>(y);
-  assert(this->Counts[leafRow * this->Stride + leafColumn] == 0 && "pixel marked opaque twice");
+  std::size_t row = this->PaddedHeight + static_cast<std::size_t>(y);
+  assert(!this->Bit(row, leafColumn) && "pixel marked opaque twice");
 
-  // Every standard rectangle that holds the pixel is an ancestor in both trees:
-  // climb the primary tree and, in each of its secondary trees, climb to the root.
-  for (std::size_t row = leafRow; row >= 1; row >>= 1)
+  // 1. The pixel's own row: its leaf, then each secondary ancestor whose other child is
+  //    full too. `top` is the highest column node the pixel filled.
+  this->Set(row, leafColumn);
+  std::size_t top = leafColumn;
+  while (top > 1 && this->Bit(row, top ^ 1))
   {
-    std::uint32_t* secondary = this->Counts.data() + row * this->Stride;
-    for (std::size_t column = leafColumn; column >= 1; column >>= 1)
+    top >>= 1;
+    this->Set(row, top);
+  }
+  // 2. Up the primary tree: the parent row's node over column node c is full when both
+  //    child rows' are. Only the column nodes filled below can have become full, and
+  //    their ancestors only while each is: a node the sibling row does not fill stops the
+  //    column climb (its ancestors hold it), and a leaf it does not fill stops them all.
+  for (; row > 1; row >>= 1)
+  {
+    const std::size_t sibling = row ^ 1, parent = row >> 1;
+    std::size_t filled = 0;
+    for (std::size_t column = leafColumn; column >= top && this->Bit(sibling, column); column >>= 1)
     {
-      ++secondary[column];
+      this->Set(parent, column);
+      filled = column;
     }
+    if (filled == 0)
+    {
+      return;
+    }
+    top = filled;
   }
 }
 
@@ -74,16 +90,15 @@ bool RangeTree2D::VisitStandardRectangles(int x0, int y0, int x1, int y1, Visito
   // child and the node on its right if hi is; then both move up to their parents,
   // and the nodes of the level above are twice as long.
   const auto visitRows = [&](std::size_t row, unsigned long long nodeHeight) {
-    const std::uint32_t* secondary = this->Counts.data() + row * this->Stride;
     unsigned long long nodeWidth = 1;
     for (std::size_t lo = this->PaddedWidth + x0, hi = this->PaddedWidth + x1; lo < hi;
          lo >>= 1, hi >>= 1, nodeWidth <<= 1)
     {
-      if ((lo & 1) && !visit(secondary[lo++], nodeHeight * nodeWidth))
+      if ((lo & 1) && !visit(this->Bit(row, lo++), nodeHeight * nodeWidth))
       {
         return false;
       }
-      if ((hi & 1) && !visit(secondary[--hi], nodeHeight * nodeWidth))
+      if ((hi & 1) && !visit(this->Bit(row, --hi), nodeHeight * nodeWidth))
       {
         return false;
       }
@@ -114,7 +129,7 @@ bool RangeTree2D::IsOpaque(int x0, int y0, int x1, int y1) const
     return true;
   }
   return VisitStandardRectangles(
-    x0, y0, x1, y1, [](std::uint32_t count, unsigned long long area) { return count == area; });
+    x0, y0, x1, y1, [](bool opaque, unsigned long long) { return opaque; });
 }
 
 long long RangeTree2D::CountOpaque(int x0, int y0, int x1, int y1) const
@@ -122,10 +137,9 @@ long long RangeTree2D::CountOpaque(int x0, int y0, int x1, int y1) const
   long long total = 0;
   if (Clip(x0, y0, x1, y1))
   {
-    VisitStandardRectangles(x0, y0, x1, y1, [&](std::uint32_t count, unsigned long long) {
-      total += count;
-      return true;
-    });
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        total += this->Bit(this->PaddedHeight + y, this->PaddedWidth + x);
   }
   return total;
 }
@@ -135,7 +149,7 @@ RangeTree2D::Decomposition RangeTree2D::Decompose(int x0, int y0, int x1, int y1
   Decomposition result;
   if (Clip(x0, y0, x1, y1))
   {
-    VisitStandardRectangles(x0, y0, x1, y1, [&](std::uint32_t, unsigned long long area) {
+    VisitStandardRectangles(x0, y0, x1, y1, [&](bool, unsigned long long area) {
       ++result.StandardRectangles;
       result.Area += static_cast<long long>(area);
       return true;

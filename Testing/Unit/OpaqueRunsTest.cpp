@@ -29,7 +29,7 @@ int BruteForceNextOpen(const std::vector<bool>& opaque, int width, int x, int y)
 }
 
 // The core property: NextOpen equals a linear scan at every stage, with marks and
-// queries interleaved in random order so paths are compressed and then extended.
+// queries interleaved in random order so that runs grow across word boundaries.
 TEST(OpaqueRuns, MatchesBruteForceUnderRandomMarks)
 {
   std::mt19937 rng(11);
@@ -61,8 +61,7 @@ TEST(OpaqueRuns, MatchesBruteForceUnderRandomMarks)
   }
 }
 
-// IsOpaque reads the same pointers NextOpen compresses; compression must not
-// make an open pixel look opaque or the other way round.
+// IsOpaque is what was marked, whatever queries ran between the marks.
 TEST(OpaqueRuns, IsOpaqueMatchesMarks)
 {
   std::mt19937 rng(5);
@@ -183,7 +182,7 @@ TEST(OpaqueRuns, ResetClearsAndReusesMemory)
   OpaqueRuns runs;
   runs.Reset(512, 512);
   const std::size_t bytes = runs.MemoryBytes();
-  EXPECT_EQ(bytes, 4u * 513 * 512);
+  EXPECT_EQ(bytes, 8u * (512 / 64 + 1) * 512); // a sentinel bit past each row
   for (int y = 0; y < 512; ++y)
     for (int x = 0; x < 512; x += 1 + y % 3)
       runs.MarkOpaque(x, y);

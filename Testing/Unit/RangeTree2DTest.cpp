@@ -125,6 +125,41 @@ TEST(RangeTree2D, MatchesBruteForceUnderRandomMarks)
   }
 }
 
+// A node is marked full when its last pixel is, and the climb stops at the first node
+// the pixel does not fill: every order of marking must leave the same answers. Rows,
+// columns and both reversed, each checked after every mark.
+TEST(RangeTree2D, AnswersDoNotDependOnTheMarkingOrder)
+{
+  std::mt19937 rng(41);
+  const int width = 33, height = 17;
+  const int n = width * height;
+  const auto rowMajor = [&](int i) { return i; };
+  const auto columnMajor = [&](int i) { return (i % height) * width + i / height; };
+  for (int order = 0; order < 4; ++order)
+  {
+    SCOPED_TRACE(order);
+    RangeTree2D tree;
+    tree.Reset(width, height);
+    BruteForceMask mask(width, height);
+    for (int i = 0; i < n; ++i)
+    {
+      const int k = order % 2 == 0 ? i : n - 1 - i;
+      const int pixel = order < 2 ? rowMajor(k) : columnMajor(k);
+      tree.MarkOpaque(pixel % width, pixel / width);
+      mask.Opaque[pixel] = true;
+      for (int query = 0; query < 20; ++query)
+      {
+        int r[4];
+        RandomRectangle(rng, width, height, r);
+        ASSERT_EQ(tree.IsOpaque(r[0], r[1], r[2], r[3]),
+          mask.Count(r[0], r[1], r[2], r[3]) == mask.Area(r[0], r[1], r[2], r[3]))
+          << "after " << i + 1 << " marks: " << r[0] << "," << r[1] << " - " << r[2] << "," << r[3];
+      }
+    }
+    EXPECT_TRUE(tree.IsOpaque(0, 0, width, height));
+  }
+}
+
 // Random queries are rarely all opaque; an opaque block tests the true answers and
 // the one-pixel-wider rectangles around it test the off-by-one cases at its edges.
 TEST(RangeTree2D, IsOpaqueExactlyOnAnOpaqueBlock)
@@ -240,13 +275,13 @@ TEST(RangeTree2D, DecomposesIntoFewStandardRectangles)
   }
 }
 
-// Frames reuse the tree: Reset must clear every count and keep the memory.
+// Frames reuse the tree: Reset must clear every node and keep the memory.
 TEST(RangeTree2D, ResetClearsAndReusesMemory)
 {
   RangeTree2D tree;
   tree.Reset(512, 512);
   const std::size_t bytes = tree.MemoryBytes();
-  EXPECT_EQ(bytes, 4u * 1024 * 1024); // 2*512 x 2*512 uint32 counts
+  EXPECT_EQ(bytes, 128u * 1024); // 2*512 x 2*512 bits
   for (int i = 0; i < 512; ++i)
     tree.MarkOpaque(i, (i * 7) % 512);
   EXPECT_EQ(tree.CountOpaque(0, 0, 512, 512), 512);
@@ -268,8 +303,8 @@ TEST(RangeTree2D, ResetClearsAndReusesMemory)
 }
 
 #ifndef NDEBUG
-// Counts are exact only if no pixel is counted twice; debug builds catch callers
-// that mark a pixel twice.
+// A pixel is closed once: a second mark means its ray went on after it was closed,
+// which debug builds catch.
 TEST(RangeTree2DDeathTest, MarkingTwiceAsserts)
 {
   testing::FLAGS_gtest_death_test_style = "threadsafe";
