@@ -194,7 +194,7 @@ void LeafSliceRanges::Prepare(int axis)
   PerAxis& a = this->Axes[axis];
   if (a.State)
     return;
-  a.Ranges.assign(this->Leaves * this->Leaf * 2, 0);
+  a.Ranges.assign(this->Leaves * this->RecordBytes(), 0);
   a.State = std::make_unique<std::atomic<std::uint8_t>[]>(this->Leaves);
   for (std::size_t i = 0; i < this->Leaves; ++i)
     a.State[i].store(0, std::memory_order_relaxed);
@@ -203,7 +203,7 @@ void LeafSliceRanges::Prepare(int axis)
 const std::uint8_t* LeafSliceRanges::Ready(int axis, std::size_t leaf) const
 {
   const PerAxis& a = this->Axes[axis];
-  return a.State[leaf].load(std::memory_order_acquire) == 2 ? &a.Ranges[leaf * this->Leaf * 2]
+  return a.State[leaf].load(std::memory_order_acquire) == 2 ? &a.Ranges[leaf * this->RecordBytes()]
                                                             : nullptr;
 }
 
@@ -222,26 +222,53 @@ const std::uint8_t* LeafSliceRanges::Await(int axis, std::size_t leaf) const
   return ready;
 }
 
-std::uint8_t* LeafSliceRanges::Slots(int axis, std::size_t leaf)
+void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices)
 {
-  return &this->Axes[axis].Ranges[leaf * this->Leaf * 2];
+  std::uint8_t* record = &this->Axes[axis].Ranges[leaf * this->RecordBytes()];
+  // 1. The union of the slices that have a visible value, in steps of the table.
+  int lo = this->TableSize, hi = -1;
+  for (int q = 0; q < this->Leaf; ++q)
+    if (slices[q].Lo <= slices[q].Hi)
+    {
+      lo = std::min<int>(lo, slices[q].Lo);
+      hi = std::max<int>(hi, slices[q].Hi);
+    }
+  record[0] = lo <= hi ? static_cast<std::uint8_t>(lo / this->Step) : 1;
+  record[1] = lo <= hi ? static_cast<std::uint8_t>(hi / this->Step) : 0;
+  // 2. Each slice in sixteenths of the union as the record holds it (so that SliceEntries,
+  //    which decodes it the same way, widens outward): lowest step high, highest step low.
+  int base = 0, top = 0, step = 1;
+  this->UnionSteps(record, base, top, step);
+  for (int q = 0; q < this->Leaf; ++q)
+  {
+    const EntryRange& r = slices[q];
+    record[2 + q] = r.Lo <= r.Hi
+      ? static_cast<std::uint8_t>((r.Lo - base) / step << 4 | (r.Hi - base) / step)
+      : std::uint8_t(1 << 4);
+  }
+}
+
+void LeafSliceRanges::UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const
+{
+  lo = record[0] * this->Step;
+  hi = std::min(record[1] * this->Step + this->Step - 1, this->TableSize - 1);
+  step = std::max((hi - lo + 16) / 16, 1);
+}
+
+EntryRange LeafSliceRanges::SliceEntries(const std::uint8_t* record, int q) const
+{
+  const int low = record[2 + q] >> 4, high = record[2 + q] & 15;
+  if (record[0] > record[1] || low > high)
+    return EntryRange{ 1, 0 };
+  int base = 0, top = 0, step = 1;
+  this->UnionSteps(record, base, top, step);
+  return EntryRange{ static_cast<std::uint16_t>(base + low * step),
+    static_cast<std::uint16_t>(std::min(base + high * step + step - 1, top)) };
 }
 
 void LeafSliceRanges::Publish(int axis, std::size_t leaf)
 {
   this->Axes[axis].State[leaf].store(2, std::memory_order_release);
-}
-
-void LeafSliceRanges::Quantize(const EntryRange& entries, std::uint8_t* pair) const
-{
-  if (entries.Lo > entries.Hi)
-  {
-    pair[0] = 1;
-    pair[1] = 0;
-    return;
-  }
-  pair[0] = static_cast<std::uint8_t>(entries.Lo / this->Step);
-  pair[1] = static_cast<std::uint8_t>(entries.Hi / this->Step);
 }
 
 } // namespace slicecast

@@ -141,11 +141,15 @@ private:
 /// is. The ranges depend on the data only, so a transfer-function edit keeps them.
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
-/// along that axis (Claim, Slots, Publish; a walk that finds a leaf being built by another
+/// along that axis (Claim, Store, Publish; a walk that finds a leaf being built by another
 /// thread waits for it, Await, so that what is skipped does not depend on the threads'
-/// timing). Memory layout: per axis, on its first use, one
-/// state byte per leaf and LeafSize pairs of bytes per leaf (x fastest, as the octree), the
-/// entries quantized to 256 steps, widened outward: 2 bytes a slice of a leaf.
+/// timing). Memory layout: per axis, on its first use, one state byte per leaf and a record
+/// of LeafSize + 2 bytes per leaf (x fastest, as the octree): the union of the leaf's slice
+/// ranges in 256 steps of the table, then each slice's range in 16 steps of that union, 4
+/// bits for its lowest step and 4 for its highest, every step widened outward. A slice's
+/// range is so never narrower than the truth, and no coarser than a sixteenth of what its
+/// leaf spans (or one step of the table): 10 bytes a leaf of 8 where a pair of bytes a slice
+/// took 17.
 class LeafSliceRanges
 {
 public:
@@ -154,26 +158,26 @@ public:
   void Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize);
   /// Makes room for the ranges along `axis` (on its first use); any thread.
   void Prepare(int axis);
-  /// Leaf `leaf`'s LeafSize pairs (quantized lo, hi; lo above hi: no visible value) along
-  /// `axis` once published, or null.
+  /// Leaf `leaf`'s record along `axis` once published, or null.
   const std::uint8_t* Ready(int axis, std::size_t leaf) const;
-  /// True for the one caller that is to build leaf `leaf` along `axis`: it fills Slots and
-  /// calls Publish.
+  /// True for the one caller that is to build leaf `leaf` along `axis`: it calls Store and
+  /// Publish.
   bool Claim(int axis, std::size_t leaf);
-  /// Leaf `leaf`'s pairs along `axis` once the thread that claimed it publishes them (a few
+  /// Leaf `leaf`'s record along `axis` once the thread that claimed it publishes it (a few
   /// hundred voxel reads away).
   const std::uint8_t* Await(int axis, std::size_t leaf) const;
-  std::uint8_t* Slots(int axis, std::size_t leaf);
+  /// Writes leaf `leaf`'s record along `axis` from its LeafSize slices' entries (inclusive;
+  /// Lo above Hi: no visible value); the caller claimed it.
+  void Store(int axis, std::size_t leaf, const EntryRange* slices);
   void Publish(int axis, std::size_t leaf);
-  /// Entries [lo, hi] (inclusive, unquantized; lo above hi: none) as a quantized pair,
-  /// widened outward.
-  void Quantize(const EntryRange& entries, std::uint8_t* pair) const;
-  /// Whether every entry a quantized pair stands for is transparent.
-  bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* pair) const
+  /// The entries that slice q of a record stands for: its range widened outward to the
+  /// record's steps (Lo above Hi: none).
+  EntryRange SliceEntries(const std::uint8_t* record, int q) const;
+  /// Whether every entry slice q of a record stands for is transparent.
+  bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* record, int q) const
   {
-    return pair[0] > pair[1] ||
-      empty.IsTransparent(
-        pair[0] * this->Step, std::min(pair[1] * this->Step + this->Step - 1, this->TableSize - 1));
+    const EntryRange r = this->SliceEntries(record, q);
+    return r.Lo > r.Hi || empty.IsTransparent(r.Lo, r.Hi);
   }
 
 private:
@@ -184,9 +188,13 @@ private:
   };
   std::array<PerAxis, 3> Axes;
   std::mutex Lock;
+  // The union's entries [lo, hi] and the size of its steps, from a record's first two bytes.
+  void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
+  std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
+
   std::size_t Leaves = 0;
   int Leaf = 8;
-  int Step = 1; // entries per quantized step
+  int Step = 1; // table entries per step of a record's union
   int TableSize = 1;
 };
 

@@ -479,13 +479,13 @@ private:
     const int q = c - c / L * L; // the slice within the leaf (c >= 0)
     const LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
     const OpacityRangeTable& empty = this->Scene.Emptiness();
-    if (!ranges.IsTransparent(empty, this->CurrentSlices + 2 * q))
+    if (!ranges.IsTransparent(empty, this->CurrentSlices, q))
       return false;
     if (!this->Between)
       return true;
     const int p = q - dir;
     if (p >= 0 && p < L)
-      return ranges.IsTransparent(empty, this->CurrentSlices + 2 * p);
+      return ranges.IsTransparent(empty, this->CurrentSlices, p);
     // The slice before is the last (or first) of the neighbouring leaf; a ray that enters the
     // volume at slice c has no samples before it.
     if (c - dir < 0 || c - dir >= this->Dims[this->View.Axis()])
@@ -495,7 +495,7 @@ private:
     const std::size_t axisStep = step[this->View.Axis()];
     const std::size_t neighbour =
       dir > 0 ? this->CurrentLeaf - axisStep : this->CurrentLeaf + axisStep;
-    return ranges.IsTransparent(empty, this->LeafSlices(neighbour) + 2 * (p < 0 ? L - 1 : 0));
+    return ranges.IsTransparent(empty, this->LeafSlices(neighbour), p < 0 ? L - 1 : 0);
   }
 
   // Leaf `leaf`'s slice ranges along the view's axis, built here on their first use (or
@@ -523,7 +523,7 @@ private:
     const Volume& volume = this->Scene.GetVolume();
     const ScalarMapping& mapping = this->Scene.Mapping();
     const std::ptrdiff_t sa = volume.Stride(a), su = volume.Stride(au), sv = volume.Stride(av);
-    std::uint8_t* slots = ranges.Slots(a, leaf);
+    EntryRange slices[8]; // LeafSize is at most 8
     for (int q = 0; q < L; ++q)
     {
       const int c = index[a] * L + q;
@@ -531,10 +531,11 @@ private:
       if (c < this->Dims[a])
         for (int v = vFirst; v <= vLast; ++v)
           slice.AddRow(this->Data + c * sa + v * sv + uFirst * su, su, uLast - uFirst + 1);
-      ranges.Quantize(slice.Entries(mapping), slots + 2 * q);
+      slices[q] = slice.Entries(mapping);
     }
+    ranges.Store(a, leaf, slices);
     ranges.Publish(a, leaf);
-    return slots;
+    return ranges.Ready(a, leaf);
   }
 
   // The compositor of samples between slices for the frame: lit or not, pre-integrated or

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <string>
 #include <thread>
 
@@ -75,16 +76,15 @@ TEST(LeafSliceRanges, CoverEveryVoxelOfTheWidenedSlice)
       const std::array<int, 3>& n = vol.View.Dimensions;
       for (std::size_t leaf = 0; leaf < std::size_t(leaves[0]) * leaves[1] * leaves[2]; ++leaf)
       {
-        const std::uint8_t* pairs = ranges.Ready(a, leaf);
-        if (!pairs)
+        const std::uint8_t* record = ranges.Ready(a, leaf);
+        if (!record)
           continue;
         ++built;
         int index[3] = { int(leaf % leaves[0]), int(leaf / leaves[0] % leaves[1]),
           int(leaf / leaves[0] / leaves[1]) };
         for (int q = 0; q < L && index[a] * L + q < n[a]; ++q)
         {
-          LeafSliceRanges probe; // the same quantization, for one entry at a time
-          probe.Reset(leaves, L, mapping.TableSize);
+          const EntryRange held = ranges.SliceEntries(record, q);
           for (int v = std::max(index[av] * L - 1, 0);
                v <= std::min(index[av] * L + L + 1, n[av] - 1); ++v)
             for (int u = std::max(index[au] * L - 1, 0);
@@ -97,11 +97,9 @@ TEST(LeafSliceRanges, CoverEveryVoxelOfTheWidenedSlice)
               const double x = Voxel(vol.View, voxel[0], voxel[1], voxel[2]);
               if (std::isnan(x))
                 continue;
-              std::uint8_t pair[2];
-              const auto entry = static_cast<std::uint16_t>(mapping.IndexOf(x));
-              probe.Quantize(EntryRange{ entry, entry }, pair);
-              ASSERT_LE(pairs[2 * q], pair[0]) << ScalarTypeName(type) << " leaf " << leaf;
-              ASSERT_GE(pairs[2 * q + 1], pair[1]) << ScalarTypeName(type) << " leaf " << leaf;
+              const int entry = mapping.IndexOf(x);
+              ASSERT_LE(held.Lo, entry) << ScalarTypeName(type) << " leaf " << leaf;
+              ASSERT_GE(held.Hi, entry) << ScalarTypeName(type) << " leaf " << leaf;
             }
         }
       }
@@ -200,16 +198,76 @@ TEST(LeafSliceRanges, AwaitReturnsOnlyOncePublished)
     sawPublished = published.load();
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::uint8_t* slots = ranges.Slots(1, leaf);
-  for (int q = 0; q < 4; ++q)
-    ranges.Quantize(
-      EntryRange{ std::uint16_t(100 * q), std::uint16_t(100 * q + 50) }, slots + 2 * q);
+  const EntryRange slices[4] = { { 0, 50 }, { 100, 150 }, { 1, 0 }, { 300, 350 } };
+  ranges.Store(1, leaf, slices);
   published = true;
   ranges.Publish(1, leaf);
   waiter.join();
   EXPECT_TRUE(sawPublished);
-  ASSERT_EQ(awaited, slots);
-  EXPECT_EQ(awaited[2 * 3], 300 / 16); // 4096 entries in 256 steps of 16
-  EXPECT_EQ(awaited[2 * 3 + 1], 350 / 16);
-  EXPECT_EQ(ranges.Ready(1, leaf), slots);
+  ASSERT_NE(awaited, nullptr);
+  // The union [0, 350] in the table's steps of 16 is [0, 351]: sixteenths of 22 entries.
+  EXPECT_EQ(ranges.SliceEntries(awaited, 1).Lo, 88);
+  EXPECT_EQ(ranges.SliceEntries(awaited, 1).Hi, 153);
+  EXPECT_GT(ranges.SliceEntries(awaited, 2).Lo, ranges.SliceEntries(awaited, 2).Hi);
+  EXPECT_EQ(ranges.SliceEntries(awaited, 3).Hi, 351);
+  EXPECT_EQ(ranges.Ready(1, leaf), awaited);
+}
+
+// A record holds each slice widened outward and no wider than a step of its union (a
+// sixteenth of it, or a step of the table), whatever the slices: random ones, one entry wide,
+// all at the table's ends, none visible.
+TEST(LeafSliceRanges, StoreWidensOutwardByLessThanAStep)
+{
+  std::mt19937 rng(13);
+  for (const int tableSize : { 2, 37, 256, 4096, 32768 })
+  {
+    SCOPED_TRACE(tableSize);
+    LeafSliceRanges ranges;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+      ranges.Reset({ 1, 1, 1 }, 8, tableSize);
+      ranges.Prepare(0);
+      ASSERT_TRUE(ranges.Claim(0, 0));
+      EntryRange slices[8];
+      const int span = 1 + static_cast<int>(rng() % tableSize);
+      const int first = static_cast<int>(rng() % (tableSize - span + 1));
+      int lo = tableSize, hi = -1;
+      for (EntryRange& r : slices)
+      {
+        if (rng() % 5 == 0 || trial % 97 == 0)
+          r = EntryRange{ 1, 0 }; // none visible
+        else
+        {
+          int x = first + static_cast<int>(rng() % span),
+              y = first + static_cast<int>(rng() % span);
+          if (trial % 3 == 0)
+            y = x; // one entry
+          r = EntryRange{ std::uint16_t(std::min(x, y)), std::uint16_t(std::max(x, y)) };
+          lo = std::min<int>(lo, r.Lo);
+          hi = std::max<int>(hi, r.Hi);
+        }
+      }
+      ranges.Store(0, 0, slices);
+      ranges.Publish(0, 0);
+      const std::uint8_t* record = ranges.Ready(0, 0);
+      ASSERT_NE(record, nullptr);
+      const int tableStep = (tableSize + 255) / 256;
+      const int unionWidth = hi - lo + 1 + 2 * tableStep; // the union widened to table steps
+      const int slack = std::max((unionWidth + 15) / 16, tableStep);
+      for (int q = 0; q < 8; ++q)
+      {
+        const EntryRange held = ranges.SliceEntries(record, q);
+        if (slices[q].Lo > slices[q].Hi)
+        {
+          EXPECT_GT(held.Lo, held.Hi) << "slice " << q;
+          continue;
+        }
+        ASSERT_LE(held.Lo, slices[q].Lo) << "slice " << q;
+        ASSERT_GE(held.Hi, slices[q].Hi) << "slice " << q;
+        ASSERT_LT(held.Hi, tableSize);
+        ASSERT_LT(slices[q].Lo - held.Lo, slack) << "slice " << q;
+        ASSERT_LT(held.Hi - slices[q].Hi, slack) << "slice " << q;
+      }
+    }
+  }
 }
