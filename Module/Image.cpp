@@ -8,13 +8,27 @@ namespace slicecast
 void RGBAImage::ToBytes(std::vector<std::uint8_t>& out) const
 {
   out.resize(this->Pixels.size() * 4);
-  std::uint8_t* o = out.data();
-  for (const glm::vec4& p : this->Pixels)
+  this->ToBytes(out.data(), 1);
+}
+
+void RGBAImage::ToBytes(std::uint8_t* out, int scale) const
+{
+  const std::size_t rowBytes = std::size_t(this->Width) * scale * 4;
+  for (int t = 0; t < this->Height; ++t)
   {
-    for (int c = 0; c < 4; ++c)
-    {
-      *o++ = static_cast<std::uint8_t>(std::clamp(p[c], 0.0f, 1.0f) * 255.0f + 0.5f);
-    }
+    // The first of the pixel row's `scale` rows, then copies of it.
+    std::uint8_t* row = out + std::size_t(t) * scale * rowBytes;
+    const glm::vec4* in = this->Pixels.data() + std::size_t(t) * this->Width;
+    for (int s = 0; s < this->Width; ++s)
+      for (int c = 0; c < 4; ++c)
+      {
+        const auto byte =
+          static_cast<std::uint8_t>(std::clamp(in[s][c], 0.0f, 1.0f) * 255.0f + 0.5f);
+        for (int r = 0; r < scale; ++r)
+          row[(std::size_t(s) * scale + r) * 4 + c] = byte;
+      }
+    for (int r = 1; r < scale; ++r)
+      std::copy(row, row + rowBytes, row + r * rowBytes);
   }
 }
 

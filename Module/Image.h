@@ -28,6 +28,9 @@ struct RGBAImage
 
   /// 8-bit premultiplied RGBA, rows bottom to top, rounded to nearest.
   void ToBytes(std::vector<std::uint8_t>& out) const;
+  /// The same into `out`, each pixel a `scale` x `scale` block: Height * scale rows of
+  /// Width * scale * 4 bytes.
+  void ToBytes(std::uint8_t* out, int scale) const;
 };
 
 /// vtkFixedPointVolumeRayCastMapper's FinalColorWindow / FinalColorLevel, in place: each

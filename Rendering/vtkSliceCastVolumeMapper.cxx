@@ -271,7 +271,7 @@ struct vtkSliceCastVolumeMapper::Internals
   slicecast::VolumeScene Scene;
   slicecast::ObjectOrderRenderer Renderer;
   slicecast::RGBAImage Image;
-  std::vector<unsigned char> Bytes;
+  std::vector<unsigned char> Bytes;        // the window's texture, stretched over its viewport
   std::vector<unsigned char> DoubledBytes; // the window's texture at ImageSampleDistance 1
   std::vector<float> DepthLimits; // IntermixIntersectingGeometry: NDC depth per image pixel
 
@@ -752,7 +752,6 @@ bool vtkSliceCastVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, vtk
   this->LastSliceStride = in.Renderer.SlicesPerSample();
   slicecast::ApplyColorWindowLevel(in.Image, static_cast<float>(this->FinalColorWindow),
     static_cast<float>(this->FinalColorLevel));
-  in.Image.ToBytes(in.Bytes);
   return true;
 }
 
@@ -865,19 +864,10 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
   int origin[2] = { 0, 0 };
   if (w == width && h == height)
   {
+    // Straight from the float image: the byte image is not kept beside the texture.
     std::vector<unsigned char>& doubled = this->Internal->DoubledBytes;
-    const std::vector<unsigned char>& bytes = this->Internal->Bytes;
-    doubled.resize(bytes.size() * 4);
-    const std::size_t rowBytes = std::size_t(w) * 4;
-    for (int t = 0; t < h; ++t)
-    {
-      const unsigned char* in = bytes.data() + t * rowBytes;
-      unsigned char* out = doubled.data() + 2 * t * 2 * rowBytes;
-      for (int s = 0; s < w; ++s)
-        for (int c = 0; c < 4; ++c)
-          out[8 * s + c] = out[8 * s + 4 + c] = in[4 * s + c];
-      std::copy(out, out + 2 * rowBytes, out + 2 * rowBytes);
-    }
+    doubled.resize(std::size_t(w) * h * 16);
+    this->Internal->Image.ToBytes(doubled.data(), 2);
     int size[2] = { 2 * w, 2 * h };
     this->ImageDisplayHelper->RenderTexture(
       vol, ren, size, size, size, origin, ImageDepth(ren, vol), doubled.data());
@@ -885,6 +875,7 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     int size[2] = { w, h };
+    this->Internal->Image.ToBytes(this->Internal->Bytes);
     this->ImageDisplayHelper->RenderTexture(
       vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
   }
@@ -1006,7 +997,7 @@ bool vtkSliceCastVolumeMapper::RenderImage(
     this->ReportOutOfMemory();
     return false;
   }
-  std::copy(this->Internal->Bytes.begin(), this->Internal->Bytes.end(), out);
+  this->Internal->Image.ToBytes(out, 1);
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
   return true;
