@@ -195,23 +195,32 @@ void LeafSliceRanges::Prepare(int axis)
   if (a.State)
     return;
   a.Ranges.assign(this->Leaves * this->RecordBytes(), 0);
-  a.State = std::make_unique<std::atomic<std::uint8_t>[]>(this->Leaves);
-  for (std::size_t i = 0; i < this->Leaves; ++i)
+  const std::size_t bytes = (this->Leaves + 3) / 4;
+  a.State = std::make_unique<std::atomic<std::uint8_t>[]>(bytes);
+  for (std::size_t i = 0; i < bytes; ++i)
     a.State[i].store(0, std::memory_order_relaxed);
 }
 
 const std::uint8_t* LeafSliceRanges::Ready(int axis, std::size_t leaf) const
 {
   const PerAxis& a = this->Axes[axis];
-  return a.State[leaf].load(std::memory_order_acquire) == 2 ? &a.Ranges[leaf * this->RecordBytes()]
-                                                            : nullptr;
+  const unsigned state = a.State[leaf / 4].load(std::memory_order_acquire) >> (2 * (leaf % 4)) & 3u;
+  return state == Built ? &a.Ranges[leaf * this->RecordBytes()] : nullptr;
 }
 
 bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
 {
-  std::uint8_t expected = 0;
-  return this->Axes[axis].State[leaf].compare_exchange_strong(
-    expected, 1, std::memory_order_acq_rel);
+  // The leaf's two bits from 0 (not built) to Building, the other three leaves' as they are.
+  std::atomic<std::uint8_t>& byte = this->Axes[axis].State[leaf / 4];
+  const int shift = 2 * int(leaf % 4);
+  std::uint8_t old = byte.load(std::memory_order_relaxed);
+  do
+  {
+    if ((old >> shift & 3u) != 0)
+      return false;
+  } while (!byte.compare_exchange_weak(old, static_cast<std::uint8_t>(old | Building << shift),
+    std::memory_order_acq_rel, std::memory_order_relaxed));
+  return true;
 }
 
 const std::uint8_t* LeafSliceRanges::Await(int axis, std::size_t leaf) const
@@ -268,7 +277,9 @@ EntryRange LeafSliceRanges::SliceEntries(const std::uint8_t* record, int q) cons
 
 void LeafSliceRanges::Publish(int axis, std::size_t leaf)
 {
-  this->Axes[axis].State[leaf].store(2, std::memory_order_release);
+  // Building (01) to Built (11); what Store wrote is seen by whoever sees the bit.
+  this->Axes[axis].State[leaf / 4].fetch_or(
+    static_cast<std::uint8_t>(Built << 2 * int(leaf % 4)), std::memory_order_release);
 }
 
 } // namespace slicecast

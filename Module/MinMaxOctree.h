@@ -143,13 +143,13 @@ private:
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
 /// along that axis (Claim, Store, Publish; a walk that finds a leaf being built by another
 /// thread waits for it, Await, so that what is skipped does not depend on the threads'
-/// timing). Memory layout: per axis, on its first use, one state byte per leaf and a record
+/// timing). Memory layout: per axis, on its first use, two bits of state per leaf and a record
 /// of LeafSize + 2 bytes per leaf (x fastest, as the octree): the union of the leaf's slice
 /// ranges in 256 steps of the table, then each slice's range in 16 steps of that union, 4
 /// bits for its lowest step and 4 for its highest, every step widened outward. A slice's
 /// range is so never narrower than the truth, and no coarser than a sixteenth of what its
-/// leaf spans (or one step of the table): 10 bytes a leaf of 8 where a pair of bytes a slice
-/// took 17.
+/// leaf spans (or one step of the table): 10.25 bytes a leaf of 8 where a state byte and a
+/// pair of bytes a slice took 17.
 class LeafSliceRanges
 {
 public:
@@ -183,7 +183,9 @@ public:
 private:
   struct PerAxis
   {
-    std::unique_ptr<std::atomic<std::uint8_t>[]> State; // 0 not built, 1 building, 2 built
+    // Two bits a leaf, four leaves a byte (leaf l at bits 2 (l % 4)): 0 not built, Building,
+    // Built.
+    std::unique_ptr<std::atomic<std::uint8_t>[]> State;
     std::vector<std::uint8_t> Ranges;
   };
   std::array<PerAxis, 3> Axes;
@@ -191,6 +193,7 @@ private:
   // The union's entries [lo, hi] and the size of its steps, from a record's first two bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
   std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
+  static constexpr unsigned Building = 1, Built = 3;
 
   std::size_t Leaves = 0;
   int Leaf = 8;

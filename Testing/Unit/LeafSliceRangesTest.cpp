@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 using namespace slicecast;
 using namespace slicecast::testing;
@@ -211,6 +212,59 @@ TEST(LeafSliceRanges, AwaitReturnsOnlyOncePublished)
   EXPECT_GT(ranges.SliceEntries(awaited, 2).Lo, ranges.SliceEntries(awaited, 2).Hi);
   EXPECT_EQ(ranges.SliceEntries(awaited, 3).Hi, 351);
   EXPECT_EQ(ranges.Ready(1, leaf), awaited);
+}
+
+// Four leaves share a byte of state: claiming or publishing one leaves the other three as they
+// were, and threads claiming all of them at once get each leaf exactly once.
+TEST(LeafSliceRanges, LeavesSharingAStateByteStayApart)
+{
+  LeafSliceRanges ranges;
+  ranges.Reset({ 9, 1, 1 }, 2, 256);
+  ranges.Prepare(0);
+  const EntryRange slices[2] = { { 10, 20 }, { 30, 40 } };
+  ASSERT_TRUE(ranges.Claim(0, 5));
+  EXPECT_EQ(ranges.Ready(0, 4), nullptr);
+  EXPECT_EQ(ranges.Ready(0, 5), nullptr);
+  EXPECT_TRUE(ranges.Claim(0, 4));
+  ranges.Store(0, 5, slices);
+  ranges.Publish(0, 5);
+  EXPECT_NE(ranges.Ready(0, 5), nullptr);
+  EXPECT_EQ(ranges.Ready(0, 4), nullptr); // claimed, not published
+  EXPECT_EQ(ranges.Ready(0, 6), nullptr);
+  EXPECT_FALSE(ranges.Claim(0, 5));
+  EXPECT_TRUE(ranges.Claim(0, 6));
+  EXPECT_TRUE(ranges.Claim(0, 7));
+  EXPECT_TRUE(ranges.Claim(0, 8)); // the next byte's first leaf
+
+  for (int round = 0; round < 50; ++round)
+  {
+    ranges.Reset({ 9, 1, 1 }, 2, 256);
+    ranges.Prepare(0);
+    std::atomic<int> claims[9] = {};
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k)
+      threads.emplace_back([&, k] {
+        for (int i = 0; i < 9; ++i)
+        {
+          const std::size_t leaf = std::size_t(i + k) % 9;
+          if (ranges.Claim(0, leaf))
+          {
+            ++claims[leaf];
+            ranges.Store(0, leaf, slices);
+            ranges.Publish(0, leaf);
+          }
+          else
+            ranges.Await(0, leaf);
+        }
+      });
+    for (std::thread& t : threads)
+      t.join();
+    for (std::size_t leaf = 0; leaf < 9; ++leaf)
+    {
+      ASSERT_EQ(claims[leaf].load(), 1) << "leaf " << leaf << ", round " << round;
+      ASSERT_NE(ranges.Ready(0, leaf), nullptr);
+    }
+  }
 }
 
 // A record holds each slice widened outward and no wider than a step of its union (a
