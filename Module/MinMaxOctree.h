@@ -98,6 +98,25 @@ public:
   }
   /// Edge of a level-l node in voxels.
   int NodeSize(int level) const { return this->Leaf << level; }
+  /// The leaves' linear order (x fastest), which Node(0, ...) and LeafSliceRanges share: a
+  /// leaf's index from its coordinates, its coordinates from its index, and the index's step
+  /// from a leaf to the next along `axis`.
+  std::size_t LeafIndex(int i, int j, int k) const
+  {
+    const std::array<int, 3>& d = this->Levels[0].Dims;
+    return (std::size_t(k) * d[1] + j) * d[0] + i;
+  }
+  std::array<int, 3> LeafCoordinates(std::size_t leaf) const
+  {
+    const std::array<int, 3>& d = this->Levels[0].Dims;
+    return { static_cast<int>(leaf % d[0]), static_cast<int>(leaf / d[0] % d[1]),
+      static_cast<int>(leaf / d[0] / d[1]) };
+  }
+  std::size_t LeafStep(int axis) const
+  {
+    const std::array<int, 3>& d = this->Levels[0].Dims;
+    return axis == 0 ? 1 : axis == 1 ? std::size_t(d[0]) : std::size_t(d[0]) * d[1];
+  }
 
 private:
   struct Level

@@ -168,8 +168,7 @@ private:
         this->Scene.Solid().IsSolid(level, i, j, k)))
     {
       // A leaf's slices may be skipped one by one (LeafSliceRanges); a solid block's are not.
-      const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
-      this->CurrentLeaf = level == 0 ? (std::size_t(k) * leaves[1] + j) * leaves[0] + i : NoLeaf;
+      this->CurrentLeaf = level == 0 ? this->Tree.LeafIndex(i, j, k) : NoLeaf;
       this->CurrentSlices = nullptr;
       this->RenderBlock(lo, size);
       return;
@@ -490,9 +489,7 @@ private:
     // volume at slice c has no samples before it.
     if (c - dir < 0 || c - dir >= this->Dims[this->View.Axis()])
       return false;
-    const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
-    const std::size_t step[3] = { 1, std::size_t(leaves[0]), std::size_t(leaves[0]) * leaves[1] };
-    const std::size_t axisStep = step[this->View.Axis()];
+    const std::size_t axisStep = this->Tree.LeafStep(this->View.Axis());
     const std::size_t neighbour =
       dir > 0 ? this->CurrentLeaf - axisStep : this->CurrentLeaf + axisStep;
     return ranges.IsTransparent(empty, this->LeafSlices(neighbour), p < 0 ? L - 1 : 0);
@@ -510,12 +507,8 @@ private:
       return ranges.Await(a, leaf);
     // The leaf's index and box: slices [c0, c0 + L) along a, and its closed box widened by
     // one voxel in the slice's plane (NodeStretch's margin of 1) along u and v.
-    const std::array<int, 3>& leaves = this->Tree.LevelDimensions(0);
     const int L = this->Tree.LeafSize();
-    int index[3];
-    index[0] = static_cast<int>(leaf % leaves[0]);
-    index[1] = static_cast<int>(leaf / leaves[0] % leaves[1]);
-    index[2] = static_cast<int>(leaf / leaves[0] / leaves[1]);
+    const std::array<int, 3> index = this->Tree.LeafCoordinates(leaf);
     const int uFirst = std::max(index[au] * L - 1, 0),
               uLast = std::min(index[au] * L + L + 1, this->Dims[au] - 1);
     const int vFirst = std::max(index[av] * L - 1, 0),

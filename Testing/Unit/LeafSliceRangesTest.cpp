@@ -81,8 +81,7 @@ TEST(LeafSliceRanges, CoverEveryVoxelOfTheWidenedSlice)
         if (!record)
           continue;
         ++built;
-        int index[3] = { int(leaf % leaves[0]), int(leaf / leaves[0] % leaves[1]),
-          int(leaf / leaves[0] / leaves[1]) };
+        const std::array<int, 3> index = scene.Octree().LeafCoordinates(leaf);
         for (int q = 0; q < L && index[a] * L + q < n[a]; ++q)
         {
           const EntryRange held = ranges.SliceEntries(record, q);
