@@ -780,7 +780,7 @@ void vtkSliceCastVolumeMapper::ReportOutOfMemory()
   in.DepthLimits = std::vector<float>{};
   vtkErrorMacro("Out of memory: the frame is not drawn. SliceCast needs, besides the volume, "
                 "about 1/10 byte per voxel for its octree, 3 bytes per voxel for the gradients "
-                "of shading or gradient opacity (per component), and about 60 bytes per image "
+                "of shading or gradient opacity (per component), and about 42 bytes per image "
                 "pixel.");
 }
 
