@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 using namespace slicecast;
 
@@ -98,4 +100,38 @@ TEST(ColorWindowLevel, EqualsWindowingTheUnpremultipliedColour)
     }
     EXPECT_GT(changed, 100) << "window " << windows[w];
   }
+}
+
+// The bytes the window's texture and RenderImage take: rounded to nearest and clamped, and at
+// scale 2 each pixel a 2 x 2 block of exactly the bytes scale 1 gives (the window shows the
+// engine's image texel on pixel only if the blocks hold it unchanged), on an odd size.
+TEST(ImageBytes, BlocksHoldThePixelsBytes)
+{
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> value(-0.2f, 1.2f);
+  RGBAImage image;
+  image.Reset(7, 5);
+  for (glm::vec4& p : image.Pixels)
+    p = glm::vec4(value(rng), value(rng), value(rng), value(rng));
+  image.At(0, 0) = glm::vec4(0.6f / 255.0f, 1.4f / 255.0f, -1.0f, 2.0f);
+  std::vector<std::uint8_t> bytes;
+  image.ToBytes(bytes);
+  ASSERT_EQ(bytes.size(), 7u * 5 * 4);
+  EXPECT_EQ(bytes[0], 1); // to nearest: 0.6 up, 1.4 down
+  EXPECT_EQ(bytes[1], 1);
+  EXPECT_EQ(bytes[2], 0);
+  EXPECT_EQ(bytes[3], 255);
+  for (std::size_t i = 0; i < image.Pixels.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      ASSERT_EQ(
+        bytes[4 * i + c], std::uint8_t(std::clamp(image.Pixels[i][c], 0.0f, 1.0f) * 255.0f + 0.5f));
+
+  std::vector<std::uint8_t> doubled(14u * 10 * 4, 0x5a);
+  image.ToBytes(doubled.data(), 2);
+  for (int t = 0; t < 10; ++t)
+    for (int s = 0; s < 14; ++s)
+      for (int c = 0; c < 4; ++c)
+        ASSERT_EQ(doubled[(std::size_t(t) * 14 + s) * 4 + c],
+          bytes[(std::size_t(t / 2) * 7 + s / 2) * 4 + c])
+          << "texel " << s << "," << t;
 }
