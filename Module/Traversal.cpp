@@ -5,6 +5,7 @@
 #include "SegmentScanner.h"
 
 #include <algorithm>
+#include <cassert>
 #include <climits>
 #include <cmath>
 #include <limits>
@@ -516,7 +517,8 @@ private:
     const Volume& volume = this->Scene.GetVolume();
     const ScalarMapping& mapping = this->Scene.Mapping();
     const std::ptrdiff_t sa = volume.Stride(a), su = volume.Stride(au), sv = volume.Stride(av);
-    EntryRange slices[8]; // LeafSize is at most 8
+    EntryRange slices[8];
+    assert(L <= 8 && "VolumeScene takes leaves of 2, 4 or 8");
     for (int q = 0; q < L; ++q)
     {
       const int c = index[a] * L + q;
