@@ -143,7 +143,8 @@ void WriteRGB(const std::string& path, const std::vector<unsigned char>& rgb, in
 
 const std::vector<std::string> AllRenderers = { "slicecast", "slicecast-nogl", "slicecast-slices",
   "slicecast-pi-slices", "slicecast-pi", "slicecast-mid", "slicecast-sd0.5", "slicecast-sd0.25",
-  "fixedpoint", "octree3d", "volpack-dynamic", "volpack-classified" };
+  "slicecast-sd3", "slicecast-sd4", "fixedpoint", "octree3d", "volpack-dynamic",
+  "volpack-classified" };
 
 // The SampleDistance of a RenderImage renderer's name ("slicecast-sd0.5"); 0 for the others.
 double NamedSampleDistance(const std::string& name)
@@ -523,8 +524,10 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     "one sample per slice, as Lee and Ihm sample), slicecast-pi-slices and slicecast-pi "
     "(RenderImage,\n"
     "PreIntegration on, SampleDistance 0 or 1), slicecast-mid (RenderImage, MidSlices on),\n"
-    "slicecast-sd0.5 and slicecast-sd0.25 (RenderImage, SampleDistance 0.5 or 0.25), fixedpoint, "
-    "octree3d,\n"
+    "slicecast-sd0.5, slicecast-sd0.25, slicecast-sd3 and slicecast-sd4 (RenderImage, "
+    "SampleDistance 0.5,\n"
+    "0.25, 3 or 4: the last two skip slices where the rays cross them closer than half of it), "
+    "fixedpoint, octree3d,\n"
     "volpack-dynamic, volpack-classified.\n"
     "The reference is the engine's fine ray caster (0.1 voxel steps) for unshaded cases and the "
     "fixed-point\n"

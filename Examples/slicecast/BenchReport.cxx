@@ -33,7 +33,8 @@ nlohmann::ordered_json RowJson(
 const std::vector<std::string>& QualityLadder()
 {
   static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-pi-slices",
-    "slicecast-nogl", "slicecast-pi", "slicecast-sd0.5", "slicecast-sd0.25" };
+    "slicecast-nogl", "slicecast-pi", "slicecast-sd0.5", "slicecast-sd0.25", "slicecast-sd3",
+    "slicecast-sd4" };
   return ladder;
 }
 
@@ -123,8 +124,10 @@ void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& ro
   const std::vector<int>& threads, const std::string& orbit)
 {
   out << "\n### Quality-matched speed-up\n\nSliceCast (RenderImage) at the fastest of its "
-         "settings (one sample per slice, or SampleDistance 1, 0.5, 0.25 world units; the first "
-         "two also pre-integrated) whose PSNR against the reference is "
+         "settings (one sample per slice, or SampleDistance 1, 0.5, 0.25, 3 or 4 world units, "
+         "the last two sampling every k-th slice where the rays cross the slices closer than "
+         "half of it; one sample per slice and SampleDistance 1 also pre-integrated) whose PSNR "
+         "against the reference is "
          "at least the fixed-point mapper's on average and no more than 0.5 dB below it on any "
          "compared view, against the fixed-point mapper at its defaults (median ms per frame over "
       << orbit << ").\n\n";

@@ -27,7 +27,7 @@ foreach (file IN ITEMS bench.jsonl bench.md bench.svg)
   endif ()
 endforeach ()
 foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-pi-slices slicecast-pi
-    slicecast-mid slicecast-sd0.5 slicecast-sd0.25
+    slicecast-mid slicecast-sd0.5 slicecast-sd0.25 slicecast-sd3 slicecast-sd4
     fixedpoint octree3d volpack-dynamic volpack-classified)
   set(found FALSE)
   foreach (line IN LISTS lines)

@@ -46,6 +46,23 @@ TEST(QualityMatched, ChoosesTheFastestSettingThatMatches)
   EXPECT_EQ(chosen->Renderer, "slicecast-nogl");
 }
 
+// The settings that skip slices (SampleDistance 3 and 4) are on the ladder too: chosen where
+// they match and are the fastest, passed over where a view falls too far below.
+TEST(QualityMatched, CoarserSampleDistancesCount)
+{
+  const BenchRow fixed = Row("fixedpoint", 100.0, { 39.0, 40.0, 41.0 });
+  std::vector<BenchRow> rows = { fixed, Row("slicecast-slices", 30.0, { 45.0, 45.0, 45.0 }),
+    Row("slicecast-sd3", 20.0, { 41.0, 40.0, 40.6 }),   // matches: view 2 0.4 dB below
+    Row("slicecast-sd4", 15.0, { 43.0, 42.0, 40.4 }) }; // view 2 0.6 dB below
+  const BenchRow* chosen = QualityMatched(rows, fixed);
+  ASSERT_NE(chosen, nullptr);
+  EXPECT_EQ(chosen->Renderer, "slicecast-sd3");
+  rows[3].ViewPSNR[2] = 40.5;
+  chosen = QualityMatched(rows, fixed);
+  ASSERT_NE(chosen, nullptr);
+  EXPECT_EQ(chosen->Renderer, "slicecast-sd4");
+}
+
 // None matches, or the fixed-point mapper was not compared: no choice.
 TEST(QualityMatched, NoneWhenNothingMatches)
 {
