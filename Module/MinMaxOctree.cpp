@@ -48,8 +48,12 @@ void FoldRow(const T* row, std::ptrdiff_t stride, int n, T* lo, T* hi)
 // the extremes of its stretch of columns.
 template <class T>
 void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
-  const std::array<int, 3>& dims, std::vector<EntryRange>& ranges)
+  const std::array<int, 3>& dims, int steps, std::vector<StepRange>& ranges)
 {
+  // Entry e's step, floor(e * steps / TableSize); an empty range stays empty (Lo 1, Hi 0).
+  const auto stepOf = [&](int e) {
+    return static_cast<std::uint8_t>(std::int64_t(e) * steps / mapping.TableSize);
+  };
   const T* data = volume.First<T>();
   const auto& n = volume.Dimensions;
   const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
@@ -72,7 +76,9 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
         VoxelExtremes<T> box;
         for (int x = xs.First; x <= xs.Last; ++x)
           box.Merge(lo[x], hi[x]);
-        ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a] = box.Entries(mapping);
+        const EntryRange r = box.Entries(mapping);
+        ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a] =
+          r.Lo <= r.Hi ? StepRange{ stepOf(r.Lo), stepOf(r.Hi) } : StepRange{};
       }
     }
   }
@@ -85,6 +91,7 @@ void MinMaxOctree::Build(
 {
   this->Leaf = leafSize;
   this->Levels.clear();
+  this->SetSteps(mapping.TableSize);
   Level leaves;
   for (int a = 0; a < 3; ++a)
   {
@@ -92,10 +99,28 @@ void MinMaxOctree::Build(
   }
   leaves.Ranges.resize(std::size_t(leaves.Dims[0]) * leaves.Dims[1] * leaves.Dims[2]);
   DispatchScalarType(volume.Type, [&](auto tag) {
-    BuildLeaves<decltype(tag)>(volume, mapping, leafSize, margin, leaves.Dims, leaves.Ranges);
+    BuildLeaves<decltype(tag)>(
+      volume, mapping, leafSize, margin, leaves.Dims, this->Steps, leaves.Ranges);
   });
   this->Levels.push_back(std::move(leaves));
   this->BuildParents();
+}
+
+void MinMaxOctree::SetSteps(int tableSize)
+{
+  this->TableSize = std::max(tableSize, 1);
+  this->Steps = std::min(this->TableSize, 256);
+  // Step q holds the entries e with q <= e * Steps / TableSize < q + 1: from ceil(q *
+  // TableSize / Steps) to ceil((q + 1) * TableSize / Steps) - 1.
+  const auto first = [&](int q) {
+    return static_cast<std::uint16_t>(
+      (std::int64_t(q) * this->TableSize + this->Steps - 1) / this->Steps);
+  };
+  for (int q = 0; q < 256; ++q)
+  {
+    this->FirstEntry[q] = first(q);
+    this->LastEntry[q] = static_cast<std::uint16_t>(first(q + 1) - 1);
+  }
 }
 
 void MinMaxOctree::BuildParents()
@@ -114,13 +139,13 @@ void MinMaxOctree::BuildParents()
       for (int j = 0; j < parent.Dims[1]; ++j)
         for (int i = 0; i < parent.Dims[0]; ++i)
         {
-          EntryRange r{ std::numeric_limits<std::uint16_t>::max(), 0 };
+          StepRange r{ std::numeric_limits<std::uint8_t>::max(), 0 };
           bool any = false;
           for (int c = 2 * k; c < std::min(2 * k + 2, child.Dims[2]); ++c)
             for (int b = 2 * j; b < std::min(2 * j + 2, child.Dims[1]); ++b)
               for (int a = 2 * i; a < std::min(2 * i + 2, child.Dims[0]); ++a)
               {
-                const EntryRange& q =
+                const StepRange q =
                   child.Ranges[(std::size_t(c) * child.Dims[1] + b) * child.Dims[0] + a];
                 if (q.Lo <= q.Hi)
                 {
@@ -131,7 +156,7 @@ void MinMaxOctree::BuildParents()
               }
           if (!any)
           {
-            r = EntryRange{ 1, 0 };
+            r = StepRange{};
           }
           parent.Ranges[(std::size_t(k) * parent.Dims[1] + j) * parent.Dims[0] + i] = r;
         }
@@ -157,7 +182,7 @@ void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptin
           bool all = true;
           if (l == 0)
           {
-            const EntryRange& r = tree.Node(0, i, j, k);
+            const EntryRange r = tree.Node(0, i, j, k);
             all = !emptiness.IsTransparent(r.Lo, r.Hi);
           }
           else

@@ -67,18 +67,31 @@ struct VoxelExtremes
   }
 };
 
+/// A range of the steps of a table (MinMaxOctree), inclusive; Lo above Hi: empty.
+struct StepRange
+{
+  std::uint8_t Lo = 1;
+  std::uint8_t Hi = 0;
+};
+
 /// A complete min-max pyramid over the volume.
 ///
-/// Memory layout: one flat array of EntryRange per level, x fastest. Level 0 holds the
+/// Memory layout: one flat array of StepRange per level, x fastest. Level 0 holds the
 /// leaves, blocks of LeafSize^3 voxel cells; level l + 1 halves each dimension of level l
 /// (rounding up), up to a single root. A node of level l covers the half-open voxel-index
 /// box [i, i + 1) * (LeafSize << l) per axis, clipped to the volume. Since the principal
 /// axis changes with the view, a sample of a leaf may interpolate any voxel of the closed box
 /// [i, i + 1] * LeafSize on every axis: the leaf's range covers those (LeafSize + 1)^3
 /// voxels, so it bounds every sample its interpolation stencil can touch, bilinear or
-/// nearest. Ranges are stored as table entries (4 bytes a node), widened by one entry each
-/// way so that float round-off in interpolation can never take a sample outside its node's
-/// range. NaN voxels are left out (their samples are transparent).
+/// nearest. A range is found in table entries, widened by one entry each way so that float
+/// round-off in interpolation can never take a sample outside its node's range, and stored
+/// in 2 bytes: the steps of its ends, a table of up to 256 entries in steps of one entry, a
+/// larger one in 256 steps of TableSize / 256 entries (rounded). Node widens each end outward
+/// to its step's edge, so a range holds what it held and at most a step less than one more
+/// on each side: a node is never skipped that holds a visible value, and with 8-bit data the
+/// ranges are exact. (Two bytes a node where entries took four: both octrees of the
+/// Visible-Human-sized phantom take 3.4 MB less.) NaN voxels are left out (their samples are
+/// transparent).
 class MinMaxOctree
 {
 public:
@@ -91,10 +104,12 @@ public:
   int LeafSize() const { return this->Leaf; }
   int LevelCount() const { return static_cast<int>(this->Levels.size()); }
   const std::array<int, 3>& LevelDimensions(int level) const { return this->Levels[level].Dims; }
-  const EntryRange& Node(int level, int i, int j, int k) const
+  /// Node (i, j, k) of `level`: its range of table entries, widened to its steps' edges.
+  EntryRange Node(int level, int i, int j, int k) const
   {
     const Level& l = this->Levels[level];
-    return l.Ranges[(std::size_t(k) * l.Dims[1] + j) * l.Dims[0] + i];
+    const StepRange s = l.Ranges[(std::size_t(k) * l.Dims[1] + j) * l.Dims[0] + i];
+    return { this->FirstEntry[s.Lo], this->LastEntry[s.Hi] };
   }
   /// Edge of a level-l node in voxels.
   int NodeSize(int level) const { return this->Leaf << level; }
@@ -122,12 +137,21 @@ private:
   struct Level
   {
     std::array<int, 3> Dims = { 0, 0, 0 };
-    std::vector<EntryRange> Ranges;
+    std::vector<StepRange> Ranges;
   };
+  // The steps of a table of `tableSize` entries: Steps, FirstEntry and LastEntry.
+  void SetSteps(int tableSize);
   // Levels 1 and up from level 0: each parent the union of its children.
   void BuildParents();
   int Leaf = 4;
   std::vector<Level> Levels;
+  // Entry e lies in step e * Steps / TableSize (floor); step q spans the entries FirstEntry[q]
+  // to LastEntry[q]. Both tables run to 256 so that an empty range's step 1 (Steps 1) decodes
+  // to an empty range too.
+  int Steps = 1;
+  int TableSize = 1;
+  std::array<std::uint16_t, 256> FirstEntry{};
+  std::array<std::uint16_t, 256> LastEntry{};
 };
 
 /// The octree nodes none of whose leaves is transparent, for one transfer function. The

@@ -57,8 +57,10 @@ bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, 
   return true;
 }
 
-// Every node of `tree` holds exactly its stencil's entries (its box widened by `margin`
-// voxels), widened by one against round-off; nodes of NaN only hold an empty range.
+// Every node of `tree` holds its stencil's entries (its box widened by `margin` voxels),
+// widened by one against round-off, and at most a step more on each side (the tree keeps its
+// ranges in 256 steps of a larger table: exactly, in steps of one, up to 256 entries); nodes
+// of NaN only hold an empty range.
 void ExpectStencilRanges(
   const OwnedVolume& vol, const ScalarMapping& m, const MinMaxOctree& tree, int leaf, int margin)
 {
@@ -77,9 +79,14 @@ void ExpectStencilRanges(
             EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
             continue;
           }
-          EXPECT_EQ(r.Lo, std::max(lo - 1, 0)) << ScalarTypeName(type) << " level " << level;
-          EXPECT_EQ(r.Hi, std::min(hi + 1, m.TableSize - 1))
-            << ScalarTypeName(type) << " level " << level;
+          const int exactLo = std::max(lo - 1, 0), exactHi = std::min(hi + 1, m.TableSize - 1);
+          // A step spans TableSize / 256 entries, rounded up or down: fewer than `step`.
+          const int step = m.TableSize <= 256 ? 1 : m.TableSize / 256 + 1;
+          EXPECT_LE(r.Lo, exactLo) << ScalarTypeName(type) << " level " << level;
+          EXPECT_GT(r.Lo + step, exactLo) << ScalarTypeName(type) << " level " << level;
+          EXPECT_GE(r.Hi, exactHi) << ScalarTypeName(type) << " level " << level;
+          EXPECT_LT(r.Hi, exactHi + step) << ScalarTypeName(type) << " level " << level;
+          EXPECT_LE(r.Hi, m.TableSize - 1) << ScalarTypeName(type) << " level " << level;
         }
   }
 }
