@@ -20,8 +20,10 @@ namespace slicecast
 {
 
 /// The state of one thread's band of image rows [Y0, Y1): the image-space structures of
-/// early termination and intensity leaping, in band-local rows, and its counters.
-struct Band
+/// early termination and intensity leaping, in band-local rows, and its counters. Each on
+/// cache lines of its own: the threads' Bands lie side by side (ObjectOrderRenderer), and one
+/// thread's counters would otherwise share a line with the next one's structures.
+struct alignas(64) Band
 {
   int Y0 = 0, Y1 = 0;
   RangeTree2D Opaque;
