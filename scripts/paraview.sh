@@ -32,7 +32,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 root="$(slicecast_root)"
 cd "$root"
 
-PARAVIEW_PACKAGES=(paraview paraview-dev openmpi-bin)
+# gdb: check.py prints a hung run's stacks with it.
+PARAVIEW_PACKAGES=(paraview paraview-dev openmpi-bin gdb)
 build_dir="${SLICECAST_PARAVIEW_BUILD_DIR:-build-paraview}"
 mkdir -p "$build_dir"
 build_dir="$(cd "$build_dir" && pwd)"

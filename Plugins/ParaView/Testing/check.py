@@ -18,7 +18,8 @@
 Common options: --plugin SliceCast.so, --work DIR (images and logs), and the environment that
 pvbatch needs (PYTHONPATH with ParaView's Python; a DISPLAY, for Debian's ParaView is built for
 X). A run that fails only because it could not reach the X server is run again (at
-most six times); any other failure is a failure.
+most six times); any other failure is a failure. A run that hangs (120 s) has the stacks of its
+processes printed (gdb) before it is killed.
 """
 
 import argparse
@@ -48,6 +49,33 @@ def log(message):
     print("check.py: " + message, flush=True)
 
 
+def dump_stacks(group):
+    """Prints the stack of every thread of every process in process group `group` (a run that
+    hung: mpiexec, its ranks and what they started), with gdb where it is installed, so that a
+    hang that does not come again still says where each rank waited."""
+    try:
+        listing = subprocess.run(["ps", "-o", "pid=,args=", "-g", str(group)],
+                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                                 timeout=30).stdout
+    except (OSError, subprocess.TimeoutExpired) as error:
+        log("cannot list the hung run's processes: %s" % error)
+        return
+    log("the hung run's processes:\n" + listing.rstrip())
+    if not shutil.which("gdb"):
+        log("no gdb: no stacks")
+        return
+    for line in listing.splitlines():
+        pid = line.split()[0]
+        try:
+            stacks = subprocess.run(
+                ["gdb", "-p", pid, "-batch", "-nx", "-ex", "thread apply all bt 30"],
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60).stdout
+        except (OSError, subprocess.TimeoutExpired) as error:
+            stacks = "gdb: %s" % error
+        frames = [l for l in stacks.splitlines() if l.startswith(("#", "Thread"))]
+        log("stacks of %s:\n%s" % (line.strip(), "\n".join(frames[:200])))
+
+
 def run(command, timeout=120):
     """Runs a command, again where it failed only to reach the X server; its output.
 
@@ -61,6 +89,7 @@ def run(command, timeout=120):
             output, _ = process.communicate(timeout=timeout)
             hung = False
         except subprocess.TimeoutExpired:
+            dump_stacks(process.pid)
             os.killpg(process.pid, signal.SIGKILL)
             output, _ = process.communicate()
             hung = True
