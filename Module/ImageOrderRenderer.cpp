@@ -229,7 +229,7 @@ private:
     {
       ++this->Count.NodesVisited;
       const glm::ivec3 node = l >> level;
-      const EntryRange& range = this->Tree.Node(level, node.x, node.y, node.z);
+      const EntryRange range = this->Tree.Node(level, node.x, node.y, node.z);
       if (this->Empty.IsTransparent(range.Lo, range.Hi))
       {
         ++this->Count.NodesSkippedEmpty;

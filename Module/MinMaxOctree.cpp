@@ -48,12 +48,8 @@ void FoldRow(const T* row, std::ptrdiff_t stride, int n, T* lo, T* hi)
 // the extremes of its stretch of columns.
 template <class T>
 void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, int margin,
-  const std::array<int, 3>& dims, int steps, std::vector<StepRange>& ranges)
+  const std::array<int, 3>& dims, const TableSteps& steps, std::vector<StepRange>& ranges)
 {
-  // Entry e's step, floor(e * steps / TableSize); an empty range stays empty (Lo 1, Hi 0).
-  const auto stepOf = [&](int e) {
-    return static_cast<std::uint8_t>(std::int64_t(e) * steps / mapping.TableSize);
-  };
   const T* data = volume.First<T>();
   const auto& n = volume.Dimensions;
   const std::ptrdiff_t sx = volume.Stride(0), sy = volume.Stride(1), sz = volume.Stride(2);
@@ -78,7 +74,7 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
           box.Merge(lo[x], hi[x]);
         const EntryRange r = box.Entries(mapping);
         ranges[(std::size_t(c) * dims[1] + b) * dims[0] + a] =
-          r.Lo <= r.Hi ? StepRange{ stepOf(r.Lo), stepOf(r.Hi) } : StepRange{};
+          r.Lo <= r.Hi ? StepRange{ steps.Of(r.Lo), steps.Of(r.Hi) } : StepRange{};
       }
     }
   }
@@ -91,7 +87,7 @@ void MinMaxOctree::Build(
 {
   this->Leaf = leafSize;
   this->Levels.clear();
-  this->SetSteps(mapping.TableSize);
+  this->Steps = TableSteps(mapping.TableSize);
   Level leaves;
   for (int a = 0; a < 3; ++a)
   {
@@ -104,23 +100,6 @@ void MinMaxOctree::Build(
   });
   this->Levels.push_back(std::move(leaves));
   this->BuildParents();
-}
-
-void MinMaxOctree::SetSteps(int tableSize)
-{
-  this->TableSize = std::max(tableSize, 1);
-  this->Steps = std::min(this->TableSize, 256);
-  // Step q holds the entries e with q <= e * Steps / TableSize < q + 1: from ceil(q *
-  // TableSize / Steps) to ceil((q + 1) * TableSize / Steps) - 1.
-  const auto first = [&](int q) {
-    return static_cast<std::uint16_t>(
-      (std::int64_t(q) * this->TableSize + this->Steps - 1) / this->Steps);
-  };
-  for (int q = 0; q < 256; ++q)
-  {
-    this->FirstEntry[q] = first(q);
-    this->LastEntry[q] = static_cast<std::uint16_t>(first(q + 1) - 1);
-  }
 }
 
 void MinMaxOctree::BuildParents()
@@ -204,8 +183,7 @@ void LeafSliceRanges::Reset(const std::array<int, 3>& leafDims, int leafSize, in
   const std::lock_guard<std::mutex> lock(this->Lock);
   this->Leaves = std::size_t(leafDims[0]) * leafDims[1] * leafDims[2];
   this->Leaf = leafSize;
-  this->TableSize = std::max(tableSize, 1);
-  this->Step = (this->TableSize + 255) / 256;
+  this->Steps = TableSteps(tableSize);
   for (PerAxis& a : this->Axes)
   {
     a.State.reset();
@@ -260,15 +238,15 @@ void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices
 {
   std::uint8_t* record = &this->Axes[axis].Ranges[leaf * this->RecordBytes()];
   // 1. The union of the slices that have a visible value, in steps of the table.
-  int lo = this->TableSize, hi = -1;
+  int lo = this->Steps.TableSize, hi = -1;
   for (int q = 0; q < this->Leaf; ++q)
     if (slices[q].Lo <= slices[q].Hi)
     {
       lo = std::min<int>(lo, slices[q].Lo);
       hi = std::max<int>(hi, slices[q].Hi);
     }
-  record[0] = lo <= hi ? static_cast<std::uint8_t>(lo / this->Step) : 1;
-  record[1] = lo <= hi ? static_cast<std::uint8_t>(hi / this->Step) : 0;
+  record[0] = lo <= hi ? this->Steps.Of(lo) : 1;
+  record[1] = lo <= hi ? this->Steps.Of(hi) : 0;
   // 2. Each slice in sixteenths of the union as the record holds it (so that SliceEntries,
   //    which decodes it the same way, widens outward): lowest step high, highest step low.
   int base = 0, top = 0, step = 1;
@@ -284,8 +262,8 @@ void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices
 
 void LeafSliceRanges::UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const
 {
-  lo = record[0] * this->Step;
-  hi = std::min(record[1] * this->Step + this->Step - 1, this->TableSize - 1);
+  lo = this->Steps.First(record[0]);
+  hi = this->Steps.Last(record[1]);
   step = std::max((hi - lo + 16) / 16, 1);
 }
 

@@ -67,7 +67,41 @@ struct VoxelExtremes
   }
 };
 
-/// A range of the steps of a table (MinMaxOctree), inclusive; Lo above Hi: empty.
+/// A table's entries in Steps = min(TableSize, 256) steps, so that a step fits a byte: entry e
+/// lies in step floor(e * Steps / TableSize), and a table of up to 256 entries is kept
+/// exactly. MinMaxOctree and LeafSliceRanges store their ranges in these steps and widen each
+/// end outward to its step's edge when they read it back, which keeps skipping conservative.
+struct TableSteps
+{
+  int Steps = 1;
+  int TableSize = 1;
+
+  TableSteps() = default;
+  explicit TableSteps(int tableSize)
+    : Steps(std::min(std::max(tableSize, 1), 256))
+    , TableSize(std::max(tableSize, 1))
+  {
+  }
+  std::uint8_t Of(int entry) const
+  {
+    return static_cast<std::uint8_t>(std::int64_t(entry) * this->Steps / this->TableSize);
+  }
+  /// The first and last entries of step q (those e with q <= e * Steps / TableSize < q + 1).
+  int First(int q) const
+  {
+    return static_cast<int>((std::int64_t(q) * this->TableSize + this->Steps - 1) / this->Steps);
+  }
+  int Last(int q) const { return this->First(q + 1) - 1; }
+  /// The entries of steps [lo, hi]; steps Lo above Hi (1, 0: StepRange's empty one) give
+  /// entries Lo above Hi.
+  EntryRange Entries(int lo, int hi) const
+  {
+    return { static_cast<std::uint16_t>(this->First(lo)),
+      static_cast<std::uint16_t>(this->Last(hi)) };
+  }
+};
+
+/// A range of the steps of a table (TableSteps), inclusive; Lo above Hi: empty.
 struct StepRange
 {
   std::uint8_t Lo = 1;
@@ -85,8 +119,8 @@ struct StepRange
 /// voxels, so it bounds every sample its interpolation stencil can touch, bilinear or
 /// nearest. A range is found in table entries, widened by one entry each way so that float
 /// round-off in interpolation can never take a sample outside its node's range, and stored
-/// in 2 bytes: the steps of its ends, a table of up to 256 entries in steps of one entry, a
-/// larger one in 256 steps of TableSize / 256 entries (rounded). Node widens each end outward
+/// in 2 bytes: the steps (TableSteps) of its ends, exact for a table of up to 256 entries.
+/// Node widens each end outward
 /// to its step's edge, so a range holds what it held and at most a step less than one more
 /// on each side: a node is never skipped that holds a visible value, and with 8-bit data the
 /// ranges are exact. (Two bytes a node where entries took four: both octrees of the
@@ -109,7 +143,7 @@ public:
   {
     const Level& l = this->Levels[level];
     const StepRange s = l.Ranges[(std::size_t(k) * l.Dims[1] + j) * l.Dims[0] + i];
-    return { this->FirstEntry[s.Lo], this->LastEntry[s.Hi] };
+    return this->Steps.Entries(s.Lo, s.Hi);
   }
   /// Edge of a level-l node in voxels.
   int NodeSize(int level) const { return this->Leaf << level; }
@@ -139,19 +173,11 @@ private:
     std::array<int, 3> Dims = { 0, 0, 0 };
     std::vector<StepRange> Ranges;
   };
-  // The steps of a table of `tableSize` entries: Steps, FirstEntry and LastEntry.
-  void SetSteps(int tableSize);
   // Levels 1 and up from level 0: each parent the union of its children.
   void BuildParents();
   int Leaf = 4;
   std::vector<Level> Levels;
-  // Entry e lies in step e * Steps / TableSize (floor); step q spans the entries FirstEntry[q]
-  // to LastEntry[q]. Both tables run to 256 so that an empty range's step 1 (Steps 1) decodes
-  // to an empty range too.
-  int Steps = 1;
-  int TableSize = 1;
-  std::array<std::uint16_t, 256> FirstEntry{};
-  std::array<std::uint16_t, 256> LastEntry{};
+  TableSteps Steps;
 };
 
 /// The octree nodes none of whose leaves is transparent, for one transfer function. The
@@ -233,15 +259,15 @@ private:
   };
   std::array<PerAxis, 3> Axes;
   std::mutex Lock;
-  // The union's entries [lo, hi] and the size of its steps, from a record's first two bytes.
+  // The union's entries [lo, hi] and the size of its sixteenths, from a record's first two
+  // bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
   std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
   static constexpr unsigned Building = 1, Built = 3;
 
   std::size_t Leaves = 0;
   int Leaf = 8;
-  int Step = 1; // table entries per step of a record's union
-  int TableSize = 1;
+  TableSteps Steps; // of a record's union
 };
 
 } // namespace slicecast

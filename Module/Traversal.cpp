@@ -101,7 +101,7 @@ private:
       return;
     FrameCounters& count = this->B.Count;
     ++count.NodesVisited;
-    const EntryRange& range = this->Tree.Node(level, i, j, k);
+    const EntryRange range = this->Tree.Node(level, i, j, k);
     // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
     // average take every sample.
     // For maximum intensity a node is skipped when every entry up to its largest is

@@ -184,14 +184,14 @@ bool VolumeScene::SetTransferFunctions(
 
 bool VolumeScene::IsTransparent(int level, int i, int j, int k) const
 {
-  const EntryRange& r = this->Tree.Node(level, i, j, k);
+  const EntryRange r = this->Tree.Node(level, i, j, k);
   if (!(this->Empty.IsTransparent(r.Lo, r.Hi) || this->ChannelWeight(0) == 0.0f))
     return false;
   if (this->Mode != ComponentMode::Independent)
     return true;
   for (int c = 1; c < this->ChannelCount(); ++c)
   {
-    const EntryRange& q = this->Extra[c - 1].Tree.Node(level, i, j, k);
+    const EntryRange q = this->Extra[c - 1].Tree.Node(level, i, j, k);
     if (!(this->Extra[c - 1].Empty.IsTransparent(q.Lo, q.Hi) || this->ChannelWeight(c) == 0.0f))
       return false;
   }

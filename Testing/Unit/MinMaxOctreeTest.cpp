@@ -58,8 +58,8 @@ bool StencilRange(const Volume& v, const ScalarMapping& m, int level, int leaf, 
 }
 
 // Every node of `tree` holds its stencil's entries (its box widened by `margin` voxels),
-// widened by one against round-off, and at most a step more on each side (the tree keeps its
-// ranges in 256 steps of a larger table: exactly, in steps of one, up to 256 entries); nodes
+// widened by one against round-off, and less than a step more on each side (the tree keeps
+// its ranges in TableSteps: exactly, in steps of one, up to 256 entries); nodes
 // of NaN only hold an empty range.
 void ExpectStencilRanges(
   const OwnedVolume& vol, const ScalarMapping& m, const MinMaxOctree& tree, int leaf, int margin)
@@ -73,7 +73,7 @@ void ExpectStencilRanges(
         for (int i = 0; i < d[0]; ++i)
         {
           int lo, hi;
-          const EntryRange& r = tree.Node(level, i, j, k);
+          const EntryRange r = tree.Node(level, i, j, k);
           if (!StencilRange(vol.View, m, level, leaf, i, j, k, lo, hi, margin))
           {
             EXPECT_GT(r.Lo, r.Hi) << ScalarTypeName(type);
@@ -204,7 +204,7 @@ TEST(MinMaxOctree, SamplesFallInsideTheirLeafRange)
           p[axis] = c / 4;
           p[au] = int(u) / 4;
           p[av] = int(v) / 4;
-          const EntryRange& r = tree.Node(0, p.x, p.y, p.z);
+          const EntryRange r = tree.Node(0, p.x, p.y, p.z);
           const T* slice = data + c * vol.View.Stride(axis);
           for (int e : { lookup.template operator()<T>(linear.Sample(slice, u, v)),
                  lookup.template operator()<T>(nearest.Sample(slice, u, v)) })
@@ -250,7 +250,7 @@ TEST(OpacityRangeTable, SkipDecisionEqualsFullScan)
           for (int j = 0; j < d[1]; ++j)
             for (int i = 0; i < d[0]; ++i)
             {
-              const EntryRange& r = tree.Node(level, i, j, k);
+              const EntryRange r = tree.Node(level, i, j, k);
               bool anyVisible = false;
               for (int e = r.Lo; e <= r.Hi; ++e)
                 anyVisible = anyVisible || tf.Opacity[e] > 0.0f;
