@@ -179,9 +179,19 @@ struct CaseSetup
   vtkRenderer* Renderer = nullptr;
 };
 
-// Reads the case's data and sets its renderers up; false, with a message, when the data
-// cannot be read.
-bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height, CaseSetup& c)
+// Whether `renderers` holds a VolPack renderer that the run will time (parallel views only).
+bool TimesVolPack(const BenchOptions& o, const std::vector<std::string>& renderers)
+{
+  return !o.Perspective &&
+    std::any_of(renderers.begin(), renderers.end(),
+      [](const std::string& r) { return r.rfind("volpack", 0) == 0; });
+}
+
+// Reads the case's data and sets `renderers` up (VolPack only where TimesVolPack: its
+// classification and octree of a large volume took a third of a run without it); false, with
+// a message, when the data cannot be read.
+bool LoadCase(const BenchCase& bc, const BenchOptions& o, const std::vector<std::string>& renderers,
+  int width, int height, CaseSetup& c)
 {
   std::string error;
   ProgressBar loading("loading " + bc.Name);
@@ -214,10 +224,13 @@ bool LoadCase(const BenchCase& bc, const BenchOptions& o, int width, int height,
   c.Fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(c.FixedMapper);
   c.Fixed->SetInputData(c.Image);
   c.Volume->SetMapper(c.Ours);
-  c.Eight = ToEightBits(c.Image, c.Volume->GetProperty());
-  c.VolPackReady = c.VolPack.SetScene(c.Eight.Scene, &error);
-  if (!c.VolPackReady)
-    std::fprintf(stderr, "bench: VolPack: %s\n", error.c_str());
+  if (TimesVolPack(o, renderers))
+  {
+    c.Eight = ToEightBits(c.Image, c.Volume->GetProperty());
+    c.VolPackReady = c.VolPack.SetScene(c.Eight.Scene, &error);
+    if (!c.VolPackReady)
+      std::fprintf(stderr, "bench: VolPack: %s\n", error.c_str());
+  }
   c.Window = MakeWindow(c.Volume, width, height, true);
   c.Renderer = c.Window->GetRenderers()->GetFirstRenderer();
   return true;
@@ -558,7 +571,7 @@ int RunBench(const BenchOptions& o)
       for (int s : o.Sizes)
         sizes.push_back({ s, s });
     CaseSetup c;
-    if (!LoadCase(bc, o, sizes[0][0], sizes[0][1], c))
+    if (!LoadCase(bc, o, renderers, sizes[0][0], sizes[0][1], c))
       return 1;
     for (const auto& wh : sizes)
     {
