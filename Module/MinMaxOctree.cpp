@@ -82,6 +82,20 @@ void BuildLeaves(const Volume& volume, const ScalarMapping& mapping, int leaf, i
 
 } // namespace
 
+TableSteps::TableSteps(int tableSize)
+  : Steps(std::min(std::max(tableSize, 1), 256))
+  , Size(std::max(tableSize, 1))
+{
+  const auto first = [&](int q) {
+    return static_cast<int>((std::int64_t(q) * this->Size + this->Steps - 1) / this->Steps);
+  };
+  for (int q = 0; q < 256; ++q)
+  {
+    this->FirstEntry[q] = static_cast<std::uint16_t>(first(q));
+    this->LastEntry[q] = static_cast<std::uint16_t>(first(q + 1) - 1);
+  }
+}
+
 void MinMaxOctree::Build(
   const Volume& volume, const ScalarMapping& mapping, int leafSize, int margin)
 {
@@ -238,7 +252,7 @@ void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices
 {
   std::uint8_t* record = &this->Axes[axis].Ranges[leaf * this->RecordBytes()];
   // 1. The union of the slices that have a visible value, in steps of the table.
-  int lo = this->Steps.TableSize, hi = -1;
+  int lo = this->Steps.TableSize(), hi = -1;
   for (int q = 0; q < this->Leaf; ++q)
     if (slices[q].Lo <= slices[q].Hi)
     {

@@ -71,34 +71,33 @@ struct VoxelExtremes
 /// lies in step floor(e * Steps / TableSize), and a table of up to 256 entries is kept
 /// exactly. MinMaxOctree and LeafSliceRanges store their ranges in these steps and widen each
 /// end outward to its step's edge when they read it back, which keeps skipping conservative.
-struct TableSteps
+class TableSteps
 {
-  int Steps = 1;
-  int TableSize = 1;
-
-  TableSteps() = default;
-  explicit TableSteps(int tableSize)
-    : Steps(std::min(std::max(tableSize, 1), 256))
-    , TableSize(std::max(tableSize, 1))
+public:
+  TableSteps()
+    : TableSteps(1)
   {
   }
+  explicit TableSteps(int tableSize);
+  int TableSize() const { return this->Size; }
   std::uint8_t Of(int entry) const
   {
-    return static_cast<std::uint8_t>(std::int64_t(entry) * this->Steps / this->TableSize);
+    return static_cast<std::uint8_t>(std::int64_t(entry) * this->Steps / this->Size);
   }
   /// The first and last entries of step q (those e with q <= e * Steps / TableSize < q + 1).
-  int First(int q) const
-  {
-    return static_cast<int>((std::int64_t(q) * this->TableSize + this->Steps - 1) / this->Steps);
-  }
-  int Last(int q) const { return this->First(q + 1) - 1; }
+  int First(int q) const { return this->FirstEntry[q]; }
+  int Last(int q) const { return this->LastEntry[q]; }
   /// The entries of steps [lo, hi]; steps Lo above Hi (1, 0: StepRange's empty one) give
   /// entries Lo above Hi.
-  EntryRange Entries(int lo, int hi) const
-  {
-    return { static_cast<std::uint16_t>(this->First(lo)),
-      static_cast<std::uint16_t>(this->Last(hi)) };
-  }
+  EntryRange Entries(int lo, int hi) const { return { this->FirstEntry[lo], this->LastEntry[hi] }; }
+
+private:
+  int Steps = 1;
+  int Size = 1;
+  // Looked up, not divided: the traversal decodes a node's range at every node it visits. Both
+  // run to 256 so that the empty range's step 1 (Steps 1) decodes to an empty range too.
+  std::array<std::uint16_t, 256> FirstEntry{};
+  std::array<std::uint16_t, 256> LastEntry{};
 };
 
 /// A range of the steps of a table (TableSteps), inclusive; Lo above Hi: empty.
