@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace slicecast
 {
@@ -204,11 +205,14 @@ void Frame::ComputePixelUnits(int t0, int t1)
   // slices lie more than HalfwayFrom of the distance apart (as ChooseSampling).
   const int least = std::min(this->SamplesPerSlice, this->MidSlices ? 2 : 1);
   const bool halfway = this->HalfwaySamples && distance < HUGE_VAL;
+  std::vector<double> spacings(w);
   for (int t = t0; t < t1; ++t)
+  {
+    this->View.RowSpacings(t, spacings.data());
     for (int s = 0; s < w; ++s)
     {
       const std::size_t p = std::size_t(t) * w + s;
-      const double spacing = this->View.SampleSpacing(s, t);
+      const double spacing = spacings[s];
       if (!between)
       {
         this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance * this->Share);
@@ -221,6 +225,7 @@ void Frame::ComputePixelUnits(int t0, int t1)
       this->PixelSamples[p] = static_cast<std::uint8_t>(perSlice);
       this->PixelUnits[p] = static_cast<float>(spacing / this->UnitDistance / perSlice);
     }
+  }
 }
 
 const float* BetweenWeights(int perSlice)

@@ -133,15 +133,49 @@ bool ViewSetup::Compute(const Volume& volume, const Camera& camera)
   return std::isfinite(this->Spacing);
 }
 
+namespace
+{
+
+// The rays of row t: the ray of pixel (s, t) is the intersection of the planes X = s' W and
+// Y = t' W (s' = s + 0.5, t' = t + 0.5), so its direction cross(rx - s' rw, ry - t' rw) is
+// linear along the row: First - s' PerPixel, with b = ry - t' rw, First = cross(rx, b) and
+// PerPixel = cross(rw, b); and so is its data-space direction.
+struct RowDirections
+{
+  glm::dvec3 First, PerPixel;         // index space
+  glm::dvec3 DataFirst, DataPerPixel; // data space
+
+  RowDirections(const glm::dmat4& p, const glm::dmat3& indexToData, int t)
+  {
+    const glm::dvec3 rx(Row(p, 0)), rw(Row(p, 3));
+    const glm::dvec3 b = glm::dvec3(Row(p, 1)) - (t + 0.5) * rw;
+    this->First = glm::cross(rx, b);
+    this->PerPixel = glm::cross(rw, b);
+    this->DataFirst = indexToData * this->First;
+    this->DataPerPixel = indexToData * this->PerPixel;
+  }
+  // The spacing of pixel s's ray between slices of `axis`.
+  double Spacing(int s, int axis) const
+  {
+    const double sp = s + 0.5;
+    const double along = std::abs(this->First[axis] - sp * this->PerPixel[axis]);
+    return along > 0.0 ? glm::length(this->DataFirst - sp * this->DataPerPixel) / along
+                       : std::numeric_limits<double>::infinity();
+  }
+};
+
+} // namespace
+
 double ViewSetup::SampleSpacing(int s, int t) const
 {
-  // The ray of a pixel is the intersection of the planes X = s' W and Y = t' W.
-  const glm::dvec4 rx = Row(this->P, 0), ry = Row(this->P, 1), rw = Row(this->P, 3);
-  const double sp = s + 0.5, tp = t + 0.5;
-  const glm::dvec3 d = glm::cross(glm::dvec3(rx - sp * rw), glm::dvec3(ry - tp * rw));
-  const double along = std::abs(d[this->Principal]);
-  return along > 0.0 ? glm::length(this->IndexToDataLinear * d) / along
-                     : std::numeric_limits<double>::infinity();
+  return RowDirections(this->P, this->IndexToDataLinear, t).Spacing(s, this->Principal);
+}
+
+void ViewSetup::RowSpacings(int t, double* spacings) const
+{
+  const RowDirections row(this->P, this->IndexToDataLinear, t);
+  for (int s = 0; s < this->W; ++s)
+    spacings[s] = row.Spacing(s, this->Principal);
 }
 
 PixelRect ViewSetup::Footprint(const IndexBox& box) const

@@ -121,6 +121,9 @@ public:
 
   /// Data-space distance between consecutive samples of the ray of pixel (s, t).
   double SampleSpacing(int s, int t) const;
+  /// SampleSpacing of pixels 0 to Width() - 1 of row t, the same bits, into `spacings`: the
+  /// rays' directions taken a step at a time along the row, not from the matrix for each.
+  void RowSpacings(int t, double* spacings) const;
   /// The same for parallel views, where it is one number.
   double ParallelSpacing() const { return this->Spacing; }
 
