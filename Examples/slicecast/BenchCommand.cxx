@@ -55,6 +55,7 @@ struct BenchCase
   Preset TransferFunction;
   std::vector<std::array<int, 2>> Sizes; // empty: the options' square sizes
   double Elevation = 15.0;               // of the orbit, degrees
+  bool OnlyNamed = false;                // run only where --cases names it
 };
 
 std::vector<BenchCase> AllCases(const BenchOptions& o)
@@ -78,6 +79,10 @@ std::vector<BenchCase> AllCases(const BenchOptions& o)
     { "PLATES", "plates", "one-voxel plates and a shell, translucent", Preset::Plates, {}, 35.0 },
     { "GOPLATES", "plates", "the plates shaded, gradient opacity", Preset::PlatesGradient, {},
       35.0 },
+    // The scale table's CT volume, whose slices lie under 0.6 of the default SampleDistance
+    // along the rays (HalfwaySamples); its fine reference takes minutes a view.
+    { "CTFINE", "ct-sized", "CT head resampled to 512x512x432 (0.48 mm), skin", Preset::CTSkin, {},
+      15.0, true },
   };
 }
 
@@ -199,6 +204,8 @@ bool LoadCase(const BenchCase& bc, const BenchOptions& o, const std::vector<std:
     c.Image = MakePhantom(o.PhantomShrink);
   else if (bc.Data == "plates")
     c.Image = MakePlates();
+  else if (bc.Data == "ct-sized")
+    c.Image = CTSized(o.PhantomShrink, error);
   else
     c.Image = ReadVolume(bc.Data, error, [&](double done) { loading.Update(done, bc.Data); });
   loading.Clear();
@@ -514,10 +521,12 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
      "--rounds", o.Rounds, "timing rounds; each time is the median of the rounds' medians")
     ->check(CLI::Range(1, 360))
     ->capture_default_str();
-  std::vector<std::string> cases;
+  std::vector<std::string> cases, named;
   for (const BenchCase& bc : AllCases(o))
-    cases.push_back(bc.Name);
-  c.add_option("--cases", o.Cases, "cases (default all: " + CLI::detail::join(cases, " ") + ")")
+    (bc.OnlyNamed ? named : cases).push_back(bc.Name);
+  c.add_option("--cases", o.Cases,
+     "cases (default all: " + CLI::detail::join(cases, " ") +
+       "; named only: " + CLI::detail::join(named, " ") + ")")
     ->delimiter(',');
   c.add_option("--renderers", o.Renderers,
      "renderers (default all: " + CLI::detail::join(AllRenderers, " ") + ")")
@@ -564,7 +573,8 @@ int RunBench(const BenchOptions& o)
 
   for (const BenchCase& bc : AllCases(o))
   {
-    if (!o.Cases.empty() && std::find(o.Cases.begin(), o.Cases.end(), bc.Name) == o.Cases.end())
+    const bool named = std::find(o.Cases.begin(), o.Cases.end(), bc.Name) != o.Cases.end();
+    if ((!o.Cases.empty() || bc.OnlyNamed) && !named)
       continue;
     std::vector<std::array<int, 2>> sizes = bc.Sizes;
     if (sizes.empty())

@@ -66,24 +66,6 @@ struct ScaleRow
   double FirstMs = 0.0, FrameMs = 0.0, EditMs = 0.0, ExtraBytesPerVoxel = 0.0;
 };
 
-// The CT head (16-bit) resampled to CT size, 512 x 512 x 432 (divided by `shrink`), linearly.
-vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error)
-{
-  vtkSmartPointer<vtkImageData> head =
-    ReadVolume("/usr/share/doc/invesalius-examples/examples/Cranium.inv3", error);
-  if (!head)
-    return nullptr;
-  auto resize = vtkSmartPointer<vtkImageResize>::New();
-  resize->SetInputData(head);
-  resize->SetOutputDimensions(512 / shrink, 512 / shrink, 432 / shrink);
-  auto linear = vtkSmartPointer<vtkImageInterpolator>::New();
-  linear->SetInterpolationModeToLinear();
-  resize->SetInterpolator(linear);
-  resize->Update();
-  vtkSmartPointer<vtkImageData> out = resize->GetOutput();
-  return out;
-}
-
 // One mapper, thread count and shading on one volume, from a fresh mapper, volume and camera,
 // in `window` (one window for the whole table: a window each, opened and closed one after
 // another, made Xlib's XOpenDisplay fail now and then under Xvfb, and VTK abort).
@@ -153,6 +135,23 @@ ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind,
 }
 
 } // namespace
+
+vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error)
+{
+  vtkSmartPointer<vtkImageData> head =
+    ReadVolume("/usr/share/doc/invesalius-examples/examples/Cranium.inv3", error);
+  if (!head)
+    return nullptr;
+  auto resize = vtkSmartPointer<vtkImageResize>::New();
+  resize->SetInputData(head);
+  resize->SetOutputDimensions(512 / shrink, 512 / shrink, 432 / shrink);
+  auto linear = vtkSmartPointer<vtkImageInterpolator>::New();
+  linear->SetInterpolationModeToLinear();
+  resize->SetInterpolator(linear);
+  resize->Update();
+  vtkSmartPointer<vtkImageData> out = resize->GetOutput();
+  return out;
+}
 
 int RunScaleTable(const BenchOptions& o)
 {

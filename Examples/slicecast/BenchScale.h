@@ -2,6 +2,11 @@
 #ifndef SliceCast_BenchScale_h
 #define SliceCast_BenchScale_h
 
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
 namespace slicecast
 {
 
@@ -15,6 +20,11 @@ struct BenchOptions;
 /// voxel. Writes scale.jsonl and
 /// scale.md into the output folder and prints the table; returns the exit code.
 int RunScaleTable(const BenchOptions& options);
+
+/// The CT head (16-bit, 256 x 256 x 108 of 0.96 x 0.96 x 1.5 mm) resampled linearly to CT
+/// size, 512 x 512 x 432 (0.48 x 0.48 x 0.37 mm), each dimension divided by `shrink`; null, with
+/// `error`, when it cannot be read.
+vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error);
 
 } // namespace slicecast
 
