@@ -206,6 +206,16 @@ public:
     if (Perspective && !Two)
       for (int i = 0; i < n && shared; ++i)
         shared = pixelSamples[first + i] == pixelSamples[first] ? pixelSamples[first] : 0;
+    // Two, perspective: each ray's N is 1 or 2 (the frame's N is its most oblique ray's), and a
+    // run whose rays all take 1 has no samples between slices to take; a run of both takes them
+    // for all its rays, as one of 2.
+    if (Perspective && Two)
+    {
+      bool between = false;
+      for (int i = 0; i < n; ++i)
+        between = between || pixelSamples[first + i] > 1;
+      shared = between ? 2 : 1;
+    }
     const float* sharedWeights =
       shared && shared != frameSamples ? BetweenWeights(shared) : frameWeights;
     for (int j = 1; previousExists && j < shared; ++j)
