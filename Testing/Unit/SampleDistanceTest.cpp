@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -256,4 +257,46 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
   }
   EXPECT_GE(between, 20);
   EXPECT_GE(strided, 10);
+}
+
+// A perspective frame whose oblique rays take two samples per spacing and whose central rays
+// one: the runs of the central rays, lit or not, terminating or not, composite their slice
+// samples alone (Between takes no samples between slices for a run of such rays), as the
+// per-ray walk does.
+TEST(SampleDistance, PerspectiveRunsOfOneSampleMatchThePerRayWalk)
+{
+  const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 23, 19, 17 }, 5u, true);
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 4));
+  for (bool lit : { false, true })
+    for (bool terminate : { false, true })
+    {
+      TransferFunction tf = MakeTransferFunction(scene.Mapping(), 4u, terminate);
+      ASSERT_TRUE(scene.SetTransferFunction(tf));
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        RenderSettings settings;
+        settings.EarlyTermination = terminate;
+        settings.Light.Shade = lit;
+        settings.Light.Lights.push_back(DirectionalLight{});
+        glm::dvec3 from(0.4, -0.3, 0.35);
+        from[axis] = axis == 1 ? -1.0 : 1.0;
+        const Camera cam = MakeCamera(WorldCentre(vol.View), from, 45.0, false, 41, 37);
+        const std::string what = std::string(lit ? "lit" : "unlit") +
+          (terminate ? " terminating" : "") + " axis " + std::to_string(axis);
+        // A distance between the central ray's spacing and the most oblique ray's.
+        Frame frame;
+        settings.SampleDistance = 1.0;
+        ASSERT_TRUE(frame.Prepare(scene, cam, settings));
+        settings.SampleDistance =
+          (frame.View.SampleSpacing(cam.Width / 2, cam.Height / 2) + frame.LargestSpacing) / 2.0;
+        ASSERT_TRUE(frame.Prepare(scene, cam, settings));
+        frame.ComputePixelUnits(0, cam.Height);
+        ASSERT_EQ(frame.SamplesPerSlice, 2) << what;
+        const auto ones = std::count(frame.PixelSamples.begin(), frame.PixelSamples.end(), 1);
+        EXPECT_GT(ones, cam.Width * cam.Height / 4) << what;
+        EXPECT_LT(ones, cam.Width * cam.Height) << what;
+        ExpectMatchesPerRayWalk(scene, cam, settings, what);
+      }
+    }
 }
