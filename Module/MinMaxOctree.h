@@ -119,11 +119,10 @@ struct StepRange
 /// nearest. A range is found in table entries, widened by one entry each way so that float
 /// round-off in interpolation can never take a sample outside its node's range, and stored
 /// in 2 bytes: the steps (TableSteps) of its ends, exact for a table of up to 256 entries.
-/// Node widens each end outward
-/// to its step's edge, so a range holds what it held and at most a step less than one more
-/// on each side: a node is never skipped that holds a visible value, and with 8-bit data the
-/// ranges are exact. (Two bytes a node where entries took four: both octrees of the
-/// Visible-Human-sized phantom take 3.4 MB less.) NaN voxels are left out (their samples are
+/// Node widens each end outward to its step's edge, so a range holds what it held and at most
+/// a step less than one more on each side: a node is never skipped that holds a visible value, and
+/// with 8-bit data the ranges are exact. (Two bytes a node where entries took four: both octrees of
+/// the Visible-Human-sized phantom take 3.4 MB less.) NaN voxels are left out (their samples are
 /// transparent).
 class MinMaxOctree
 {
