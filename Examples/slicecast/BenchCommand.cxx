@@ -80,7 +80,8 @@ std::vector<BenchCase> AllCases(const BenchOptions& o)
     { "GOPLATES", "plates", "the plates shaded, gradient opacity", Preset::PlatesGradient, {},
       35.0 },
     // The scale table's CT volume, whose slices lie under 0.6 of the default SampleDistance
-    // along the rays (HalfwaySamples); its fine reference takes minutes a view.
+    // along the central rays (HalfwaySamples); named only, so that the default run, and the
+    // committed tables, stay as they were.
     { "CTFINE", "ct-sized", "CT head resampled to 512x512x432 (0.48 mm), skin", Preset::CTSkin, {},
       15.0, true },
   };
@@ -184,12 +185,15 @@ struct CaseSetup
   vtkRenderer* Renderer = nullptr;
 };
 
+bool IsVolPack(const std::string& renderer)
+{
+  return renderer.rfind("volpack", 0) == 0;
+}
+
 // Whether `renderers` holds a VolPack renderer that the run will time (parallel views only).
 bool TimesVolPack(const BenchOptions& o, const std::vector<std::string>& renderers)
 {
-  return !o.Perspective &&
-    std::any_of(renderers.begin(), renderers.end(),
-      [](const std::string& r) { return r.rfind("volpack", 0) == 0; });
+  return !o.Perspective && std::any_of(renderers.begin(), renderers.end(), IsVolPack);
 }
 
 // Reads the case's data and sets `renderers` up (VolPack only where TimesVolPack: its
@@ -418,7 +422,7 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
   {
     for (const std::string& name : renderers)
     {
-      const bool volpack = name.rfind("volpack", 0) == 0;
+      const bool volpack = IsVolPack(name);
       if (volpack && (!c.VolPackReady || o.Perspective))
         continue; // VolPack's shear-warp renders parallel views only
       for (int threads : o.Threads)
