@@ -13,7 +13,7 @@ out=Documentation/images/head-slicecast-fixedpoint.png
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for mapper in slicecast fixedpoint; do
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$tool" render "$cranium" --preset ct-skin --shade \
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$tool" render "$cranium" --preset ct-skin --shade \
     --azimuth 35 --elevation 10 --zoom 1.35 --size 420x420 --mapper "$mapper" -o "$work/$mapper.png" > /dev/null
 done
 /usr/bin/python3 - "$work/slicecast.png" "$work/fixedpoint.png" "$out" << 'PY'

@@ -166,5 +166,5 @@ if [[ "${1:-}" == --no-test ]]; then
   exit 0
 fi
 eval "$(paraview_env)"
-xvfb-run -a -s "-screen 0 1280x1024x24" \
+xvfb-run -a -s "$XVFB_SERVER_ARGS" \
   ctest --test-dir "$build_dir" --output-on-failure

@@ -68,7 +68,7 @@ run_ctest() {
   shift 4
   log="$build/Testing/ctest-output.log"
   mkdir -p "$build/Testing"
-  local launcher=(xvfb-run -a -s "-screen 0 1280x1024x24")
+  local launcher=(xvfb-run -a -s "$XVFB_SERVER_ARGS")
   if [[ "$display" == none ]]; then
     launcher=(env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY)
   fi
@@ -82,11 +82,10 @@ run_ctest() {
     failed="${BASH_REMATCH[1]}"
     total="${BASH_REMATCH[2]}"
   fi
-  # Now and then a test's window cannot connect to Xvfb at all ("bad X server connection",
-  # seen about once in ten full runs, more often while other work loads the machine, most
-  # in SliceCast.NewWindow, which opens and closes windows; never reproduced in isolation).
-  # Only while every failure is that one, the failed tests run again, one at a time, up to
-  # three times; any other failure stands as it is.
+  # A test's window that cannot connect to Xvfb at all says "bad X server connection". That
+  # was Xvfb resetting when its last client left (see XVFB_SERVER_ARGS), and -noreset ends
+  # it; should it still happen, then only while every failure is that one, the failed tests
+  # run again, one at a time, up to three times; any other failure stands as it is.
   local attempt rerun="$build/Testing/ctest-rerun.log" checked="$log"
   for attempt in 1 2 3; do
     if [[ "$display" != xvfb || "$rc" -eq 0 || "$failed" -eq 0 ]] ||

@@ -39,10 +39,19 @@ import pngimage  # noqa: E402
 RENDER = os.path.join(HERE, "render.py")
 MPIEXEC = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-x", "DISPLAY", "-x",
            "PYTHONPATH"]
-X_FAILURE = "bad X server connection"
-# About one pvbatch run in five fails so under Xvfb here; six tries make a test fail by it about
-# once in ten thousand runs.
+# What a run that could not reach the X server prints: a window that could not connect, or a
+# rank whose probe of the display failed, which renders without remote rendering (its ranks
+# can then hang). Under an Xvfb that resets when its last client leaves (without -noreset,
+# as scripts/setup.sh's XVFB_SERVER_ARGS explains), 3 pvbatch runs of 30 failed so; with
+# -noreset none has been seen. Six tries stay, for an Xvfb started without it.
+X_FAILURES = ("bad X server connection",
+              "require remote rendering which, however, is not available")
 ATTEMPTS = 6
+
+
+def reached_no_x_server(output):
+    """Whether a run's output says that it, or one of its ranks, could not reach the X server."""
+    return any(failure in output for failure in X_FAILURES)
 
 
 def log(message):
@@ -93,13 +102,18 @@ def run(command, timeout=120):
             os.killpg(process.pid, signal.SIGKILL)
             output, _ = process.communicate()
             hung = True
-        if not hung and process.returncode == 0:
+        x_failure = reached_no_x_server(output)
+        if not hung and process.returncode == 0 and not x_failure:
             return output
-        if X_FAILURE not in output or attempt == ATTEMPTS:
+        if not x_failure or attempt == ATTEMPTS:
             print(output[-6000:])
-            raise SystemExit("check.py: %s: %s" % (
-                "did not end in %d s" % timeout if hung else "failed (exit %d)" % process.returncode,
-                " ".join(command)))
+            if hung:
+                what = "did not end in %d s" % timeout
+            elif process.returncode != 0:
+                what = "failed (exit %d)" % process.returncode
+            else:
+                what = "rendered without remote rendering"
+            raise SystemExit("check.py: %s: %s" % (what, " ".join(command)))
         log("could not reach the X server%s; again (%d of %d)"
             % (" and hung" if hung else "", attempt + 1, ATTEMPTS))
         time.sleep(2)
@@ -345,7 +359,7 @@ def command_server(options):
                 options, arguments, out, command)
             if succeeded:
                 break
-            if X_FAILURE not in server_output + client_output or attempt == ATTEMPTS:
+            if not reached_no_x_server(server_output + client_output) or attempt == ATTEMPTS:
                 print(server_output[-4000:])
                 print(client_output[-4000:])
                 raise SystemExit("check.py: pvserver or its %s client failed" % name)
