@@ -61,6 +61,7 @@ struct BenchCase
 std::vector<BenchCase> AllCases(const BenchOptions& o)
 {
   const std::string colin = "/usr/share/mricron/templates/ch2.nii.gz";
+  const std::string colinBrain = "/usr/share/mricron/templates/ch2better.nii.gz";
   const std::string brain = "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den";
   const std::string ct = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
   const std::vector<std::array<int, 2>> vh = { { 200 / o.PhantomShrink * o.PhantomShrink, 680 } };
@@ -84,6 +85,12 @@ std::vector<BenchCase> AllCases(const BenchOptions& o)
     // committed tables, stay as they were.
     { "CTFINE", "ct-sized", "CT head resampled to 512x512x432 (0.48 mm), skin", Preset::CTSkin, {},
       15.0, true },
+    // The same subject's brain at 0.5 mm, as mricron-data ships it: a second volume of fine
+    // slices, not resampled by us, for the same question. Named only, like CTFINE.
+    { "MRIFINE", colinBrain, "MRI brain at 0.5 mm (Colin27 ch2better), the cortex", Preset::MRISkin,
+      {}, 15.0, true },
+    { "MRIFINESTEEP", colinBrain, "the 0.5 mm brain, a ramp over 2 % of the range",
+      Preset::MRISteep, {}, 35.0, true },
   };
 }
 
