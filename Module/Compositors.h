@@ -206,25 +206,34 @@ public:
     if (Perspective && !Two)
       for (int i = 0; i < n && shared; ++i)
         shared = pixelSamples[first + i] == pixelSamples[first] ? pixelSamples[first] : 0;
-    // Two, perspective: each ray's N is 1 or 2 (the frame's N is its most oblique ray's), and a
-    // run whose rays all take 1 has no samples between slices to take; a run of both takes them
-    // for all its rays, as one of 2.
+    // The run's rays [lo, hi) whose samples between slices are resampled a run at a time.
+    int lo = 0, hi = n;
+    // Two, perspective: each ray's N is 1 or 2 (the frame's N is its most oblique ray's), by
+    // its spacing, which changes smoothly along the row: the rays of N = 2 lie at the run's
+    // ends, or in one stretch. Only the span from the first of them to the last is resampled
+    // (none: a run of N = 1, with no samples between slices). Segments resample the whole run,
+    // whose every entry PrepareSegments reads.
     if (Perspective && Two)
     {
-      bool between = false;
-      for (int i = 0; i < n; ++i)
-        between = between || pixelSamples[first + i] > 1;
-      shared = between ? 2 : 1;
+      while (lo < n && pixelSamples[first + lo] < 2)
+        ++lo;
+      while (hi > lo && pixelSamples[first + hi - 1] < 2)
+        --hi;
+      shared = hi > lo ? 2 : 1;
+      if (Segments)
+        lo = 0, hi = n;
     }
     const float* sharedWeights =
       shared && shared != frameSamples ? BetweenWeights(shared) : frameWeights;
     for (int j = 1; previousExists && j < shared; ++j)
     {
+      // Entry i of the run's j-th samples is ray first + i's, for i in [lo, hi).
+      int* entries = this->Samples.BetweenEntries[j - 1];
       run(this->Resampler, this->Lookup, earlier, later, dir, earlierPoints, points,
-        Two ? 0.5f : sharedWeights[j], first, n, this->Samples.BetweenEntries[j - 1]);
+        Two ? 0.5f : sharedWeights[j], first + lo, hi - lo, entries + lo);
       if (Perspective && !Segments)
-        this->CorrectOpacity(table.LogTransparency.data(), this->Samples.BetweenEntries[j - 1],
-          units + first, n, this->Samples.BetweenAlphas[j - 1]);
+        this->CorrectOpacity(table.LogTransparency.data(), entries + lo, units + first + lo,
+          hi - lo, this->Samples.BetweenAlphas[j - 1] + lo);
     }
     // Perspective: the opacities of the slice samples and of the shared samples between
     // slices, corrected for their rays' spacings a run at a time (CorrectOpacity), as

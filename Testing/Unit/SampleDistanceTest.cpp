@@ -261,8 +261,9 @@ TEST(ObjectOrderRenderer, MatchesPerRayWalkWithSampleDistance)
 
 // A perspective frame whose oblique rays take two samples per spacing and whose central rays
 // one: the runs of the central rays, lit or not, terminating or not, composite their slice
-// samples alone (Between takes no samples between slices for a run of such rays), as the
-// per-ray walk does.
+// samples alone (Between takes no samples between slices for a run of such rays), and the runs
+// of both kinds (a row of 41 rays is one run) resample only the span of their rays of two, as
+// the per-ray walk does.
 TEST(SampleDistance, PerspectiveRunsOfOneSampleMatchThePerRayWalk)
 {
   const OwnedVolume vol = MakeVolume(ScalarType::Int16, { 23, 19, 17 }, 5u, true);
@@ -296,6 +297,14 @@ TEST(SampleDistance, PerspectiveRunsOfOneSampleMatchThePerRayWalk)
         const auto ones = std::count(frame.PixelSamples.begin(), frame.PixelSamples.end(), 1);
         EXPECT_GT(ones, cam.Width * cam.Height / 4) << what;
         EXPECT_LT(ones, cam.Width * cam.Height) << what;
+        // Rows of both kinds of ray.
+        int mixed = 0;
+        for (int t = 0; t < cam.Height; ++t)
+        {
+          const auto row = frame.PixelSamples.begin() + std::ptrdiff_t(t) * cam.Width;
+          mixed += std::count(row, row + cam.Width, 1) % cam.Width != 0;
+        }
+        EXPECT_GT(mixed, 0) << what;
         ExpectMatchesPerRayWalk(scene, cam, settings, what);
       }
     }
