@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace slicecast
 {
 
@@ -11,6 +15,41 @@ void RGBAImage::ToBytes(std::vector<std::uint8_t>& out) const
   this->ToBytes(out.data(), 1);
 }
 
+namespace
+{
+// A channel to a byte: clamped to [0, 1] (NaN to 0) and rounded to nearest.
+inline std::uint8_t ToByte(float v)
+{
+  const float low = v > 0.0f ? v : 0.0f;
+  return static_cast<std::uint8_t>(static_cast<int>((low < 1.0f ? low : 1.0f) * 255.0f + 0.5f));
+}
+
+// `n` channels to bytes, sixteen at a time with SSE2 (x86-64's baseline: maxps gives 0 for
+// NaN, as ToByte does), the rest one at a time; the same bytes. GCC does not vectorise
+// ToByte's loop itself ("control flow in loop"), and one channel at a time took about nine
+// instructions (the loop before it, over each `scale`, some 25).
+void ChannelsToBytes(const float* in, std::uint8_t* out, std::size_t n)
+{
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(255.0f),
+               half = _mm_set1_ps(0.5f);
+  auto convert = [&](const float* p) {
+    const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
+    return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, scale), half));
+  };
+  for (; i + 16 <= n; i += 16)
+  {
+    const __m128i low = _mm_packs_epi32(convert(in + i), convert(in + i + 4));
+    const __m128i high = _mm_packs_epi32(convert(in + i + 8), convert(in + i + 12));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(low, high));
+  }
+#endif
+  for (; i < n; ++i)
+    out[i] = ToByte(in[i]);
+}
+}
+
 void RGBAImage::ToBytes(std::uint8_t* out, int scale) const
 {
   const std::size_t rowBytes = std::size_t(this->Width) * scale * 4;
@@ -18,12 +57,18 @@ void RGBAImage::ToBytes(std::uint8_t* out, int scale) const
   {
     // The first of the pixel row's `scale` rows, then copies of it.
     std::uint8_t* row = out + std::size_t(t) * scale * rowBytes;
-    const glm::vec4* in = this->Pixels.data() + std::size_t(t) * this->Width;
+    // A pixel's four floats, one after another (glm::vec4).
+    const float* in =
+      reinterpret_cast<const float*>(this->Pixels.data() + std::size_t(t) * this->Width);
+    if (scale == 1)
+    {
+      ChannelsToBytes(in, row, rowBytes);
+      continue;
+    }
     for (int s = 0; s < this->Width; ++s)
       for (int c = 0; c < 4; ++c)
       {
-        const auto byte =
-          static_cast<std::uint8_t>(std::clamp(in[s][c], 0.0f, 1.0f) * 255.0f + 0.5f);
+        const std::uint8_t byte = ToByte(in[s * 4 + c]);
         for (int r = 0; r < scale; ++r)
           row[(std::size_t(s) * scale + r) * 4 + c] = byte;
       }

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -102,9 +104,11 @@ TEST(ColorWindowLevel, EqualsWindowingTheUnpremultipliedColour)
   }
 }
 
-// The bytes the window's texture and RenderImage take: rounded to nearest and clamped, and at
-// scale 2 each pixel a 2 x 2 block of exactly the bytes scale 1 gives (the window shows the
-// engine's image texel on pixel only if the blocks hold it unchanged), on an odd size.
+// The bytes the window's texture and RenderImage take: rounded to nearest and clamped (NaN to
+// 0), and at scale 2 each pixel a 2 x 2 block of exactly the bytes scale 1 gives (the window
+// shows the engine's image texel on pixel only if the blocks hold it unchanged), on an odd
+// size: a row's first four pixels are converted sixteen channels at a time, the rest one by
+// one.
 TEST(ImageBytes, BlocksHoldThePixelsBytes)
 {
   std::mt19937 rng(17);
@@ -114,6 +118,9 @@ TEST(ImageBytes, BlocksHoldThePixelsBytes)
   for (glm::vec4& p : image.Pixels)
     p = glm::vec4(value(rng), value(rng), value(rng), value(rng));
   image.At(0, 0) = glm::vec4(0.6f / 255.0f, 1.4f / 255.0f, -1.0f, 2.0f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  image.At(1, 0) = glm::vec4(nan, 0.0f, 1.0f, 1e30f);
+  image.At(6, 0) = glm::vec4(nan, -1e30f, 1.0f, 1e30f);
   std::vector<std::uint8_t> bytes;
   image.ToBytes(bytes);
   ASSERT_EQ(bytes.size(), 7u * 5 * 4);
@@ -121,10 +128,20 @@ TEST(ImageBytes, BlocksHoldThePixelsBytes)
   EXPECT_EQ(bytes[1], 1);
   EXPECT_EQ(bytes[2], 0);
   EXPECT_EQ(bytes[3], 255);
+  for (int i : { 1, 6 })
+  {
+    EXPECT_EQ(bytes[4 * i], 0); // NaN
+    EXPECT_EQ(bytes[4 * i + 1], 0);
+    EXPECT_EQ(bytes[4 * i + 2], 255);
+    EXPECT_EQ(bytes[4 * i + 3], 255);
+  }
   for (std::size_t i = 0; i < image.Pixels.size(); ++i)
     for (int c = 0; c < 4; ++c)
-      ASSERT_EQ(
-        bytes[4 * i + c], std::uint8_t(std::clamp(image.Pixels[i][c], 0.0f, 1.0f) * 255.0f + 0.5f));
+    {
+      const float v = image.Pixels[i][c];
+      const float clamped = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
+      ASSERT_EQ(bytes[4 * i + c], std::uint8_t(clamped * 255.0f + 0.5f)) << i << " " << c;
+    }
 
   std::vector<std::uint8_t> doubled(14u * 10 * 4, 0x5a);
   image.ToBytes(doubled.data(), 2);
