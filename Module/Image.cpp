@@ -65,13 +65,18 @@ void RGBAImage::ToBytes(std::uint8_t* out, int scale) const
       ChannelsToBytes(in, row, rowBytes);
       continue;
     }
+    // The row's pixels converted at the end of the output row (its last Width pixels), then
+    // each copied `scale` times from the front: pixel s goes to s * scale, which is never
+    // after its own place Width * (scale - 1) + s.
+    std::uint8_t* pixels = row + rowBytes - std::size_t(this->Width) * 4;
+    ChannelsToBytes(in, pixels, std::size_t(this->Width) * 4);
     for (int s = 0; s < this->Width; ++s)
-      for (int c = 0; c < 4; ++c)
-      {
-        const std::uint8_t byte = ToByte(in[s * 4 + c]);
-        for (int r = 0; r < scale; ++r)
-          row[(std::size_t(s) * scale + r) * 4 + c] = byte;
-      }
+    {
+      std::uint8_t pixel[4];
+      std::copy_n(pixels + std::size_t(s) * 4, 4, pixel);
+      for (int r = 0; r < scale; ++r)
+        std::copy_n(pixel, 4, row + (std::size_t(s) * scale + r) * 4);
+    }
     for (int r = 1; r < scale; ++r)
       std::copy(row, row + rowBytes, row + r * rowBytes);
   }
