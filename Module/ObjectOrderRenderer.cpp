@@ -59,13 +59,17 @@ bool ObjectOrderRenderer::Render(
   const int w = camera.Width, h = camera.Height;
   state.Rays.Reset(scene, frame, settings);
 
-  // 2. Bands: one per thread and frame when single-threaded; otherwise about four per thread
-  // (handed out as threads free up), at least 32 rows each, since a node that straddles
-  // bands is visited once per band.
+  // 2. Bands: one per thread and frame when single-threaded; otherwise about eight per thread
+  // (handed out as threads free up), at least 16 rows each, since a node that straddles
+  // bands is visited once per band. The image's busy rows lie together, and a thread that
+  // takes the last busy band leaves the others waiting: two threads at 512x512 (the CT head
+  // and Colin27, parallel and perspective) were busy 91 to 98 % of a frame's time with four
+  // bands each, 95 to 98 % with eight, 98 to 99.6 % with sixteen; the frame's instructions
+  // grew by 0.8 % with eight and 2.3 % with sixteen (callgrind, the CT head in perspective).
   const int threads = frame.Threads;
   state.Pool.SetThreadCount(threads);
   state.Bands.resize(threads);
-  const int bandRows = threads == 1 ? h : std::max(32, (h + 4 * threads - 1) / (4 * threads));
+  const int bandRows = threads == 1 ? h : std::max(16, (h + 8 * threads - 1) / (8 * threads));
   const int bandCount = (h + bandRows - 1) / bandRows;
   state.Progress.Start(settings, bandCount);
   auto renderBand = [&](int index, int thread) {
