@@ -41,9 +41,11 @@ SLICECAST_COLIN27=/usr/share/mricron/templates/ch2.nii.gz
 # did pvbatch's ranks, which each probe the display before they open their windows. Three
 # processes that each connected and disconnected 300 times lost 15 to 57 % of their
 # connections without -noreset (xcb_connect; 4 to 8 % with XOpenDisplay), none with it.
-# A pvbatch rank whose probe was dropped reports no remote rendering, and the ranks then hang:
-# the ParaView tests' one failure (SliceCast.ParaView.Colin27Shaded). In 30 runs of three
-# ranks without -noreset, one hung so and two could not connect; with it, none of 60 failed.
+# The pvbatch runs that hung (the ParaView tests' one failure, SliceCast.ParaView.Colin27Shaded)
+# had each rank say that remote rendering was not available, which we take for ParaView's
+# probe of the display dropped so; rank 0 then waited in the ordered compositing's collective
+# while the others did not enter it. In 30 runs of three ranks without -noreset, one hung so
+# and two could not connect; with it, none of 60 failed.
 XVFB_SERVER_ARGS="-screen 0 1280x1024x24 -noreset"
 
 slicecast_root() {
