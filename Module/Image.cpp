@@ -27,7 +27,7 @@ inline std::uint8_t ToByte(float v)
 // `n` channels to bytes, sixteen at a time with SSE2 (x86-64's baseline: maxps gives 0 for
 // NaN, as ToByte does), the rest one at a time; the same bytes. GCC does not vectorise
 // ToByte's loop itself ("control flow in loop"), and one channel at a time took about nine
-// instructions (the loop before it, over each `scale`, some 25).
+// instructions (the loop before it, over each `scale`, about 29).
 void ChannelsToBytes(const float* in, std::uint8_t* out, std::size_t n)
 {
   std::size_t i = 0;

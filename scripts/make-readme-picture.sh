@@ -6,6 +6,8 @@
 #
 #   scripts/make-readme-picture.sh     (after scripts/setup.sh; opens its own Xvfb)
 set -euo pipefail
+# shellcheck source=scripts/setup.sh
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh" # XVFB_SERVER_ARGS
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 tool="${SLICECAST_BUILD_DIR:-build}/Examples/slicecast/slicecast"
 cranium=/usr/share/doc/invesalius-examples/examples/Cranium.inv3
@@ -13,7 +15,7 @@ out=Documentation/images/head-slicecast-fixedpoint.png
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for mapper in slicecast fixedpoint; do
-  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$tool" render "$cranium" --preset ct-skin --shade \
+  xvfb-run -a -s "$XVFB_SERVER_ARGS" "$tool" render "$cranium" --preset ct-skin --shade \
     --azimuth 35 --elevation 10 --zoom 1.35 --size 420x420 --mapper "$mapper" -o "$work/$mapper.png" > /dev/null
 done
 /usr/bin/python3 - "$work/slicecast.png" "$work/fixedpoint.png" "$out" << 'PY'
