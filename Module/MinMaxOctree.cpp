@@ -196,12 +196,17 @@ void LeafSliceRanges::Reset(const std::array<int, 3>& leafDims, int leafSize, in
 {
   const std::lock_guard<std::mutex> lock(this->Lock);
   this->Leaves = std::size_t(leafDims[0]) * leafDims[1] * leafDims[2];
+  this->LeafDims = leafDims;
+  for (int a = 0; a < 3; ++a)
+    this->BrickDims[a] = (leafDims[a] + 1) / 2;
   this->Leaf = leafSize;
   this->Steps = TableSteps(tableSize);
   for (PerAxis& a : this->Axes)
   {
     a.State.reset();
-    a.Ranges = {};
+    a.Bricks.reset();
+    a.Chunks.clear();
+    a.ChunkBricksUsed = 0;
   }
 }
 
@@ -211,24 +216,46 @@ void LeafSliceRanges::Prepare(int axis)
   PerAxis& a = this->Axes[axis];
   if (a.State)
     return;
-  a.Ranges.assign(this->Leaves * this->RecordBytes(), 0);
   const std::size_t bytes = (this->Leaves + 3) / 4;
+  const std::size_t bricks =
+    std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
+  a.Bricks = std::make_unique<std::atomic<std::uint8_t*>[]>(bricks);
+  for (std::size_t i = 0; i < bricks; ++i)
+    a.Bricks[i].store(nullptr, std::memory_order_relaxed);
   a.State = std::make_unique<std::atomic<std::uint8_t>[]>(bytes);
   for (std::size_t i = 0; i < bytes; ++i)
     a.State[i].store(0, std::memory_order_relaxed);
+}
+
+std::size_t LeafSliceRanges::BrickOf(std::size_t leaf, int& slot) const
+{
+  const std::size_t d0 = std::size_t(this->LeafDims[0]), d1 = std::size_t(this->LeafDims[1]);
+  const std::size_t i = leaf % d0, j = leaf / d0 % d1, k = leaf / d0 / d1;
+  slot = static_cast<int>((i & 1) | (j & 1) << 1 | (k & 1) << 2);
+  return ((k / 2) * std::size_t(this->BrickDims[1]) + j / 2) * std::size_t(this->BrickDims[0]) +
+    i / 2;
+}
+
+std::uint8_t* LeafSliceRanges::Record(int axis, std::size_t leaf) const
+{
+  int slot = 0;
+  const std::size_t brick = this->BrickOf(leaf, slot);
+  std::uint8_t* records = this->Axes[axis].Bricks[brick].load(std::memory_order_acquire);
+  return records + std::size_t(slot) * this->RecordBytes();
 }
 
 const std::uint8_t* LeafSliceRanges::Ready(int axis, std::size_t leaf) const
 {
   const PerAxis& a = this->Axes[axis];
   const unsigned state = a.State[leaf / 4].load(std::memory_order_acquire) >> (2 * (leaf % 4)) & 3u;
-  return state == Built ? &a.Ranges[leaf * this->RecordBytes()] : nullptr;
+  return state == Built ? this->Record(axis, leaf) : nullptr;
 }
 
 bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
 {
   // The leaf's two bits from 0 (not built) to Building, the other three leaves' as they are.
-  std::atomic<std::uint8_t>& byte = this->Axes[axis].State[leaf / 4];
+  PerAxis& a = this->Axes[axis];
+  std::atomic<std::uint8_t>& byte = a.State[leaf / 4];
   const int shift = 2 * int(leaf % 4);
   std::uint8_t old = byte.load(std::memory_order_relaxed);
   do
@@ -237,6 +264,24 @@ bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
       return false;
   } while (!byte.compare_exchange_weak(old, static_cast<std::uint8_t>(old | Building << shift),
     std::memory_order_acq_rel, std::memory_order_relaxed));
+  // The brick's records, on the first claim of any of its leaves.
+  int slot = 0;
+  std::atomic<std::uint8_t*>& records = a.Bricks[this->BrickOf(leaf, slot)];
+  if (!records.load(std::memory_order_acquire))
+  {
+    const std::lock_guard<std::mutex> lock(this->Lock);
+    if (!records.load(std::memory_order_relaxed))
+    {
+      const std::size_t brickBytes = 8 * this->RecordBytes();
+      if (a.Chunks.empty() || a.ChunkBricksUsed == ChunkBricks)
+      {
+        a.Chunks.push_back(std::make_unique<std::uint8_t[]>(ChunkBricks * brickBytes));
+        a.ChunkBricksUsed = 0;
+      }
+      records.store(
+        a.Chunks.back().get() + a.ChunkBricksUsed++ * brickBytes, std::memory_order_release);
+    }
+  }
   return true;
 }
 
@@ -248,9 +293,22 @@ const std::uint8_t* LeafSliceRanges::Await(int axis, std::size_t leaf) const
   return ready;
 }
 
+std::size_t LeafSliceRanges::Bytes() const
+{
+  const std::lock_guard<std::mutex> lock(this->Lock);
+  const std::size_t bricks =
+    std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
+  std::size_t bytes = 0;
+  for (const PerAxis& a : this->Axes)
+    if (a.State)
+      bytes += (this->Leaves + 3) / 4 + bricks * sizeof(std::uint8_t*) +
+        a.Chunks.size() * ChunkBricks * 8 * this->RecordBytes();
+  return bytes;
+}
+
 void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices)
 {
-  std::uint8_t* record = &this->Axes[axis].Ranges[leaf * this->RecordBytes()];
+  std::uint8_t* record = this->Record(axis, leaf);
   // 1. The union of the slices that have a visible value, in steps of the table.
   int lo = this->Steps.TableSize(), hi = -1;
   for (int q = 0; q < this->Leaf; ++q)

@@ -210,13 +210,15 @@ private:
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
 /// along that axis (Claim, Store, Publish; a walk that finds a leaf being built by another
 /// thread waits for it, Await, so that what is skipped does not depend on the threads'
-/// timing). Memory layout: per axis, on its first use, two bits of state per leaf and a record
-/// of LeafSize + 2 bytes per leaf (x fastest, as the octree): the union of the leaf's slice
+/// timing). Memory layout: per axis, on its first use, two bits of state per leaf and a
+/// pointer per brick of 2 x 2 x 2 leaves; a brick's records (LeafSize + 2 bytes a leaf) are
+/// allocated, in chunks of bricks, when a walk first claims one of its leaves, so that the
+/// leaves no walk along the axis reaches (empty space around the data, the inside behind an
+/// opaque surface) take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice
 /// ranges in 256 steps of the table, then each slice's range in 16 steps of that union, 4
 /// bits for its lowest step and 4 for its highest, every step widened outward. A slice's
 /// range is so never narrower than the truth, and no coarser than a sixteenth of what its
-/// leaf spans (or one step of the table): 10.25 bytes a leaf of 8 where a state byte and a
-/// pair of bytes a slice took 17.
+/// leaf spans (or one step of the table).
 class LeafSliceRanges
 {
 public:
@@ -240,6 +242,8 @@ public:
   /// The entries that slice q of a record stands for: its range widened outward to the
   /// record's steps (Lo above Hi: none).
   EntryRange SliceEntries(const std::uint8_t* record, int q) const;
+  /// Bytes held: the state, the bricks' pointers and the chunks of records, of every axis.
+  std::size_t Bytes() const;
   /// Whether every entry slice q of a record stands for is transparent.
   bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* record, int q) const
   {
@@ -253,17 +257,28 @@ private:
     // Two bits a leaf, four leaves a byte (leaf l at bits 2 (l % 4)): 0 not built, Building,
     // Built.
     std::unique_ptr<std::atomic<std::uint8_t>[]> State;
-    std::vector<std::uint8_t> Ranges;
+    // Per brick (x fastest), its eight records, or null until a leaf of it is claimed. Set
+    // once, under Lock, before the claimer stores the leaf's record and publishes it.
+    std::unique_ptr<std::atomic<std::uint8_t*>[]> Bricks;
+    std::vector<std::unique_ptr<std::uint8_t[]>> Chunks; // under Lock
+    std::size_t ChunkBricksUsed = 0;                     // of the last chunk; under Lock
   };
   std::array<PerAxis, 3> Axes;
-  std::mutex Lock;
+  mutable std::mutex Lock;
   // The union's entries [lo, hi] and the size of its sixteenths, from a record's first two
   // bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
   std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
+  // Leaf `leaf`'s brick and its place among the brick's eight.
+  std::size_t BrickOf(std::size_t leaf, int& slot) const;
+  // Leaf `leaf`'s record along `axis`; its brick has records.
+  std::uint8_t* Record(int axis, std::size_t leaf) const;
   static constexpr unsigned Building = 1, Built = 3;
+  static constexpr std::size_t ChunkBricks = 256;
 
   std::size_t Leaves = 0;
+  std::array<int, 3> LeafDims = { 0, 0, 0 };
+  std::array<int, 3> BrickDims = { 0, 0, 0 };
   int Leaf = 8;
   TableSteps Steps; // of a record's union
 };

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -323,4 +324,58 @@ TEST(LeafSliceRanges, StoreWidensOutwardByLessThanAStep)
       }
     }
   }
+}
+
+// Records are allocated for the bricks of 2 x 2 x 2 leaves that walks claim, in chunks: a
+// volume's axis costs its state and the bricks' pointers until then, and leaves that share a
+// brick keep records of their own.
+TEST(LeafSliceRanges, RecordsOnlyForTheBricksClaimed)
+{
+  LeafSliceRanges ranges;
+  const std::array<int, 3> dims = { 64, 64, 54 }; // a 512 x 512 x 432 volume's leaves of 8
+  ranges.Reset(dims, 8, 4096);
+  EXPECT_EQ(ranges.Bytes(), 0u);
+  ranges.Prepare(2);
+  const std::size_t leaves = std::size_t(64) * 64 * 54;
+  const std::size_t prepared = ranges.Bytes();
+  EXPECT_LT(prepared, leaves * 2); // the state and a pointer per brick, no records
+  auto index = [&](int i, int j, int k) { return (std::size_t(k) * dims[1] + j) * dims[0] + i; };
+  // Four leaves of one brick, each its own slices.
+  const std::size_t same[4] = { index(0, 0, 0), index(1, 0, 0), index(0, 1, 0), index(1, 1, 1) };
+  for (int n = 0; n < 4; ++n)
+  {
+    ASSERT_TRUE(ranges.Claim(2, same[n]));
+    EntryRange slices[8];
+    for (EntryRange& r : slices)
+      r = EntryRange{ std::uint16_t(1000 * n), std::uint16_t(1000 * n + 500) };
+    ranges.Store(2, same[n], slices);
+    ranges.Publish(2, same[n]);
+  }
+  const std::size_t oneChunk = ranges.Bytes() - prepared;
+  EXPECT_GT(oneChunk, 0u);
+  EXPECT_LT(oneChunk, leaves); // a chunk of bricks, not every leaf's record
+  for (int n = 0; n < 4; ++n)
+  {
+    const std::uint8_t* record = ranges.Ready(2, same[n]);
+    ASSERT_NE(record, nullptr);
+    const EntryRange r = ranges.SliceEntries(record, 3);
+    EXPECT_LE(r.Lo, 1000 * n);
+    EXPECT_GE(r.Hi, 1000 * n + 500);
+    EXPECT_GT(r.Lo + 600, 1000 * n); // not another leaf's range
+  }
+  // One leaf in each of 300 other bricks: a second chunk, still far from a record a leaf.
+  int claimed = 0;
+  for (int k = 2; k < 54 && claimed < 300; k += 2)
+    for (int j = 0; j < 64 && claimed < 300; j += 2)
+    {
+      const std::size_t leaf = index(2 * (claimed % 31) + 2, j, k);
+      ASSERT_TRUE(ranges.Claim(2, leaf));
+      ++claimed;
+    }
+  EXPECT_EQ(ranges.Bytes() - prepared, 2 * oneChunk);
+  EXPECT_LT(ranges.Bytes(), leaves * 10 / 4);
+  // Another axis starts with nothing claimed.
+  ranges.Prepare(0);
+  EXPECT_EQ(ranges.Ready(0, same[0]), nullptr);
+  EXPECT_EQ(ranges.Bytes(), prepared + 2 * oneChunk + prepared);
 }
