@@ -11,16 +11,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkImageInterpolator.h>
 #include <vtkImageResize.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <vtkTexture.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -49,6 +58,52 @@ double HeapBytesInUse()
 {
   const struct mallinfo2 m = mallinfo2();
   return static_cast<double>(m.uordblks + m.hblkhd);
+}
+
+// A frame that draws a small textured square in `window` and removes it again. The OpenGL
+// library (Mesa's llvmpipe) frees a deleted texture only once a later draw binds another in
+// its place: without this frame, the texture of the row before (which its
+// ReleaseGraphicsResources deleted) was freed during the next row's first frame and taken off
+// that row's figure. The fixed-point mapper's row on the CT volume read 10.65 MB after
+// SliceCast's row with a texture of 4 MiB and 13.80 after one of 1 MiB; with this frame, 14.85
+// after either.
+void DrawTexturedSquare(vtkRenderWindow* window)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto tcoords = vtkSmartPointer<vtkFloatArray>::New();
+  tcoords->SetNumberOfComponents(2);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(4);
+  for (int k = 0; k < 4; ++k)
+  {
+    const double x = (k == 1 || k == 2) ? 1.0 : 0.0, y = k >= 2 ? 1.0 : 0.0;
+    cells->InsertCellPoint(points->InsertNextPoint(x, y, 0.0));
+    const float uv[2] = { static_cast<float>(x), static_cast<float>(y) };
+    tcoords->InsertNextTuple(uv);
+  }
+  auto square = vtkSmartPointer<vtkPolyData>::New();
+  square->SetPoints(points);
+  square->SetPolys(cells);
+  square->GetPointData()->SetTCoords(tcoords);
+  auto texels = vtkSmartPointer<vtkImageData>::New();
+  texels->SetDimensions(2, 2, 1);
+  texels->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* bytes = static_cast<unsigned char*>(texels->GetScalarPointer());
+  for (int i = 0; i < 16; ++i)
+    bytes[i] = static_cast<unsigned char>(i * 16);
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(texels);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(square);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetTexture(texture);
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  renderer->AddActor(actor);
+  window->Render();
+  renderer->RemoveActor(actor);
+  actor->ReleaseGraphicsResources(window);
+  texture->ReleaseGraphicsResources(window);
 }
 
 struct ScaleVolume
@@ -91,8 +146,10 @@ ScaleRow Measure(vtkRenderWindow* window, const ScaleVolume& v, MapperKind kind,
   renderer->AddVolume(volume);
   renderer->SetActiveCamera(vtkSmartPointer<vtkCamera>::New());
   SetupCamera(renderer, volume, 30.0, 15.0, false);
-  // The window's own start (its context, its buffers) before the volume is drawn.
+  // The window's own start (its context, its buffers) before the volume is drawn, and the
+  // textures of the rows before freed.
   volume->VisibilityOff();
+  DrawTexturedSquare(window);
   window->Render();
   volume->VisibilityOn();
   const double before = HeapBytesInUse();
