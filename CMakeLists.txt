@@ -96,9 +96,12 @@ add_subdirectory(Module)
 # module's; for VTK's own build that is this root (see the top of this file), but this root
 # is already the project, so the standalone scan reads the descriptor through a link in
 # Rendering/, whose CMakeLists.txt then builds the module: one descriptor for both builds.
+# The OpenGL display (RenderingOpenGL2/vtk.module) is a module of its own, found the same way
+# by both builds.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/RenderingSliceCast.module"
-  REQUEST_MODULES VTK::RenderingSliceCast
+    "${CMAKE_CURRENT_SOURCE_DIR}/RenderingOpenGL2/vtk.module"
+  REQUEST_MODULES VTK::RenderingSliceCast VTK::RenderingSliceCastOpenGL2
   PROVIDES_MODULES slicecast_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

@@ -3,8 +3,16 @@
 # remote module; the engine (SliceCastEngine, ../Module) is added before. The engine's
 # object code is compiled into the same shared library (as sources, not as a link
 # dependency, so that the exported module needs nothing more).
+# The module is IMPLEMENTABLE (the OpenGL display, ../RenderingOpenGL2, overrides
+# vtkSliceCastImageDisplay): its header includes VTK's autoinit header, which VTK's own build
+# names and a project outside VTK must (VTK 9.1's vtk_module_add_module takes no argument
+# for it).
+get_property(slicecast_autoinit_include GLOBAL PROPERTY _vtk_module_autoinit_include)
+if (NOT slicecast_autoinit_include)
+  set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
+endif ()
 vtk_module_add_module(VTK::RenderingSliceCast
-  CLASSES vtkSliceCastVolumeMapper
+  CLASSES vtkSliceCastImageDisplay vtkSliceCastVolumeMapper
   # The engine's door for this repository's benchmark: built, exported, not installed.
   PRIVATE_HEADERS vtkSliceCastEngineAccess.h
   SOURCES $<TARGET_OBJECTS:SliceCastEngine>)

@@ -17,6 +17,7 @@
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSliceCastImageDisplay.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -271,8 +272,8 @@ struct vtkSliceCastVolumeMapper::Internals
   slicecast::VolumeScene Scene;
   slicecast::ObjectOrderRenderer Renderer;
   slicecast::RGBAImage Image;
-  std::vector<unsigned char> Bytes;        // the window's texture, stretched over its viewport
-  std::vector<unsigned char> DoubledBytes; // the window's texture at ImageSampleDistance 1
+  std::vector<unsigned char> Bytes;        // the window's texture, of the image's size
+  std::vector<unsigned char> DoubledBytes; // the display helper's at ImageSampleDistance 1
   std::vector<float> DepthLimits; // IntermixIntersectingGeometry: NDC depth per image pixel
 
   vtkMTimeType VolumeTime = 0;
@@ -302,6 +303,10 @@ vtkSliceCastVolumeMapper::~vtkSliceCastVolumeMapper()
   if (this->ImageDisplayHelper)
   {
     this->ImageDisplayHelper->Delete();
+  }
+  if (this->ImageDisplay)
+  {
+    this->ImageDisplay->Delete();
   }
 }
 
@@ -373,6 +378,10 @@ void vtkSliceCastVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   if (this->ImageDisplayHelper)
   {
     this->ImageDisplayHelper->ReleaseGraphicsResources(window);
+  }
+  if (this->ImageDisplay)
+  {
+    this->ImageDisplay->ReleaseGraphicsResources(window);
   }
 }
 
@@ -784,6 +793,58 @@ void vtkSliceCastVolumeMapper::ReportOutOfMemory()
                 "pixel.");
 }
 
+// Without VTK::RenderingSliceCastOpenGL2: through vtkRayCastImageDisplayHelper, as the
+// fixed-point mapper draws.
+bool vtkSliceCastVolumeMapper::DrawThroughHelper(
+  vtkRenderer* ren, vtkVolume* vol, int w, int h, bool texelOnPixel)
+{
+  if (!this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
+    if (this->ImageDisplayHelper)
+    {
+      this->ImageDisplayHelper->PreMultipliedColorsOn();
+    }
+  }
+  if (!this->ImageDisplayHelper)
+  {
+    vtkErrorMacro("No image display is available: initialise VTK::RenderingSliceCastOpenGL2 "
+                  "(vtk_module_autoinit in CMake; the slicecast Python package does) or, as for "
+                  "vtkFixedPointVolumeRayCastMapper, VTK::RenderingVolumeOpenGL2 "
+                  "(vtk_module_autoinit, or import vtkmodules.vtkRenderingVolumeOpenGL2 in "
+                  "Python).");
+    return false;
+  }
+  // The helper draws a linearly filtered texture whose coordinates run from its first texel's
+  // centre to its last over the viewport: screen pixel x samples it (x + 1/2)(N - 1)/N texels
+  // from the first centre, between texels. At the viewport's own size (ImageSampleDistance
+  // 1) the image goes as a texture of twice its size, each pixel a 2 x 2 block: screen pixel
+  // x then samples between texels 2x and 2x + 1 (the offset above is 2x + 1 - (x + 1/2)/w,
+  // within [2x, 2x + 1]), which both hold pixel x, so the window shows the engine's image
+  // texel on pixel (SliceCast.NoGLMatchesWindow). Stretched over a larger viewport, it is
+  // drawn as it is.
+  int origin[2] = { 0, 0 };
+  if (texelOnPixel)
+  {
+    // Straight from the float image: the byte image is not kept beside the texture.
+    this->Internal->Bytes = std::vector<unsigned char>{};
+    std::vector<unsigned char>& doubled = this->Internal->DoubledBytes;
+    doubled.resize(std::size_t(w) * h * 16);
+    this->Internal->Image.ToBytes(doubled.data(), 2);
+    int size[2] = { 2 * w, 2 * h };
+    this->ImageDisplayHelper->RenderTexture(
+      vol, ren, size, size, size, origin, ImageDepth(ren, vol), doubled.data());
+  }
+  else
+  {
+    int size[2] = { w, h };
+    this->Internal->Image.ToBytes(this->Internal->Bytes);
+    this->ImageDisplayHelper->RenderTexture(
+      vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
+  }
+  return true;
+}
+
 void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
 {
   this->Timer->StartTimer();
@@ -835,49 +896,27 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
-  // The display helper's implementation comes from an object factory
-  // (VTK::RenderingVolumeOpenGL2), which the program may initialise after creating the mapper.
-  if (!this->ImageDisplayHelper)
+  // The display's implementation comes from an object factory (VTK::RenderingSliceCastOpenGL2;
+  // else the display helper's, VTK::RenderingVolumeOpenGL2), which the program may initialise
+  // after creating the mapper.
+  if (!this->ImageDisplay)
   {
-    this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
-    if (this->ImageDisplayHelper)
+    this->ImageDisplay = vtkSliceCastImageDisplay::New();
+  }
+  if (this->ImageDisplay)
+  {
+    // Texel on pixel at the viewport's size, stretched over it otherwise: a texture of the
+    // image's own size either way.
+    this->Internal->DoubledBytes = std::vector<unsigned char>{};
+    this->Internal->Image.ToBytes(this->Internal->Bytes);
+    if (!this->ImageDisplay->Draw(ren, w, h, this->Internal->Bytes.data(), ImageDepth(ren, vol)))
     {
-      this->ImageDisplayHelper->PreMultipliedColorsOn();
+      return;
     }
   }
-  if (!this->ImageDisplayHelper)
+  else if (!this->DrawThroughHelper(ren, vol, w, h, w == width && h == height))
   {
-    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available: initialise "
-                  "VTK::RenderingVolumeOpenGL2 (vtk_module_autoinit in CMake, or import "
-                  "vtkmodules.vtkRenderingVolumeOpenGL2 in Python), as for "
-                  "vtkFixedPointVolumeRayCastMapper.");
     return;
-  }
-  // The helper draws a linearly filtered texture whose coordinates run from its first texel's
-  // centre to its last over the viewport: screen pixel x samples it (x + 1/2)(N - 1)/N texels
-  // from the first centre, between texels. At the viewport's own size (ImageSampleDistance
-  // 1) the image goes as a texture of twice its size, each pixel a 2 x 2 block: screen pixel
-  // x then samples between texels 2x and 2x + 1 (the offset above is 2x + 1 - (x + 1/2)/w,
-  // within [2x, 2x + 1]), which both hold pixel x, so the window shows the engine's image
-  // texel on pixel (SliceCast.NoGLMatchesWindow). Stretched over a larger viewport, it is
-  // drawn as it is.
-  int origin[2] = { 0, 0 };
-  if (w == width && h == height)
-  {
-    // Straight from the float image: the byte image is not kept beside the texture.
-    std::vector<unsigned char>& doubled = this->Internal->DoubledBytes;
-    doubled.resize(std::size_t(w) * h * 16);
-    this->Internal->Image.ToBytes(doubled.data(), 2);
-    int size[2] = { 2 * w, 2 * h };
-    this->ImageDisplayHelper->RenderTexture(
-      vol, ren, size, size, size, origin, ImageDepth(ren, vol), doubled.data());
-  }
-  else
-  {
-    int size[2] = { w, h };
-    this->Internal->Image.ToBytes(this->Internal->Bytes);
-    this->ImageDisplayHelper->RenderTexture(
-      vol, ren, size, size, size, origin, ImageDepth(ren, vol), this->Internal->Bytes.data());
   }
   this->Timer->StopTimer();
   this->TimeToDraw = std::max(this->Timer->GetElapsedTime(), 0.0001);
@@ -1030,6 +1069,9 @@ void vtkSliceCastVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSliceStride: " << this->LastSliceStride << "\n";
   os << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n";
   os << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n";
+  os << indent
+     << "ImageDisplay: " << (this->ImageDisplay ? this->ImageDisplay->GetClassName() : "(none)")
+     << "\n";
   os << indent << "ImageDisplayHelper: " << this->ImageDisplayHelper << "\n";
   os << indent << "LastFrame: " << this->Internal->Renderer.Counters().ToString() << "\n";
 }

@@ -102,10 +102,13 @@
  * are ignored, without a message, with several components and with the blend modes other
  * than composite (one sample per slice, classified at its point).
  *
- * Drawing in a window goes through vtkRayCastImageDisplayHelper, whose OpenGL implementation
- * is in VTK::RenderingVolumeOpenGL2, as for vtkFixedPointVolumeRayCastMapper: a program
- * initialises that module (vtk_module_autoinit, or `import vtkmodules.vtkRenderingVolumeOpenGL2`
- * in Python; `import vtk` does). RenderImage needs neither OpenGL nor a window.
+ * Drawing in a window goes through vtkSliceCastImageDisplay, whose OpenGL implementation is
+ * in VTK::RenderingSliceCastOpenGL2 (a texture of the image's size, texel on pixel): a program
+ * initialises that module (vtk_module_autoinit; importing the slicecast Python package does).
+ * Without it the mapper draws through vtkRayCastImageDisplayHelper, as
+ * vtkFixedPointVolumeRayCastMapper does (VTK::RenderingVolumeOpenGL2; `import vtk` initialises
+ * it), with a texture of twice the image's size to keep texel on pixel. RenderImage needs
+ * neither OpenGL nor a window.
  *
  * Precision and threads: accumulation in float; NumberOfThreads threads (default: one per
  * hardware thread) render bands of image rows. The image does not depend on the thread
@@ -128,6 +131,7 @@
 class vtkCamera;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
+class vtkSliceCastImageDisplay;
 class vtkRenderWindow;
 
 class VTKRENDERINGSLICECAST_EXPORT vtkSliceCastVolumeMapper : public vtkVolumeMapper
@@ -425,6 +429,7 @@ protected:
   double FinalColorLevel = 0.5;
   int NumberOfThreads = 0;
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
+  vtkSliceCastImageDisplay* ImageDisplay = nullptr;
 
 private:
   friend class vtkSliceCastEngineAccess; // this repository's benchmark (not installed)
@@ -435,6 +440,9 @@ private:
   bool UpdateScene(vtkVolume* vol);
   // Render's work; Render turns a std::bad_alloc from it into ReportOutOfMemory.
   void RenderToWindow(vtkRenderer* ren, vtkVolume* vol);
+  // The frame's image through vtkRayCastImageDisplayHelper (no vtkSliceCastImageDisplay
+  // registered); false, with an error, where neither is.
+  bool DrawThroughHelper(vtkRenderer* ren, vtkVolume* vol, int w, int h, bool texelOnPixel);
   // After a failed allocation: frees the frame's buffers and the gradients, and says so with
   // a VTK error and what SliceCast needs.
   void ReportOutOfMemory();

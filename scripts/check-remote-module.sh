@@ -4,8 +4,9 @@
 #      copied to Remote/SliceCast of the VTK source tree that scripts/build-osmesa-vtk.sh
 #      unpacked and keeps (building it first when it is not cached);
 #   2. that VTK build tree is configured again with
-#      -DVTK_MODULE_ENABLE_VTK_RenderingSliceCast=YES, and built: only the module compiles,
-#      and nothing is installed, so the cached OSMesa prefix stays as it was;
+#      -DVTK_MODULE_ENABLE_VTK_RenderingSliceCast=YES and ..._RenderingSliceCastOpenGL2=YES
+#      (the mapper's OpenGL display, RenderingOpenGL2/vtk.module), and built: only the two
+#      modules compile, and nothing is installed, so the cached OSMesa prefix stays as it was;
 #   3. Testing/Downstream/project is configured against the VTK build tree with
 #      -DSLICECAST_FROM_VTK=ON (VTK::RenderingSliceCast is one of VTK's modules now), built
 #      and run with no display: RenderImage and an OSMesa window must show the volume.
@@ -45,6 +46,7 @@ log "copied $(find "$remote" -type f | wc -l) files to $remote"
 # 2. VTK with the module.
 log "configuring $build_tree with VTK::RenderingSliceCast"
 cmake -S "$source_tree" -B "$build_tree" -DVTK_MODULE_ENABLE_VTK_RenderingSliceCast=YES \
+  -DVTK_MODULE_ENABLE_VTK_RenderingSliceCastOpenGL2=YES \
   > "$work/remote-configure.log" || {
   tail -n 40 "$work/remote-configure.log" >&2
   exit 1
@@ -55,7 +57,12 @@ if [[ -z "$library" ]]; then
   log "VTK's build made no libvtkRenderingSliceCast-9.1.so"
   exit 1
 fi
-log "built $library"
+display="$(find "$build_tree/lib" -maxdepth 1 -name 'libvtkRenderingSliceCastOpenGL2-9.1.so*' -type f | head -n 1)"
+if [[ -z "$display" ]]; then
+  log "VTK's build made no libvtkRenderingSliceCastOpenGL2-9.1.so"
+  exit 1
+fi
+log "built $library and $display"
 
 # 3. A program against that VTK, with no display.
 downstream="$work/remote-downstream"

@@ -3,8 +3,8 @@
 # the minimal OSMesa VTK lacks; there the line goes into the window's title instead.
 add_executable(slicecast-view slicecast-view.cxx)
 target_link_libraries(slicecast-view PRIVATE SliceCastScene SliceCastIO
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::InteractionStyle)
-set(view_modules VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingSliceCastOpenGL2 VTK::RenderingVolume VTK::InteractionStyle)
+set(view_modules VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingSliceCastOpenGL2 VTK::InteractionStyle)
 if (TARGET VTK::RenderingFreeType)
   target_compile_definitions(slicecast-view PRIVATE SLICECAST_VIEW_TEXT)
   target_link_libraries(slicecast-view PRIVATE VTK::RenderingFreeType)

@@ -98,6 +98,8 @@ class MapperTest(unittest.TestCase):
         self.assertGreater(lit, reference.size // 10)
         self.assertGreaterEqual(value, 35.0)
         self.assertGreater(ours.GetLastSampleCount(), 0)
+        # Importing slicecast registered the OpenGL display, which drew SliceCast's frame.
+        self.assertIn("ImageDisplay: vtkOpenGLSliceCastImageDisplay\n", str(ours))
 
     def test_render_image_without_a_window(self):
         mapper = vtkSliceCastVolumeMapper()

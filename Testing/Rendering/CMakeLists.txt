@@ -12,8 +12,8 @@ function(slicecast_image_test name)
   add_executable(${name} ${name}.cxx)
   set_property(GLOBAL APPEND PROPERTY slicecast_image_tests ${name})
   target_link_libraries(${name} PRIVATE SliceCastScene SliceCastIO SliceCastImageComparison
-    VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::IOImage)
-  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+    VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingSliceCastOpenGL2 VTK::TestingRendering VTK::IOImage)
+  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingSliceCastOpenGL2)
 endfunction()
 
 slicecast_image_test(TestSliceCastMatchesFixedPoint)

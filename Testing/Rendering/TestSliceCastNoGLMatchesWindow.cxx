@@ -1,8 +1,11 @@
 // The GL-free path (vtkSliceCastVolumeMapper::RenderImage, what `slicecast render --no-gl`
 // uses) and the window path give the same image: at ImageSampleDistance 1 the mapper draws
-// the engine's image texel on pixel through VTK's display helper (which on its own would
-// resample it between texels), so the two agree to 60 dB or more. At ImageSampleDistance 2
-// the half-size image is stretched over the window, a coarser image of the same head.
+// the engine's image texel on pixel, so the two agree to 60 dB or more. At
+// ImageSampleDistance 2 the half-size image is stretched over the window, a coarser image of
+// the same head. Both displays: VTK::RenderingSliceCastOpenGL2's (a texture of the image's
+// size, drawn nearest), then, with that override disabled in VTK's object factory, VTK's
+// display helper (which on its own would resample the image between texels; the mapper
+// hands it a texture of twice the size).
 //
 // Usage: TestSliceCastNoGLMatchesWindow COLIN27
 #include "ImageComparison.h"
@@ -12,6 +15,7 @@
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkImageData.h>
+#include <vtkObjectFactory.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -19,17 +23,17 @@
 #include <vtkVolume.h>
 
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
-int main(int argc, char* argv[])
+namespace
 {
-  vtkSmartPointer<vtkImageData> image =
-    slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
-  if (!image)
-  {
-    return 1;
-  }
+
+// The window against RenderImage, texel on pixel and stretched, from a fresh mapper whose
+// PrintSelf must name `display` as the one that drew.
+int CompareWindow(vtkImageData* image, const char* display)
+{
   auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
   mapper->SetInputData(image);
   auto volume = vtkSmartPointer<vtkVolume>::New();
@@ -60,8 +64,8 @@ int main(int argc, char* argv[])
     for (unsigned char c : shown)
       lit += c > 8;
     bool ok = psnr >= 60.0 && lit > long(w) * h / 10;
-    std::printf("azimuth %.0f: window vs GL-free %.2f dB (floor 60), %ld lit channels: %s\n",
-      azimuth, psnr, lit, ok ? "ok" : "FAIL");
+    std::printf("%s, azimuth %.0f: window vs GL-free %.2f dB (floor 60), %ld lit channels: %s\n",
+      display, azimuth, psnr, lit, ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
     mapper->SetImageSampleDistance(2.0);
     mapper->AutoAdjustSampleDistancesOff();
@@ -70,9 +74,31 @@ int main(int argc, char* argv[])
     mapper->SetImageSampleDistance(1.0);
     mapper->AutoAdjustSampleDistancesOn();
     ok = coarse > 25.0 && coarse < 50.0;
-    std::printf("azimuth %.0f: ImageSampleDistance 2, stretched: %.2f dB against it: %s\n", azimuth,
-      coarse, ok ? "ok" : "FAIL");
+    std::printf("%s, azimuth %.0f: ImageSampleDistance 2, stretched: %.2f dB against it: %s\n",
+      display, azimuth, coarse, ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   }
+  std::ostringstream printed;
+  mapper->Print(printed);
+  const bool named =
+    printed.str().find(std::string("ImageDisplay: ") + display + "\n") != std::string::npos;
+  std::printf("PrintSelf names %s as the display: %s\n", display, named ? "ok" : "FAIL");
+  return failures + (named ? 0 : 1);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkImageData> image =
+    slicecast::testing::ReadVolumeArgument(argc, argv, "COLIN27");
+  if (!image)
+  {
+    return 1;
+  }
+  int failures = CompareWindow(image, "vtkOpenGLSliceCastImageDisplay");
+  // Without the override: the display helper.
+  vtkObjectFactory::SetAllEnableFlags(0, "vtkSliceCastImageDisplay");
+  failures += CompareWindow(image, "(none)");
   return failures == 0 ? 0 : 1;
 }

@@ -13,11 +13,13 @@ option(SLICECAST_FROM_VTK "Take VTK::RenderingSliceCast from VTK itself (a remot
 
 # The program's own VTK first, with a module SliceCast does not need (CommonSystem, for
 # vtkTimerLog): it links ${VTK_LIBRARIES}, as many VTK programs do. RenderingOpenGL2 gives
-# the window, RenderingVolumeOpenGL2 the mapper's display helper.
+# the window, RenderingVolumeOpenGL2 the display helper (the fixed-point mapper's, which
+# SliceCast falls back to), and SliceCast's RenderingSliceCastOpenGL2 the mapper's own
+# display.
 set(components CommonCore CommonDataModel CommonSystem RenderingCore RenderingVolume
   RenderingOpenGL2 RenderingVolumeOpenGL2)
 if (SLICECAST_FROM_VTK)
-  list(APPEND components RenderingSliceCast)
+  list(APPEND components RenderingSliceCast RenderingSliceCastOpenGL2)
 endif ()
 find_package(VTK REQUIRED COMPONENTS ${components})
 message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
@@ -38,5 +40,7 @@ if (NOT SLICECAST_FROM_VTK)
 endif ()
 
 add_executable(SliceCastDownstream main.cxx)
-target_link_libraries(SliceCastDownstream PRIVATE ${VTK_LIBRARIES} VTK::RenderingSliceCast)
-vtk_module_autoinit(TARGETS SliceCastDownstream MODULES ${VTK_LIBRARIES} VTK::RenderingSliceCast)
+target_link_libraries(SliceCastDownstream PRIVATE ${VTK_LIBRARIES} VTK::RenderingSliceCast
+  VTK::RenderingSliceCastOpenGL2)
+vtk_module_autoinit(TARGETS SliceCastDownstream MODULES ${VTK_LIBRARIES} VTK::RenderingSliceCast
+  VTK::RenderingSliceCastOpenGL2)

@@ -23,6 +23,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <cstdio>
+#include <sstream>
+#include <string>
 
 namespace
 {
@@ -141,7 +143,7 @@ int main()
     ok = Check("RenderImage", noGL);
   }
 
-  // 2. An offscreen window: the image drawn through vtkRayCastImageDisplayHelper.
+  // 2. An offscreen window: the image drawn by VTK::RenderingSliceCastOpenGL2's display.
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(ImageSize, ImageSize);
@@ -156,6 +158,13 @@ int main()
   grab->ReadFrontBufferOff();
   grab->Update();
   ok = Check("vtkRenderWindow", grab->GetOutput()) && ok;
+  std::ostringstream printed;
+  mapper->Print(printed);
+  if (printed.str().find("ImageDisplay: vtkOpenGLSliceCastImageDisplay\n") == std::string::npos)
+  {
+    std::fprintf(stderr, "the window's frame was not drawn by vtkOpenGLSliceCastImageDisplay\n");
+    ok = false;
+  }
 
   if (errors > 0)
   {

@@ -18,4 +18,9 @@ import vtkmodules.vtkRenderingVolume  # noqa: F401
 
 from .vtkRenderingSliceCast import vtkSliceCastVolumeMapper
 
+# The mapper's OpenGL display (a texture of the image's size, drawn texel on pixel): importing
+# its module registers it with VTK's object factory. Without it the mapper draws through
+# VTK's display helper (vtkmodules.vtkRenderingVolumeOpenGL2), as the fixed-point mapper does.
+from . import vtkRenderingSliceCastOpenGL2  # noqa: F401
+
 __all__ = ["vtkSliceCastVolumeMapper"]
