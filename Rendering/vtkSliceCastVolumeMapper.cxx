@@ -883,6 +883,14 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
       delete[] z;
     }
   }
+  // The display's implementation comes from an object factory (VTK::RenderingSliceCastOpenGL2;
+  // else the display helper's, VTK::RenderingVolumeOpenGL2), which the program may initialise
+  // after creating the mapper. Made before the frame, so that an observer of the frame's end
+  // event (GetImageDisplay) sees what will draw it.
+  if (!this->ImageDisplay)
+  {
+    this->ImageDisplay = vtkSliceCastImageDisplay::New();
+  }
   const bool rendered = this->RenderFrame(ren, vol, ren->GetActiveCamera(), w, h,
     ren->GetTiledAspectRatio(), sampleDistance, interactive, ren->GetRenderWindow());
   limits.clear();
@@ -895,13 +903,6 @@ void vtkSliceCastVolumeMapper::RenderToWindow(vtkRenderer* ren, vtkVolume* vol)
       this->TimeToDraw = lastTime;
     }
     return;
-  }
-  // The display's implementation comes from an object factory (VTK::RenderingSliceCastOpenGL2;
-  // else the display helper's, VTK::RenderingVolumeOpenGL2), which the program may initialise
-  // after creating the mapper.
-  if (!this->ImageDisplay)
-  {
-    this->ImageDisplay = vtkSliceCastImageDisplay::New();
   }
   if (this->ImageDisplay)
   {

@@ -296,6 +296,14 @@ public:
   vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
   vtkGetMacro(MaximumImageSampleDistance, double);
   vtkGetMacro(LastImageSampleDistance, double);
+
+  /**
+   * The display that draws the image in a window: VTK::RenderingSliceCastOpenGL2's
+   * vtkOpenGLSliceCastImageDisplay, made as the first frame in a window starts (before its
+   * VolumeMapperRenderStartEvent). nullptr before that frame, and where no module provides one (the
+   * image then goes through vtkRayCastImageDisplayHelper, as the fixed-point mapper's does).
+   */
+  vtkSliceCastImageDisplay* GetImageDisplay() { return this->ImageDisplay; }
   ///@}
 
   ///@{

@@ -100,6 +100,7 @@ class MapperTest(unittest.TestCase):
         self.assertGreater(ours.GetLastSampleCount(), 0)
         # Importing slicecast registered the OpenGL display, which drew SliceCast's frame.
         self.assertIn("ImageDisplay: vtkOpenGLSliceCastImageDisplay\n", str(ours))
+        self.assertEqual(ours.GetImageDisplay().GetClassName(), "vtkOpenGLSliceCastImageDisplay")
 
     def test_render_image_without_a_window(self):
         mapper = vtkSliceCastVolumeMapper()

@@ -1,6 +1,8 @@
-# The plugin's two modules, in one namespace (ParaView asks it of a plugin's modules):
+# The plugin's three modules, in one namespace (ParaView asks it of a plugin's modules):
 #  - VTK::RenderingSliceCast, the mapper, from the repository's own descriptor (../../../vtk.module,
 #    through its link in Rendering/), built from the same sources as the main project's;
+#  - VTK::RenderingSliceCastOpenGL2, the mapper's OpenGL display (../../../RenderingOpenGL2),
+#    the same sources too;
 #  - VTK::RemotingSliceCast, the representation that puts the mapper in ParaView. Its
 #    descriptor is not named vtk.module: VTK's own build, with this repository as its remote
 #    module, looks for files of that name in every folder of Remote/ and would take it as a
@@ -8,8 +10,9 @@
 vtk_module_scan(
   MODULE_FILES
     "${slicecast_root}/Rendering/RenderingSliceCast.module"
+    "${slicecast_root}/RenderingOpenGL2/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/RemotingSliceCast.module"
-  REQUEST_MODULES VTK::RenderingSliceCast VTK::RemotingSliceCast
+  REQUEST_MODULES VTK::RenderingSliceCast VTK::RenderingSliceCastOpenGL2 VTK::RemotingSliceCast
   PROVIDES_MODULES slicecast_modules
   ENABLE_TESTS OFF)
 # Static, into the plugin's one library (SliceCast.so, position independent): nothing that

@@ -135,7 +135,11 @@ def pvbatch(options, ranks, name, extra, logged=False):
     return pngimage.read_png(out), pieces
 
 
-PIECE = re.compile(r"SliceCast: rank (\d+) of (\d+) drew extent \[([-\d ]+)\], (\d+) points")
+PIECE = re.compile(r"SliceCast: rank (\d+) of (\d+) drew extent \[([-\d ]+)\], (\d+) points"
+                   r".*, display (\w+)")
+# What every rank's mapper must draw with: SliceCast's own OpenGL display (a texture of the
+# image's size), which the plugin builds and initialises, not VTK's display helper.
+DISPLAY = "vtkOpenGLSliceCastImageDisplay"
 
 
 def read_pieces(log_file, ranks):
@@ -151,6 +155,9 @@ def read_pieces(log_file, ranks):
                     if of != ranks:
                         raise SystemExit("check.py: %s: rank %d of %d in a run of %d ranks"
                                          % (path, rank, of, ranks))
+                    if match.group(5) != DISPLAY:
+                        raise SystemExit("check.py: %s: rank %d drew through %s, not %s"
+                                         % (path, rank, match.group(5), DISPLAY))
                     extent = tuple(int(v) for v in match.group(3).split())
                     piece = (extent, int(match.group(4)))
                     if pieces.setdefault(rank, piece) != piece:

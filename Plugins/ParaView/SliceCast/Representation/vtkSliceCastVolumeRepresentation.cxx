@@ -11,6 +11,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkSliceCastImageDisplay.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <algorithm>
@@ -202,12 +203,14 @@ void vtkSliceCastVolumeRepresentation::LogFrame()
     std::snprintf(
       cropping, sizeof(cropping), "planes [%g %g %g %g %g %g]", p[0], p[1], p[2], p[3], p[4], p[5]);
   }
+  vtkSliceCastImageDisplay* display = this->SliceCastMapper->GetImageDisplay();
   vtkLogF(TRACE,
     "SliceCast: rank %d of %d drew extent [%d %d %d %d %d %d], %lld points, image sample "
-    "distance %g, cropping %s",
+    "distance %g, cropping %s, display %s",
     rank, ranks, extent[0], extent[1], extent[2], extent[3], extent[4], extent[5],
     static_cast<long long>(piece ? piece->GetNumberOfPoints() : 0),
-    this->SliceCastMapper->GetLastImageSampleDistance(), cropping);
+    this->SliceCastMapper->GetLastImageSampleDistance(), cropping,
+    display ? display->GetClassName() : "vtkRayCastImageDisplayHelper");
 }
 
 void vtkSliceCastVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
