@@ -253,18 +253,15 @@ const std::uint8_t* LeafSliceRanges::Ready(int axis, std::size_t leaf) const
 
 bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
 {
-  // The leaf's two bits from 0 (not built) to Building, the other three leaves' as they are.
   PerAxis& a = this->Axes[axis];
   std::atomic<std::uint8_t>& byte = a.State[leaf / 4];
   const int shift = 2 * int(leaf % 4);
   std::uint8_t old = byte.load(std::memory_order_relaxed);
-  do
-  {
-    if ((old >> shift & 3u) != 0)
-      return false;
-  } while (!byte.compare_exchange_weak(old, static_cast<std::uint8_t>(old | Building << shift),
-    std::memory_order_acq_rel, std::memory_order_relaxed));
-  // The brick's records, on the first claim of any of its leaves.
+  if ((old >> shift & 3u) != 0)
+    return false;
+  // The brick's records, on the first claim of any of its leaves, and before the leaf is
+  // marked: an allocation that throws (std::bad_alloc) leaves the leaf unclaimed, so that no
+  // walk waits on it for ever.
   int slot = 0;
   std::atomic<std::uint8_t*>& records = a.Bricks[this->BrickOf(leaf, slot)];
   if (!records.load(std::memory_order_acquire))
@@ -282,6 +279,13 @@ bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
         a.Chunks.back().get() + a.ChunkBricksUsed++ * brickBytes, std::memory_order_release);
     }
   }
+  // The leaf's two bits from 0 (not built) to Building, the other three leaves' as they are.
+  do
+  {
+    if ((old >> shift & 3u) != 0)
+      return false;
+  } while (!byte.compare_exchange_weak(old, static_cast<std::uint8_t>(old | Building << shift),
+    std::memory_order_acq_rel, std::memory_order_relaxed));
   return true;
 }
 

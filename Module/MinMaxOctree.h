@@ -230,7 +230,8 @@ public:
   /// Leaf `leaf`'s record along `axis` once published, or null.
   const std::uint8_t* Ready(int axis, std::size_t leaf) const;
   /// True for the one caller that is to build leaf `leaf` along `axis`: it calls Store and
-  /// Publish.
+  /// Publish. Allocates the records of the leaf's brick on its first claim; where that throws
+  /// std::bad_alloc the leaf stays unclaimed, so that no other walk awaits it.
   bool Claim(int axis, std::size_t leaf);
   /// Leaf `leaf`'s record along `axis` once the thread that claimed it publishes it (a few
   /// hundred voxel reads away).
