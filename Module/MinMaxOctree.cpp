@@ -217,8 +217,7 @@ void LeafSliceRanges::Prepare(int axis)
   if (a.State)
     return;
   const std::size_t bytes = (this->Leaves + 3) / 4;
-  const std::size_t bricks =
-    std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
+  const std::size_t bricks = this->BrickCount();
   a.Bricks = std::make_unique<std::atomic<std::uint8_t*>[]>(bricks);
   for (std::size_t i = 0; i < bricks; ++i)
     a.Bricks[i].store(nullptr, std::memory_order_relaxed);
@@ -269,7 +268,7 @@ bool LeafSliceRanges::Claim(int axis, std::size_t leaf)
     const std::lock_guard<std::mutex> lock(this->Lock);
     if (!records.load(std::memory_order_relaxed))
     {
-      const std::size_t brickBytes = 8 * this->RecordBytes();
+      const std::size_t brickBytes = this->BrickBytes();
       if (a.Chunks.empty() || a.ChunkBricksUsed == ChunkBricks)
       {
         a.Chunks.push_back(std::make_unique<std::uint8_t[]>(ChunkBricks * brickBytes));
@@ -300,13 +299,11 @@ const std::uint8_t* LeafSliceRanges::Await(int axis, std::size_t leaf) const
 std::size_t LeafSliceRanges::Bytes() const
 {
   const std::lock_guard<std::mutex> lock(this->Lock);
-  const std::size_t bricks =
-    std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
   std::size_t bytes = 0;
   for (const PerAxis& a : this->Axes)
     if (a.State)
-      bytes += (this->Leaves + 3) / 4 + bricks * sizeof(std::uint8_t*) +
-        a.Chunks.size() * ChunkBricks * 8 * this->RecordBytes();
+      bytes += (this->Leaves + 3) / 4 + this->BrickCount() * sizeof(std::uint8_t*) +
+        a.Chunks.size() * ChunkBricks * this->BrickBytes();
   return bytes;
 }
 

@@ -270,6 +270,12 @@ private:
   // bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
   std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
+  // A brick's eight records, and the bricks of an axis.
+  std::size_t BrickBytes() const { return 8 * this->RecordBytes(); }
+  std::size_t BrickCount() const
+  {
+    return std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
+  }
   // Leaf `leaf`'s brick and its place among the brick's eight.
   std::size_t BrickOf(std::size_t leaf, int& slot) const;
   // Leaf `leaf`'s record along `axis`; its brick has records.
