@@ -12,6 +12,7 @@
 #include "MapperComparison.h"
 #include "SceneSetup.h"
 #include "VolumeReaders.h"
+#include "vtkSliceCastImageDisplay.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkImageData.h>
@@ -23,7 +24,6 @@
 #include <vtkVolume.h>
 
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,7 +31,7 @@ namespace
 {
 
 // The window against RenderImage, texel on pixel and stretched, from a fresh mapper whose
-// PrintSelf must name `display` as the one that drew.
+// GetImageDisplay must be of class `display` ("(none)": no display, the helper drew).
 int CompareWindow(vtkImageData* image, const char* display)
 {
   auto mapper = vtkSmartPointer<vtkSliceCastVolumeMapper>::New();
@@ -78,11 +78,9 @@ int CompareWindow(vtkImageData* image, const char* display)
       display, azimuth, coarse, ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
   }
-  std::ostringstream printed;
-  mapper->Print(printed);
-  const bool named =
-    printed.str().find(std::string("ImageDisplay: ") + display + "\n") != std::string::npos;
-  std::printf("PrintSelf names %s as the display: %s\n", display, named ? "ok" : "FAIL");
+  vtkSliceCastImageDisplay* drew = mapper->GetImageDisplay();
+  const bool named = std::string(drew ? drew->GetClassName() : "(none)") == display;
+  std::printf("the display is %s: %s\n", display, named ? "ok" : "FAIL");
   return failures + (named ? 0 : 1);
 }
 

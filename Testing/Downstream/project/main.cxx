@@ -5,6 +5,7 @@
 // Exits non-zero otherwise, or when the mapper reports an error. It times the renders with
 // vtkTimerLog, of a VTK module (CommonSystem) that only the program's own find_package(VTK)
 // asks for.
+#include "vtkSliceCastImageDisplay.h"
 #include "vtkSliceCastVolumeMapper.h"
 
 #include <vtkCallbackCommand.h>
@@ -23,7 +24,6 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <cstdio>
-#include <sstream>
 #include <string>
 
 namespace
@@ -158,9 +158,8 @@ int main()
   grab->ReadFrontBufferOff();
   grab->Update();
   ok = Check("vtkRenderWindow", grab->GetOutput()) && ok;
-  std::ostringstream printed;
-  mapper->Print(printed);
-  if (printed.str().find("ImageDisplay: vtkOpenGLSliceCastImageDisplay\n") == std::string::npos)
+  vtkSliceCastImageDisplay* display = mapper->GetImageDisplay();
+  if (!display || std::string(display->GetClassName()) != "vtkOpenGLSliceCastImageDisplay")
   {
     std::fprintf(stderr, "the window's frame was not drawn by vtkOpenGLSliceCastImageDisplay\n");
     ok = false;
