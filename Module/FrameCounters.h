@@ -23,6 +23,7 @@ struct FrameCounters
   std::uint64_t LeavesRendered = 0;        // leaves, or solid nodes rendered as one block
   std::uint64_t SliceSegments = 0;
   std::uint64_t SegmentsSkippedEmpty = 0; // a leaf's slices whose samples are all transparent
+  std::uint64_t SegmentsNarrowed = 0;     // of the others, those cut to their pixels that may show
   std::uint64_t Scanlines = 0;            // rows of slice segments with at least one pixel
   std::uint64_t ScanlinesOpaque = 0;      // of those, rows whose pixels were all opaque already
   std::uint64_t Samples = 0;              // resampling points interpolated
@@ -37,7 +38,7 @@ struct FrameCounters
     const char* Name;
     std::uint64_t FrameCounters::*Member;
   };
-  static const std::array<Field, 16> Fields;
+  static const std::array<Field, 17> Fields;
 
   /// "name=value" for every field, separated by spaces.
   std::string ToString() const;

@@ -379,7 +379,23 @@ private:
       return;
     }
     int t0, t1;
-    const bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+    // A segment of many rows, narrowed to its pixels whose samples may be visible (the rows
+    // counted over the whole image, so that what is left out does not depend on the bands).
+    if (this->SkipSlices && this->CurrentLeaf != NoLeaf && t1 - t0 >= NarrowFromRows)
+    {
+      const double whole[4] = { u0, u1, v0, v1 };
+      if (!this->NarrowToVisible(c, dir, u0, u1, v0, v1))
+      {
+        ++count.SegmentsSkippedEmpty;
+        return;
+      }
+      if (u0 != whole[0] || u1 != whole[1] || v0 != whole[2] || v1 != whole[3])
+      {
+        ++count.SegmentsNarrowed;
+        depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+      }
+    }
     t0 = std::max(t0, this->B.Y0);
     t1 = std::min(t1, this->B.Y1);
     if (t0 >= t1)
@@ -466,6 +482,162 @@ private:
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
     }
+  }
+
+  // The table entries that the samples of each cell of a slice can take: per cell
+  // [U0, U0 + W) x [V0, V0 + H) of the slice (the square between voxels (u, v) and (u + 1,
+  // v + 1), whose four voxels a sample in it reads), the least and the greatest entry of
+  // those voxels. The entries are monotone in the value, so these bound the entry of every
+  // value interpolated in the cell.
+  static constexpr int CellGrid = 16; // cells along u and v at most
+  static constexpr int NarrowFromRows = 10;
+  struct SliceCells
+  {
+    std::size_t Leaf = NoLeaf;
+    int Slice = INT_MIN, U0 = 0, V0 = 0, W = 0, H = 0;
+    std::int16_t Lo[CellGrid * CellGrid], Hi[CellGrid * CellGrid];
+
+    bool Holds(std::size_t leaf, int slice, int u0, int v0, int w, int h) const
+    {
+      return this->Leaf == leaf && this->Slice == slice && this->U0 == u0 && this->V0 == v0 &&
+        this->W == w && this->H == h;
+    }
+  };
+
+  void FindCells(int c, int u0, int v0, int w, int h, SliceCells& out)
+  {
+    const std::ptrdiff_t su = this->Resampler.StrideOfU(), sv = this->Resampler.StrideOfV();
+    const T* plane = this->Data + c * this->SliceStride;
+    std::int16_t entries[(CellGrid + 1) * (CellGrid + 1)];
+    const int across = w + 1;
+    for (int y = 0; y <= h; ++y)
+    {
+      const T* row = plane + (v0 + y) * sv + u0 * su;
+      std::int16_t* e = &entries[y * across];
+      for (int x = 0; x <= w; ++x)
+        e[x] = static_cast<std::int16_t>(
+          this->Lookup.template operator()<T>(static_cast<float>(row[x * su])));
+    }
+    for (int y = 0; y < h; ++y)
+    {
+      const std::int16_t* e = &entries[y * across];
+      std::int16_t* lo = &out.Lo[y * CellGrid];
+      std::int16_t* hi = &out.Hi[y * CellGrid];
+      for (int x = 0; x < w; ++x)
+      {
+        lo[x] = std::min(std::min(e[x], e[x + 1]), std::min(e[x + across], e[x + across + 1]));
+        hi[x] = std::max(std::max(e[x], e[x + 1]), std::max(e[x + across], e[x + across + 1]));
+      }
+    }
+    out.Leaf = this->CurrentLeaf;
+    out.Slice = c;
+    out.U0 = u0, out.V0 = v0, out.W = w, out.H = h;
+  }
+
+  // With samples between slices: narrows the current leaf's segment [u0, u1) x [v0, v1) of
+  // slice c to the rectangle of the pixels whose samples may be visible, false when none
+  // may be. A pixel's samples are its sample on slice c and those between slices c - dir and
+  // c, at the points of its ray from slice c back towards c - dir; each is transparent when
+  // every entry its cell's voxels can give (SliceCells, on both slices for the samples between
+  // them) is transparent. The pixels left out are those whose ray meets no cell with a
+  // visible entry, as the segments skipped whole (TransparentSlice) are: the image is the same.
+  // Only where samples are taken between slices, which the pixels left out save twice over;
+  // for one sample per slice the scan cost more than it saved (CT head, 512x512).
+  bool NarrowToVisible(int c, int dir, double& u0, double& u1, double& v0, double& v1)
+  {
+    const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
+    if (!(this->Between && this->F.SamplesPerSlice > 1 && !this->F.PreIntegrated) || c - dir < 0 ||
+      c - dir >= this->Dims[a])
+      return true;
+    // Where a ray from the point (u, v) of slice c meets slice c - dir: (u, v) + (du, dv)
+    // (parallel), or (u, v) + k ((u, v) - eye) (perspective), in the slice's index units.
+    double du = 0.0, dv = 0.0, k = 0.0;
+    const glm::dvec3& eye = this->View.Eye();
+    if (Perspective)
+    {
+      k = -dir / (c - eye[a]);
+      if (!(1.0 + k > 0.0) || !std::isfinite(k)) // the eye between the two slices
+        return true;
+    }
+    else
+    {
+      const SliceMap &here = this->View.Slice(c), &there = this->View.Slice(c - dir);
+      du = there.U.Row(0).At0 - here.U.Row(0).At0;
+      dv = there.V.Row(0).At0 - here.V.Row(0).At0;
+    }
+    const int lastU = this->Resampler.LastOfU(), lastV = this->Resampler.LastOfV();
+    if (lastU < 1 || lastV < 1)
+      return true;
+    // The cells a sample of the segment's pixels can read: their points on slice c lie in
+    // the segment up to round-off, those between slices up to the way to slice c - dir.
+    auto reach = [](double lo, double hi, double shiftLo, double shiftHi, int last, int& first,
+                   int& end) {
+      first =
+        std::clamp(static_cast<int>(std::floor(lo + std::min(0.0, shiftLo))) - 1, 0, last - 1);
+      end = std::clamp(static_cast<int>(std::floor(hi + std::max(0.0, shiftHi))) + 1, 0, last - 1);
+    };
+    int cu0, cu1, cv0, cv1;
+    if (Perspective)
+    {
+      const double ku0 = k * (u0 - eye[au]), ku1 = k * (u1 - eye[au]);
+      const double kv0 = k * (v0 - eye[av]), kv1 = k * (v1 - eye[av]);
+      reach(u0, u1, std::min(ku0, ku1), std::max(ku0, ku1), lastU, cu0, cu1);
+      reach(v0, v1, std::min(kv0, kv1), std::max(kv0, kv1), lastV, cv0, cv1);
+    }
+    else
+    {
+      reach(u0, u1, du, du, lastU, cu0, cu1);
+      reach(v0, v1, dv, dv, lastV, cv0, cv1);
+    }
+    const int w = cu1 - cu0 + 1, h = cv1 - cv0 + 1;
+    if (w > CellGrid || h > CellGrid)
+      return true;
+    // Slice c - dir's cells are kept from the call before, which rendered that slice of the
+    // leaf; slice c's are kept for the next.
+    SliceCells& here = this->Cells[this->CellsNext];
+    SliceCells& there = this->Cells[1 - this->CellsNext];
+    if (!there.Holds(this->CurrentLeaf, c - dir, cu0, cv0, w, h))
+      this->FindCells(c - dir, cu0, cv0, w, h, there);
+    this->FindCells(c, cu0, cv0, w, h, here);
+    this->CellsNext = 1 - this->CellsNext;
+    // The cells with a visible entry, widened by one entry each way as the octree's ranges
+    // are (interpolation's round-off).
+    const int lastEntry = this->Scene.Mapping().TableSize - 1;
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    int x0 = INT_MAX, x1 = INT_MIN, y0 = INT_MAX, y1 = INT_MIN;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+      {
+        const int i = y * CellGrid + x;
+        const int lo = std::min(here.Lo[i], there.Lo[i]), hi = std::max(here.Hi[i], there.Hi[i]);
+        if (!empty.IsTransparent(std::max(lo - 1, 0), std::min(hi + 1, lastEntry)))
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    if (x0 > x1)
+      return false;
+    // Those cells' rectangle, a hundredth of a voxel wider than round-off could move a point;
+    // unbounded on a side where it reaches the volume's edge, whose cells take the points
+    // beyond it too (the stencil is clamped).
+    constexpr double Margin = 0.01;
+    const double ru0 = cu0 + x0 == 0 ? -HUGE_VAL : cu0 + x0 - Margin;
+    const double ru1 = cu0 + x1 == lastU - 1 ? HUGE_VAL : cu0 + x1 + 1 + Margin;
+    const double rv0 = cv0 + y0 == 0 ? -HUGE_VAL : cv0 + y0 - Margin;
+    const double rv1 = cv0 + y1 == lastV - 1 ? HUGE_VAL : cv0 + y1 + 1 + Margin;
+    // The points of slice c whose way back to slice c - dir meets the rectangle: the
+    // rectangle moved back along the rays, each corner on its ray from its place on slice c
+    // (where the way starts) to its place as seen from slice c - dir; their bounds.
+    auto back = [&](double x, double e, double shift) {
+      if (!std::isfinite(x))
+        return x;
+      return Perspective ? e + (x - e) / (1.0 + k) : x - shift;
+    };
+    const double bu0 = back(ru0, eye[au], du), bu1 = back(ru1, eye[au], du);
+    const double bv0 = back(rv0, eye[av], dv), bv1 = back(rv1, eye[av], dv);
+    u0 = std::max(u0, std::min(ru0, bu0));
+    u1 = std::min(u1, std::max(ru1, bu1));
+    v0 = std::max(v0, std::min(rv0, bv0));
+    v1 = std::min(v1, std::max(rv1, bv1));
+    return u0 < u1 && v0 < v1;
   }
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
@@ -596,6 +768,9 @@ private:
   // Emptiness inside leaves (LeafSliceRanges): whether it applies (composite or additive, one
   // component), the leaf being rendered (NoLeaf for a solid block) and its slices' ranges.
   static constexpr std::size_t NoLeaf = ~std::size_t(0);
+  // NarrowToVisible: the cells of the last two slices it scanned, the next to fill.
+  SliceCells Cells[2];
+  int CellsNext = 0;
   std::size_t CurrentLeaf = NoLeaf;
   const std::uint8_t* CurrentSlices = nullptr;
 

@@ -144,6 +144,49 @@ TEST(LeafSliceRanges, SkippedSlicesLeaveTheImageAsThePerRayWalkDrawsIt)
     }
 }
 
+// Segments of many rows, with samples between slices, are cut to the rectangle of their pixels
+// whose samples may be visible (Traversal::NarrowToVisible), and the image stays as the per-ray
+// walk draws it: two and several samples per spacing, lit, nearest, parallel and perspective,
+// integer and float data (with NaN); the walks do narrow some segments.
+TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
+{
+  const OwnedVolume smooth = MakeSmoothVolume({ 45, 39, 33 });
+  const OwnedVolume noisy = MakeVolume(ScalarType::Float32, { 37, 33, 29 }, 11u, true);
+  for (const OwnedVolume* vol : { &smooth, &noisy })
+  {
+    VolumeScene scene;
+    ASSERT_TRUE(MakeBlobScene(vol->View, scene));
+    const struct
+    {
+      double Distance;
+      bool Shade, Nearest;
+    } cases[] = { { 0.6, false, false }, { 0.35, false, false }, { 0.6, true, false },
+      { 0.6, false, true } };
+    for (const auto& k : cases)
+      for (bool parallel : { true, false })
+      {
+        RenderSettings settings;
+        settings.SampleDistance = k.Distance;
+        if (k.Nearest)
+        {
+          settings.Interpolate = Interpolation::Nearest;
+          settings.Nearest = NearestVoxel::Closest;
+        }
+        settings.Light.Shade = k.Shade;
+        settings.Light.Lights.push_back(DirectionalLight{});
+        // About five pixels a voxel: a leaf's segments span some forty rows.
+        const Camera cam =
+          MakeCamera(WorldCentre(vol->View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
+        const std::string what = std::string(vol == &smooth ? "smooth " : "noisy ") +
+          (parallel ? "parallel" : "perspective") + " distance " + std::to_string(k.Distance) +
+          (k.Shade ? " lit" : "") + (k.Nearest ? " nearest" : "");
+        FrameCounters counters;
+        ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
+        EXPECT_GT(counters.SegmentsNarrowed, 0u) << what;
+      }
+  }
+}
+
 // Threads that meet a leaf another thread is building wait for its ranges: what a frame skips,
 // and so its counters, do not depend on the threads' timing. Each run starts from a fresh scene,
 // whose ranges no walk has built yet. Two bands' walks meet a leaf at the same moment only now
