@@ -490,6 +490,8 @@ private:
   // those voxels. The entries are monotone in the value, so these bound the entry of every
   // value interpolated in the cell.
   static constexpr int CellGrid = 16; // cells along u and v at most
+  // Segments of fewer rows are not narrowed: under about a pixel a voxel the scan of their
+  // cells cost more than their samples.
   static constexpr int NarrowFromRows = 10;
   struct SliceCells
   {
@@ -541,8 +543,10 @@ private:
   // every entry its cell's voxels can give (SliceCells, on both slices for the samples between
   // them) is transparent. The pixels left out are those whose ray meets no cell with a
   // visible entry, as the segments skipped whole (TransparentSlice) are: the image is the same.
-  // Only where samples are taken between slices, which the pixels left out save twice over;
-  // for one sample per slice the scan cost more than it saved (CT head, 512x512).
+  // Only where samples are taken between slices, which the pixels left out save twice over
+  // or more. With one sample per slice (and slice strides) it took 23 % of the samples off
+  // the CT head at 512x512 and no time: the scan cost what those samples did. The Guide
+  // (Emptiness inside a leaf) has the measurements, and those of NarrowFromRows.
   bool NarrowToVisible(int c, int dir, double& u0, double& u1, double& v0, double& v1)
   {
     const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
