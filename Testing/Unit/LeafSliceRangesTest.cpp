@@ -174,7 +174,8 @@ TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
         }
         settings.Light.Shade = k.Shade;
         settings.Light.Lights.push_back(DirectionalLight{});
-        // About five pixels a voxel: a leaf's segments span some forty rows.
+        // An image large enough for the leaves' segments to span the rows that narrowing
+        // asks for (Traversal's NarrowFromRows), which the count below confirms.
         const Camera cam =
           MakeCamera(WorldCentre(vol->View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
         const std::string what = std::string(vol == &smooth ? "smooth " : "noisy ") +
