@@ -5,6 +5,7 @@ set(engine_sources
   Frame.cpp
   FrameCounters.cpp
   Image.cpp
+  LeafRecords.cpp
   MinMaxOctree.cpp
   ObjectOrderRenderer.cpp
   OpaqueRuns.cpp
@@ -27,6 +28,7 @@ set(engine_headers
   FrameCounters.h
   Image.h
   IntensityProjection.h
+  LeafRecords.h
   MinMaxOctree.h
   ObjectOrderRenderer.h
   OpaqueRuns.h

@@ -1,17 +1,15 @@
 // The min-max octree: per node, the range of table entries its samples can take.
 #pragma once
 
+#include "LeafRecords.h"
 #include "TransferFunction.h"
 #include "Volume.h"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <vector>
 
 namespace slicecast
@@ -208,13 +206,9 @@ private:
 /// is. The ranges depend on the data only, so a transfer-function edit keeps them.
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
-/// along that axis (Claim, Store, Publish; a walk that finds a leaf being built by another
-/// thread waits for it, Await, so that what is skipped does not depend on the threads'
-/// timing). Memory layout: per axis, on its first use, two bits of state per leaf and a
-/// pointer per brick of 2 x 2 x 2 leaves; a brick's records (LeafSize + 2 bytes a leaf) are
-/// allocated, in chunks of bricks, when a walk first claims one of its leaves, so that the
-/// leaves no walk along the axis reaches (empty space around the data, the inside behind an
-/// opaque surface) take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice
+/// along that axis (LeafRecords' protocol: Claim, Store, Publish, Await). Memory layout:
+/// LeafRecords' of LeafSize + 2 bytes a record, so that the leaves no walk along the axis
+/// reaches take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice
 /// ranges in 256 steps of the table, then each slice's range in 16 steps of that union, 4
 /// bits for its lowest step and 4 for its highest, every step widened outward. A slice's
 /// range is so never narrower than the truth, and no coarser than a sixteenth of what its
@@ -225,26 +219,24 @@ public:
   /// Forgets every range, for a volume whose octree has `leafDims` leaves of `leafSize` voxels,
   /// its table `tableSize` entries.
   void Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize);
-  /// Makes room for the ranges along `axis` (on its first use); any thread.
-  void Prepare(int axis);
-  /// Leaf `leaf`'s record along `axis` once published, or null.
-  const std::uint8_t* Ready(int axis, std::size_t leaf) const;
-  /// True for the one caller that is to build leaf `leaf` along `axis`: it calls Store and
-  /// Publish. Allocates the records of the leaf's brick on its first claim; where that throws
-  /// std::bad_alloc the leaf stays unclaimed, so that no other walk awaits it.
-  bool Claim(int axis, std::size_t leaf);
-  /// Leaf `leaf`'s record along `axis` once the thread that claimed it publishes it (a few
-  /// hundred voxel reads away).
-  const std::uint8_t* Await(int axis, std::size_t leaf) const;
+  void Prepare(int axis) { this->Records.Prepare(axis); }
+  const std::uint8_t* Ready(int axis, std::size_t leaf) const
+  {
+    return this->Records.Ready(axis, leaf);
+  }
+  bool Claim(int axis, std::size_t leaf) { return this->Records.Claim(axis, leaf); }
+  const std::uint8_t* Await(int axis, std::size_t leaf) const
+  {
+    return this->Records.Await(axis, leaf);
+  }
   /// Writes leaf `leaf`'s record along `axis` from its LeafSize slices' entries (inclusive;
   /// Lo above Hi: no visible value); the caller claimed it.
   void Store(int axis, std::size_t leaf, const EntryRange* slices);
-  void Publish(int axis, std::size_t leaf);
+  void Publish(int axis, std::size_t leaf) { this->Records.Publish(axis, leaf); }
   /// The entries that slice q of a record stands for: its range widened outward to the
   /// record's steps (Lo above Hi: none).
   EntryRange SliceEntries(const std::uint8_t* record, int q) const;
-  /// Bytes held: the state, the bricks' pointers and the chunks of records, of every axis.
-  std::size_t Bytes() const;
+  std::size_t Bytes() const { return this->Records.Bytes(); }
   /// Whether every entry slice q of a record stands for is transparent.
   bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* record, int q) const
   {
@@ -253,41 +245,91 @@ public:
   }
 
 private:
-  struct PerAxis
-  {
-    // Two bits a leaf, four leaves a byte (leaf l at bits 2 (l % 4)): 0 not built, Building,
-    // Built.
-    std::unique_ptr<std::atomic<std::uint8_t>[]> State;
-    // Per brick (x fastest), its eight records, or null until a leaf of it is claimed. Set
-    // once, under Lock, before the claimer stores the leaf's record and publishes it.
-    std::unique_ptr<std::atomic<std::uint8_t*>[]> Bricks;
-    std::vector<std::unique_ptr<std::uint8_t[]>> Chunks; // under Lock
-    std::size_t ChunkBricksUsed = 0;                     // of the last chunk; under Lock
-  };
-  std::array<PerAxis, 3> Axes;
-  mutable std::mutex Lock;
   // The union's entries [lo, hi] and the size of its sixteenths, from a record's first two
   // bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
-  std::size_t RecordBytes() const { return std::size_t(this->Leaf) + 2; }
-  // A brick's eight records, and the bricks of an axis.
-  std::size_t BrickBytes() const { return 8 * this->RecordBytes(); }
-  std::size_t BrickCount() const
-  {
-    return std::size_t(this->BrickDims[0]) * this->BrickDims[1] * this->BrickDims[2];
-  }
-  // Leaf `leaf`'s brick and its place among the brick's eight.
-  std::size_t BrickOf(std::size_t leaf, int& slot) const;
-  // Leaf `leaf`'s record along `axis`; its brick has records.
-  std::uint8_t* Record(int axis, std::size_t leaf) const;
-  static constexpr unsigned Building = 1, Built = 3;
-  static constexpr std::size_t ChunkBricks = 256;
 
-  std::size_t Leaves = 0;
-  std::array<int, 3> LeafDims = { 0, 0, 0 };
-  std::array<int, 3> BrickDims = { 0, 0, 0 };
+  LeafRecords Records;
   int Leaf = 8;
   TableSteps Steps; // of a record's union
+};
+
+/// A rectangle of cells of a slice, inclusive (X along the slice's u axis, Y along v); empty
+/// when X0 > X1.
+struct CellRect
+{
+  int X0 = 1, X1 = 0, Y0 = 1, Y1 = 0;
+  bool IsEmpty() const { return this->X0 > this->X1 || this->Y0 > this->Y1; }
+};
+
+/// Emptiness inside a leaf's slices, for one transfer function: per leaf along one axis, the
+/// rectangle of the cells whose samples may be visible, for each pair of neighbouring slices
+/// that its segments sample between and for each of its slices alone. A cell is the square
+/// between four voxels of a slice, which a bilinear sample in it reads; a cell of a slice is
+/// visible when the range of the entries of its voxels, widened by one entry, is not
+/// transparent, and a cell of a pair when that of its voxels on both slices is. The traversal
+/// narrows a leaf's segments to the pixels whose rays meet those cells
+/// (Traversal::NarrowToVisible), and takes the rectangles from here instead of scanning the
+/// cells again in every frame.
+///
+/// The cells are a leaf's region: along u and v, the cells of its box and Margin more on each
+/// side (clamped to the volume), enough for the samples between slices of every ray whose way
+/// between two slices moves less than a voxel along u and v (every parallel view, whose
+/// principal axis is the direction's largest component; most perspective rays). For a leaf
+/// whose slices are [c0, c0 + LeafSize): pair p is slices c0 - 1 + p and c0 + p, p = 0 ..
+/// LeafSize; slice q is slice c0 + q. The rectangles depend on which entries are transparent:
+/// VolumeScene resets them when that changes.
+///
+/// Built lazily, leaf by leaf and axis by axis, by the first walk that narrows a segment of
+/// the leaf along that axis (LeafRecords' protocol). Memory layout: LeafRecords' of 2 (2
+/// LeafSize + 1) bytes a record, two a rectangle, the pairs' then the slices': X0 and X1 in
+/// the first byte's low and high nibble, Y0 and Y1 in the second's, in cells from the region's
+/// first (a region is at most LeafSize + 2 Margin + 1 = 13 cells across).
+class LeafVisibleCells
+{
+public:
+  static constexpr int Margin = 2;
+
+  /// Forgets every rectangle, for an octree of `leafDims` leaves of `leafSize` voxels.
+  void Reset(const std::array<int, 3>& leafDims, int leafSize);
+  void Prepare(int axis) { this->Records.Prepare(axis); }
+  const std::uint8_t* Ready(int axis, std::size_t leaf) const
+  {
+    return this->Records.Ready(axis, leaf);
+  }
+  bool Claim(int axis, std::size_t leaf) { return this->Records.Claim(axis, leaf); }
+  const std::uint8_t* Await(int axis, std::size_t leaf) const
+  {
+    return this->Records.Await(axis, leaf);
+  }
+  /// Write pair p's or slice q's rectangle of leaf `leaf`'s record along `axis`, in cells from
+  /// the region's first (each 0 .. 15, or empty); the caller claimed the leaf.
+  void StorePair(int axis, std::size_t leaf, int p, const CellRect& r)
+  {
+    Encode(this->Records.Record(axis, leaf) + 2 * p, r);
+  }
+  void StoreSlice(int axis, std::size_t leaf, int q, const CellRect& r)
+  {
+    Encode(this->Records.Record(axis, leaf) + 2 * (this->Leaf + 1 + q), r);
+  }
+  void Publish(int axis, std::size_t leaf) { this->Records.Publish(axis, leaf); }
+  /// Pair p's and slice q's rectangles of a record.
+  static CellRect Pair(const std::uint8_t* record, int p) { return Decode(record + 2 * p); }
+  CellRect Slice(const std::uint8_t* record, int q) const
+  {
+    return Decode(record + 2 * (this->Leaf + 1 + q));
+  }
+  std::size_t Bytes() const { return this->Records.Bytes(); }
+
+private:
+  static void Encode(std::uint8_t* at, const CellRect& r);
+  static CellRect Decode(const std::uint8_t* at)
+  {
+    return CellRect{ at[0] & 15, at[0] >> 4, at[1] & 15, at[1] >> 4 };
+  }
+
+  LeafRecords Records;
+  int Leaf = 8;
 };
 
 } // namespace slicecast

@@ -39,6 +39,11 @@ public:
   {
     return this->VisibleBefore[hi + 1] == this->VisibleBefore[lo];
   }
+  /// The same entries transparent.
+  bool operator==(const OpacityRangeTable& other) const
+  {
+    return this->VisibleBefore == other.VisibleBefore;
+  }
 
 private:
   // VisibleBefore[i] = number of entries j < i whose opacity is non-zero; Size() + 1 long.

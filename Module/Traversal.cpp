@@ -83,6 +83,11 @@ public:
     }
     if (this->SkipSlices)
       scene.SliceEmptiness().Prepare(frame.View.Axis());
+    // Narrowing (NarrowToVisible): not where pre-integration integrates a segment's way between
+    // its two slices whatever the samples on them.
+    this->Narrowing = this->SkipSlices && !frame.PreIntegrated;
+    if (this->Narrowing)
+      scene.VisibleCells().Prepare(frame.View.Axis());
   }
 
   void Run()
@@ -170,7 +175,9 @@ private:
     {
       // A leaf's slices may be skipped one by one (LeafSliceRanges); a solid block's are not.
       this->CurrentLeaf = level == 0 ? this->Tree.LeafIndex(i, j, k) : NoLeaf;
+      this->CurrentLo = lo;
       this->CurrentSlices = nullptr;
+      this->CurrentCells = nullptr;
       this->RenderBlock(lo, size);
       return;
     }
@@ -491,7 +498,7 @@ private:
   // value interpolated in the cell.
   static constexpr int CellGrid = 16; // cells along u and v at most
   // Segments of fewer rows are not narrowed: under about a pixel a voxel the scan of their
-  // cells cost more than their samples.
+  // cells cost more than their samples (measured when every frame scanned them).
   static constexpr int NarrowFromRows = 10;
   struct SliceCells
   {
@@ -536,34 +543,36 @@ private:
     out.U0 = u0, out.V0 = v0, out.W = w, out.H = h;
   }
 
-  // With samples between slices: narrows the current leaf's segment [u0, u1) x [v0, v1) of
-  // slice c to the rectangle of the pixels whose samples may be visible, false when none
-  // may be. A pixel's samples are its sample on slice c and those between slices c - dir and
-  // c, at the points of its ray from slice c back towards c - dir; each is transparent when
-  // every entry its cell's voxels can give (SliceCells, on both slices for the samples between
-  // them) is transparent. The pixels left out are those whose ray meets no cell with a
-  // visible entry, as the segments skipped whole (TransparentSlice) are: the image is the same.
-  // Only where samples are taken between slices, which the pixels left out save twice over
-  // or more. With one sample per slice (and slice strides) it took 23 % of the samples off
-  // the CT head at 512x512 and no time: the scan cost what those samples did. The Guide
-  // (Emptiness inside a leaf) has the measurements, and those of NarrowFromRows.
+  // Narrows the current leaf's segment [u0, u1) x [v0, v1) of slice c to the rectangle of the
+  // pixels whose samples may be visible, false when none may be. A pixel's samples are its
+  // sample on slice c and, with samples between slices, those between slices c - dir and c,
+  // at the points of its ray from slice c back towards c - dir; each is transparent when
+  // every entry its cell's voxels can give (on both slices for the samples between them) is
+  // transparent. The pixels left out are those whose ray meets no cell with a visible entry,
+  // as the segments skipped whole (TransparentSlice) are: the image is the same. The cells'
+  // rectangles come from LeafVisibleCells, built on a leaf's first narrowed segment along the
+  // axis and kept across frames; a segment whose samples can read cells outside the leaf's
+  // region there (a perspective ray far off the axis) scans its own. The Guide (Emptiness
+  // inside a leaf) has the measurements, and those of NarrowFromRows.
   bool NarrowToVisible(int c, int dir, double& u0, double& u1, double& v0, double& v1)
   {
     const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
-    if (!(this->Between && this->F.SamplesPerSlice > 1 && !this->F.PreIntegrated) || c - dir < 0 ||
-      c - dir >= this->Dims[a])
+    // With samples between slices, those of slices c - dir and c; else slice c's alone.
+    const bool pair = this->Between;
+    if (!this->Narrowing || (pair && (c - dir < 0 || c - dir >= this->Dims[a])))
       return true;
     // Where a ray from the point (u, v) of slice c meets slice c - dir: (u, v) + (du, dv)
     // (parallel), or (u, v) + k ((u, v) - eye) (perspective), in the slice's index units.
+    // (Zero with one sample per slice: only the points on slice c.)
     double du = 0.0, dv = 0.0, k = 0.0;
     const glm::dvec3& eye = this->View.Eye();
-    if (Perspective)
+    if (pair && Perspective)
     {
       k = -dir / (c - eye[a]);
       if (!(1.0 + k > 0.0) || !std::isfinite(k)) // the eye between the two slices
         return true;
     }
-    else
+    else if (pair)
     {
       const SliceMap &here = this->View.Slice(c), &there = this->View.Slice(c - dir);
       du = there.U.Row(0).At0 - here.U.Row(0).At0;
@@ -593,40 +602,56 @@ private:
       reach(u0, u1, du, du, lastU, cu0, cu1);
       reach(v0, v1, dv, dv, lastV, cv0, cv1);
     }
-    const int w = cu1 - cu0 + 1, h = cv1 - cv0 + 1;
-    if (w > CellGrid || h > CellGrid)
-      return true;
-    // Slice c - dir's cells are kept from the call before, which rendered that slice of the
-    // leaf; slice c's are kept for the next.
-    SliceCells& here = this->Cells[this->CellsNext];
-    SliceCells& there = this->Cells[1 - this->CellsNext];
-    if (!there.Holds(this->CurrentLeaf, c - dir, cu0, cv0, w, h))
-      this->FindCells(c - dir, cu0, cv0, w, h, there);
-    this->FindCells(c, cu0, cv0, w, h, here);
-    this->CellsNext = 1 - this->CellsNext;
-    // The cells with a visible entry, widened by one entry each way as the octree's ranges
-    // are (interpolation's round-off).
-    const int lastEntry = this->Scene.Mapping().TableSize - 1;
-    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    // The cells with a visible entry, [x0, x1] x [y0, y1]: from the leaf's rectangles where
+    // those cells lie in its region (LeafVisibleCells), else scanned here.
     int x0 = INT_MAX, x1 = INT_MIN, y0 = INT_MAX, y1 = INT_MIN;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
+    const int L = this->Tree.LeafSize(), M = LeafVisibleCells::Margin;
+    const int ru0 = std::max(this->CurrentLo[au] - M, 0),
+              ru1 = std::min(this->CurrentLo[au] + L + M, lastU - 1);
+    const int rv0 = std::max(this->CurrentLo[av] - M, 0),
+              rv1 = std::min(this->CurrentLo[av] + L + M, lastV - 1);
+    if (cu0 >= ru0 && cu1 <= ru1 && cv0 >= rv0 && cv1 <= rv1)
+    {
+      if (!this->CurrentCells)
+        this->CurrentCells = this->LeafCells(ru0, ru1, rv0, rv1);
+      // The rectangle of the region's visible cells, cut to those the samples can read.
+      const CellRect r = pair
+        ? LeafVisibleCells::Pair(
+            this->CurrentCells, std::min(c, c - dir) - (this->CurrentLo[a] - 1))
+        : this->Scene.VisibleCells().Slice(this->CurrentCells, c - this->CurrentLo[a]);
+      if (!r.IsEmpty())
       {
-        const int i = y * CellGrid + x;
-        const int lo = std::min(here.Lo[i], there.Lo[i]), hi = std::max(here.Hi[i], there.Hi[i]);
-        if (!empty.IsTransparent(std::max(lo - 1, 0), std::min(hi + 1, lastEntry)))
-          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        x0 = std::max(ru0 + r.X0, cu0), x1 = std::min(ru0 + r.X1, cu1);
+        y0 = std::max(rv0 + r.Y0, cv0), y1 = std::min(rv0 + r.Y1, cv1);
       }
-    if (x0 > x1)
+    }
+    else
+    {
+      const int w = cu1 - cu0 + 1, h = cv1 - cv0 + 1;
+      if (w > CellGrid || h > CellGrid)
+        return true;
+      // Slice c - dir's cells are kept from the call before, which rendered that slice of the
+      // leaf; slice c's are kept for the next.
+      SliceCells& here = this->Cells[this->CellsNext];
+      SliceCells& there = pair ? this->Cells[1 - this->CellsNext] : here;
+      if (pair && !there.Holds(this->CurrentLeaf, c - dir, cu0, cv0, w, h))
+        this->FindCells(c - dir, cu0, cv0, w, h, there);
+      this->FindCells(c, cu0, cv0, w, h, here);
+      this->CellsNext = 1 - this->CellsNext;
+      const CellRect r = this->VisibleCellsOf(here, there);
+      if (!r.IsEmpty())
+        x0 = cu0 + r.X0, x1 = cu0 + r.X1, y0 = cv0 + r.Y0, y1 = cv0 + r.Y1;
+    }
+    if (x0 > x1 || y0 > y1)
       return false;
     // Those cells' rectangle, a hundredth of a voxel wider than round-off could move a point;
     // unbounded on a side where it reaches the volume's edge, whose cells take the points
     // beyond it too (the stencil is clamped).
     constexpr double Margin = 0.01;
-    const double ru0 = cu0 + x0 == 0 ? -HUGE_VAL : cu0 + x0 - Margin;
-    const double ru1 = cu0 + x1 == lastU - 1 ? HUGE_VAL : cu0 + x1 + 1 + Margin;
-    const double rv0 = cv0 + y0 == 0 ? -HUGE_VAL : cv0 + y0 - Margin;
-    const double rv1 = cv0 + y1 == lastV - 1 ? HUGE_VAL : cv0 + y1 + 1 + Margin;
+    const double bx0 = x0 == 0 ? -HUGE_VAL : x0 - Margin;
+    const double bx1 = x1 == lastU - 1 ? HUGE_VAL : x1 + 1 + Margin;
+    const double by0 = y0 == 0 ? -HUGE_VAL : y0 - Margin;
+    const double by1 = y1 == lastV - 1 ? HUGE_VAL : y1 + 1 + Margin;
     // The points of slice c whose way back to slice c - dir meets the rectangle: the
     // rectangle moved back along the rays, each corner on its ray from its place on slice c
     // (where the way starts) to its place as seen from slice c - dir; their bounds.
@@ -635,13 +660,78 @@ private:
         return x;
       return Perspective ? e + (x - e) / (1.0 + k) : x - shift;
     };
-    const double bu0 = back(ru0, eye[au], du), bu1 = back(ru1, eye[au], du);
-    const double bv0 = back(rv0, eye[av], dv), bv1 = back(rv1, eye[av], dv);
-    u0 = std::max(u0, std::min(ru0, bu0));
-    u1 = std::min(u1, std::max(ru1, bu1));
-    v0 = std::max(v0, std::min(rv0, bv0));
-    v1 = std::min(v1, std::max(rv1, bv1));
+    const double bu0 = back(bx0, eye[au], du), bu1 = back(bx1, eye[au], du);
+    const double bv0 = back(by0, eye[av], dv), bv1 = back(by1, eye[av], dv);
+    u0 = std::max(u0, std::min(bx0, bu0));
+    u1 = std::min(u1, std::max(bx1, bu1));
+    v0 = std::max(v0, std::min(by0, bv0));
+    v1 = std::min(v1, std::max(by1, bv1));
     return u0 < u1 && v0 < v1;
+  }
+
+  // The rectangle, in cells of the two slices' window, of the cells with a visible entry on
+  // either: the range of a cell's voxels on both, widened by one entry each way as the
+  // octree's ranges are (interpolation's round-off), is not transparent.
+  CellRect VisibleCellsOf(const SliceCells& here, const SliceCells& there) const
+  {
+    const int lastEntry = this->Scene.Mapping().TableSize - 1;
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    CellRect r{ INT_MAX, INT_MIN, INT_MAX, INT_MIN };
+    for (int y = 0; y < here.H; ++y)
+      for (int x = 0; x < here.W; ++x)
+      {
+        const int i = y * CellGrid + x;
+        const int lo = std::min(here.Lo[i], there.Lo[i]), hi = std::max(here.Hi[i], there.Hi[i]);
+        if (!empty.IsTransparent(std::max(lo - 1, 0), std::min(hi + 1, lastEntry)))
+          r.X0 = std::min(r.X0, x), r.X1 = std::max(r.X1, x), r.Y0 = std::min(r.Y0, y),
+          r.Y1 = std::max(r.Y1, y);
+      }
+    return r;
+  }
+
+  // The current leaf's rectangles along the view's axis (LeafVisibleCells), of its region
+  // [ru0, ru1] x [rv0, rv1] of cells, built here on their first use (or awaited from the
+  // thread that is building them): per pair of neighbouring slices its segments sample
+  // between, the cells with a visible entry on either.
+  const std::uint8_t* LeafCells(int ru0, int ru1, int rv0, int rv1)
+  {
+    LeafVisibleCells& cells = this->Scene.VisibleCells();
+    const int a = this->View.Axis();
+    if (const std::uint8_t* ready = cells.Ready(a, this->CurrentLeaf))
+      return ready;
+    if (!cells.Claim(a, this->CurrentLeaf))
+      return cells.Await(a, this->CurrentLeaf);
+    const int L = this->Tree.LeafSize(), c0 = this->CurrentLo[a];
+    const int w = ru1 - ru0 + 1, h = rv1 - rv0 + 1;
+    assert(w <= CellGrid && h <= CellGrid);
+    // Pair p is slices c0 - 1 + p and c0 + p, slice q slice c0 + q: each slice's cells found
+    // once, the upper slice's kept as the next pair's lower one. (No rectangle, for the pairs
+    // and slices outside the volume, which the walks do not ask for.)
+    SliceCells slices[2];
+    for (int p = 0; p <= L; ++p)
+    {
+      const int lower = c0 - 1 + p, upper = c0 + p;
+      SliceCells& low = slices[p % 2];
+      SliceCells& high = slices[(p + 1) % 2];
+      CellRect pair, slice;
+      if (upper < this->Dims[a])
+      {
+        this->FindCells(upper, ru0, rv0, w, h, high);
+        if (p < L)
+          slice = this->VisibleCellsOf(high, high);
+        if (lower >= 0)
+        {
+          if (!low.Holds(this->CurrentLeaf, lower, ru0, rv0, w, h))
+            this->FindCells(lower, ru0, rv0, w, h, low);
+          pair = this->VisibleCellsOf(high, low);
+        }
+      }
+      cells.StorePair(a, this->CurrentLeaf, p, pair);
+      if (p < L)
+        cells.StoreSlice(a, this->CurrentLeaf, p, slice);
+    }
+    cells.Publish(a, this->CurrentLeaf);
+    return cells.Ready(a, this->CurrentLeaf);
   }
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
@@ -775,8 +865,11 @@ private:
   // NarrowToVisible: the cells of the last two slices it scanned, the next to fill.
   SliceCells Cells[2];
   int CellsNext = 0;
+  bool Narrowing = false; // NarrowToVisible applies
   std::size_t CurrentLeaf = NoLeaf;
+  glm::ivec3 CurrentLo{ 0 }; // its first voxel
   const std::uint8_t* CurrentSlices = nullptr;
+  const std::uint8_t* CurrentCells = nullptr; // its rectangles (LeafVisibleCells), once asked
 
   // Several components: channels 1 ..'s lookups and offsets.
   std::vector<EntryLookup> Lookups;

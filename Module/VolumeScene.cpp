@@ -70,6 +70,7 @@ bool VolumeScene::SetVolume(
   this->NonFinite = CountNonFinite(volume.OfComponent(first));
   this->Tree.Build(this->Data, this->Map, leafSize);
   this->SliceRanges.Reset(this->Tree.LevelDimensions(0), leafSize, this->Map.TableSize);
+  this->CellRects.Reset(this->Tree.LevelDimensions(0), leafSize);
   for (int k = 1; k < volume.Components; ++k)
   {
     Channel c;
@@ -229,7 +230,11 @@ bool VolumeScene::SetTransferFunction(const TransferFunction& tf, std::string* w
   {
     g = std::clamp(g, 0.0f, 1.0f); // at most 1, so that the octree's emptiness test holds
   }
-  this->Empty.Build(tf);
+  OpacityRangeTable empty;
+  empty.Build(tf);
+  if (!(empty == this->Empty))
+    this->CellRects.Reset(this->Tree.LevelDimensions(0), this->LeafSize);
+  this->Empty = std::move(empty);
   this->Solids.Build(this->Tree, this->Empty);
   return true;
 }

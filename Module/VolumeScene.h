@@ -115,6 +115,10 @@ public:
   /// Channel 0's ranges of each leaf's slices (LeafSliceRanges), built by the walks that use
   /// them, leaf by leaf, and kept until the volume changes.
   LeafSliceRanges& SliceEmptiness() const { return this->SliceRanges; }
+  /// Channel 0's rectangles of the cells that may be visible in each leaf's pairs of slices
+  /// (LeafVisibleCells), built by the walks that narrow segments, leaf by leaf, and kept until
+  /// the volume changes or a transfer function makes other entries transparent.
+  LeafVisibleCells& VisibleCells() const { return this->CellRects; }
 
 private:
   Volume Data;
@@ -129,6 +133,7 @@ private:
   mutable bool WideBuilt = false;
   mutable MinMaxOctree WideTree;
   mutable LeafSliceRanges SliceRanges;
+  mutable LeafVisibleCells CellRects;
   mutable std::mutex GradientLock;
   mutable GradientField Field;
   mutable std::array<GradientField, 3> ChannelFields; // channels 1 .. 3

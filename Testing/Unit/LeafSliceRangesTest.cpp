@@ -160,13 +160,16 @@ TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
     {
       double Distance;
       bool Shade, Nearest;
-    } cases[] = { { 0.6, false, false }, { 0.35, false, false }, { 0.6, true, false },
-      { 0.6, false, true } };
+      int Stride;
+    } cases[] = { { 0.6, false, false, 1 }, { 0.35, false, false, 1 }, { 0.6, true, false, 1 },
+      { 0.6, false, true, 1 }, { 0.0, false, false, 1 }, { 0.0, true, false, 1 },
+      { 0.0, false, true, 1 }, { 0.0, false, false, 2 } };
     for (const auto& k : cases)
       for (bool parallel : { true, false })
       {
         RenderSettings settings;
         settings.SampleDistance = k.Distance;
+        settings.SliceStride = k.Stride;
         if (k.Nearest)
         {
           settings.Interpolate = Interpolation::Nearest;
@@ -180,11 +183,98 @@ TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
           MakeCamera(WorldCentre(vol->View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
         const std::string what = std::string(vol == &smooth ? "smooth " : "noisy ") +
           (parallel ? "parallel" : "perspective") + " distance " + std::to_string(k.Distance) +
-          (k.Shade ? " lit" : "") + (k.Nearest ? " nearest" : "");
+          (k.Shade ? " lit" : "") + (k.Nearest ? " nearest" : "") + " stride " +
+          std::to_string(k.Stride);
         FrameCounters counters;
         ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
         EXPECT_GT(counters.SegmentsNarrowed, 0u) << what;
       }
+  }
+}
+
+// The narrowed segments' rectangles (LeafVisibleCells) are built by the first frame that
+// narrows a leaf and depend on which entries are transparent: a transfer-function edit that
+// makes other entries transparent drops them, and the frames after it (whose rectangles are
+// built again, for the new function) still draw the image the per-ray walk draws; an edit
+// that changes only visible entries keeps them. Without the drop, the second function's
+// frames would leave out pixels by the first function's rectangles.
+TEST(LeafSliceRanges, VisibleCellsFollowTheTransferFunction)
+{
+  const OwnedVolume vol = MakeSmoothVolume({ 45, 39, 33 });
+  VolumeScene scene;
+  ASSERT_TRUE(MakeBlobScene(vol.View, scene));
+  RenderSettings settings;
+  settings.SampleDistance = 0.6;
+  const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, true, 230, 210);
+  FrameCounters counters;
+  ExpectMatchesPerRayWalk(scene, cam, settings, "first function", 1e-5f, 10, &counters);
+  ASSERT_GT(counters.SegmentsNarrowed, 0u);
+  const std::size_t built = scene.VisibleCells().Bytes();
+  EXPECT_GT(built, 0u);
+
+  // Visible entries changed, the transparent ones as they were: the rectangles stay.
+  TransferFunction tf = scene.Transfer();
+  for (float& alpha : tf.Opacity)
+    alpha *= 0.5f;
+  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  EXPECT_EQ(scene.VisibleCells().Bytes(), built);
+  ExpectMatchesPerRayWalk(scene, cam, settings, "visible entries changed", 1e-5f, 10);
+
+  // Transparent and visible swapped: a band of the low third, transparent before, now
+  // visible (shells around the blobs), the rest transparent; the rectangles go.
+  const int n = tf.Size();
+  for (int e = 0; e < n; ++e)
+    tf.Opacity[e] = e >= n / 6 && e < n / 3 ? 0.3f : 0.0f;
+  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  EXPECT_EQ(scene.VisibleCells().Bytes(), 0u);
+  FrameCounters after;
+  ExpectMatchesPerRayWalk(scene, cam, settings, "transparent entries changed", 1e-5f, 10, &after);
+  EXPECT_GT(after.SegmentsNarrowed, 0u);
+}
+
+// A record keeps each pair's and each slice's rectangle as stored, apart, and an empty one
+// empty.
+TEST(LeafSliceRanges, VisibleCellsKeepEachRectangle)
+{
+  LeafVisibleCells cells;
+  cells.Reset({ 3, 2, 2 }, 8);
+  EXPECT_EQ(cells.Bytes(), 0u);
+  cells.Prepare(2);
+  ASSERT_TRUE(cells.Claim(2, 5));
+  EXPECT_FALSE(cells.Claim(2, 5));
+  for (int p = 0; p <= 8; ++p)
+    cells.StorePair(2, 5, p, p == 4 ? CellRect{} : CellRect{ p, 12, 0, 12 - p });
+  for (int q = 0; q < 8; ++q)
+    cells.StoreSlice(2, 5, q, q == 2 ? CellRect{} : CellRect{ 1, 1 + q, q, 9 });
+  cells.Publish(2, 5);
+  const std::uint8_t* record = cells.Ready(2, 5);
+  ASSERT_NE(record, nullptr);
+  EXPECT_EQ(cells.Ready(2, 4), nullptr);
+  for (int p = 0; p <= 8; ++p)
+  {
+    const CellRect r = LeafVisibleCells::Pair(record, p);
+    if (p == 4)
+    {
+      EXPECT_TRUE(r.IsEmpty());
+      continue;
+    }
+    EXPECT_EQ(r.X0, p);
+    EXPECT_EQ(r.X1, 12);
+    EXPECT_EQ(r.Y0, 0);
+    EXPECT_EQ(r.Y1, 12 - p);
+  }
+  for (int q = 0; q < 8; ++q)
+  {
+    const CellRect r = cells.Slice(record, q);
+    if (q == 2)
+    {
+      EXPECT_TRUE(r.IsEmpty());
+      continue;
+    }
+    EXPECT_EQ(r.X0, 1);
+    EXPECT_EQ(r.X1, 1 + q);
+    EXPECT_EQ(r.Y0, q);
+    EXPECT_EQ(r.Y1, 9);
   }
 }
 
