@@ -194,14 +194,14 @@ void SolidNodes::Build(const MinMaxOctree& tree, const OpacityRangeTable& emptin
 
 void LeafSliceRanges::Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize)
 {
-  this->Records.Reset(leafDims, std::size_t(leafSize) + 2);
+  this->LeafRecords::Reset(leafDims, std::size_t(leafSize) + 2);
   this->Leaf = leafSize;
   this->Steps = TableSteps(tableSize);
 }
 
 void LeafSliceRanges::Store(int axis, std::size_t leaf, const EntryRange* slices)
 {
-  std::uint8_t* record = this->Records.Record(axis, leaf);
+  std::uint8_t* record = this->Record(axis, leaf);
   // 1. The union of the slices that have a visible value, in steps of the table.
   int lo = this->Steps.TableSize(), hi = -1;
   for (int q = 0; q < this->Leaf; ++q)
@@ -245,7 +245,7 @@ EntryRange LeafSliceRanges::SliceEntries(const std::uint8_t* record, int q) cons
 
 void LeafVisibleCells::Reset(const std::array<int, 3>& leafDims, int leafSize)
 {
-  this->Records.Reset(leafDims, 2 * (2 * std::size_t(leafSize) + 1));
+  this->LeafRecords::Reset(leafDims, 2 * (2 * std::size_t(leafSize) + 1));
   this->Leaf = leafSize;
 }
 

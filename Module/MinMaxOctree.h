@@ -206,37 +206,25 @@ private:
 /// is. The ranges depend on the data only, so a transfer-function edit keeps them.
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
-/// along that axis (LeafRecords' protocol: Claim, Store, Publish, Await). Memory layout:
-/// LeafRecords' of LeafSize + 2 bytes a record, so that the leaves no walk along the axis
-/// reaches take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice
-/// ranges in 256 steps of the table, then each slice's range in 16 steps of that union, 4
-/// bits for its lowest step and 4 for its highest, every step widened outward. A slice's
-/// range is so never narrower than the truth, and no coarser than a sixteenth of what its
-/// leaf spans (or one step of the table).
-class LeafSliceRanges
+/// along that axis (LeafRecords' protocol, which it inherits: Claim, Store, Publish, Await).
+/// Memory layout: LeafRecords' of LeafSize + 2 bytes a record, so that the leaves no walk along the
+/// axis reaches take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice ranges
+/// in 256 steps of the table, then each slice's range in 16 steps of that union, 4 bits for its
+/// lowest step and 4 for its highest, every step widened outward. A slice's range is so never
+/// narrower than the truth, and no coarser than a sixteenth of what its leaf spans (or one step of
+/// the table).
+class LeafSliceRanges : public LeafRecords
 {
 public:
   /// Forgets every range, for a volume whose octree has `leafDims` leaves of `leafSize` voxels,
   /// its table `tableSize` entries.
   void Reset(const std::array<int, 3>& leafDims, int leafSize, int tableSize);
-  void Prepare(int axis) { this->Records.Prepare(axis); }
-  const std::uint8_t* Ready(int axis, std::size_t leaf) const
-  {
-    return this->Records.Ready(axis, leaf);
-  }
-  bool Claim(int axis, std::size_t leaf) { return this->Records.Claim(axis, leaf); }
-  const std::uint8_t* Await(int axis, std::size_t leaf) const
-  {
-    return this->Records.Await(axis, leaf);
-  }
   /// Writes leaf `leaf`'s record along `axis` from its LeafSize slices' entries (inclusive;
   /// Lo above Hi: no visible value); the caller claimed it.
   void Store(int axis, std::size_t leaf, const EntryRange* slices);
-  void Publish(int axis, std::size_t leaf) { this->Records.Publish(axis, leaf); }
   /// The entries that slice q of a record stands for: its range widened outward to the
   /// record's steps (Lo above Hi: none).
   EntryRange SliceEntries(const std::uint8_t* record, int q) const;
-  std::size_t Bytes() const { return this->Records.Bytes(); }
   /// Whether every entry slice q of a record stands for is transparent.
   bool IsTransparent(const OpacityRangeTable& empty, const std::uint8_t* record, int q) const
   {
@@ -249,7 +237,6 @@ private:
   // bytes.
   void UnionSteps(const std::uint8_t* record, int& lo, int& hi, int& step) const;
 
-  LeafRecords Records;
   int Leaf = 8;
   TableSteps Steps; // of a record's union
 };
@@ -281,45 +268,34 @@ struct CellRect
 /// VolumeScene resets them when that changes.
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that narrows a segment of
-/// the leaf along that axis (LeafRecords' protocol). Memory layout: LeafRecords' of 2 (2
+/// the leaf along that axis (LeafRecords' protocol, which it inherits). Memory layout:
+/// LeafRecords' of 2 (2
 /// LeafSize + 1) bytes a record, two a rectangle, the pairs' then the slices': X0 and X1 in
 /// the first byte's low and high nibble, Y0 and Y1 in the second's, in cells from the region's
 /// first (a region is at most LeafSize + 2 Margin + 1 = 13 cells across).
-class LeafVisibleCells
+class LeafVisibleCells : public LeafRecords
 {
 public:
   static constexpr int Margin = 2;
 
   /// Forgets every rectangle, for an octree of `leafDims` leaves of `leafSize` voxels.
   void Reset(const std::array<int, 3>& leafDims, int leafSize);
-  void Prepare(int axis) { this->Records.Prepare(axis); }
-  const std::uint8_t* Ready(int axis, std::size_t leaf) const
-  {
-    return this->Records.Ready(axis, leaf);
-  }
-  bool Claim(int axis, std::size_t leaf) { return this->Records.Claim(axis, leaf); }
-  const std::uint8_t* Await(int axis, std::size_t leaf) const
-  {
-    return this->Records.Await(axis, leaf);
-  }
   /// Write pair p's or slice q's rectangle of leaf `leaf`'s record along `axis`, in cells from
   /// the region's first (each 0 .. 15, or empty); the caller claimed the leaf.
   void StorePair(int axis, std::size_t leaf, int p, const CellRect& r)
   {
-    Encode(this->Records.Record(axis, leaf) + 2 * p, r);
+    Encode(this->Record(axis, leaf) + 2 * p, r);
   }
   void StoreSlice(int axis, std::size_t leaf, int q, const CellRect& r)
   {
-    Encode(this->Records.Record(axis, leaf) + 2 * (this->Leaf + 1 + q), r);
+    Encode(this->Record(axis, leaf) + 2 * (this->Leaf + 1 + q), r);
   }
-  void Publish(int axis, std::size_t leaf) { this->Records.Publish(axis, leaf); }
   /// Pair p's and slice q's rectangles of a record.
   static CellRect Pair(const std::uint8_t* record, int p) { return Decode(record + 2 * p); }
   CellRect Slice(const std::uint8_t* record, int q) const
   {
     return Decode(record + 2 * (this->Leaf + 1 + q));
   }
-  std::size_t Bytes() const { return this->Records.Bytes(); }
 
 private:
   static void Encode(std::uint8_t* at, const CellRect& r);
@@ -328,7 +304,6 @@ private:
     return CellRect{ at[0] & 15, at[0] >> 4, at[1] & 15, at[1] >> 4 };
   }
 
-  LeafRecords Records;
   int Leaf = 8;
 };
 
