@@ -115,9 +115,9 @@ public:
   /// Channel 0's ranges of each leaf's slices (LeafSliceRanges), built by the walks that use
   /// them, leaf by leaf, and kept until the volume changes.
   LeafSliceRanges& SliceEmptiness() const { return this->SliceRanges; }
-  /// Channel 0's rectangles of the cells that may be visible in each leaf's pairs of slices
-  /// (LeafVisibleCells), built by the walks that narrow segments, leaf by leaf, and kept until
-  /// the volume changes or a transfer function makes other entries transparent.
+  /// Channel 0's rectangles of the cells that may be visible in each leaf's slices and pairs of
+  /// slices (LeafVisibleCells), built by the walks that narrow segments, leaf by leaf, and kept
+  /// until the volume changes or a transfer function makes other entries transparent.
   LeafVisibleCells& VisibleCells() const { return this->CellRects; }
 
 private:
