@@ -19,7 +19,8 @@ namespace slicecast
 /// The protocol: a walk that finds a leaf's record not Ready Claims it; the one caller for which
 /// Claim is true writes the record (Record) and Publishes it; a walk for which Claim is false
 /// waits for it (Await), so that what the walks do with the records does not depend on the
-/// threads' timing. Reset (and Prepare's first call for an axis) must not run while a walk does.
+/// threads' timing; Obtain does all of it, given the build. Reset (and Prepare's first call for
+/// an axis) must not run while a walk does.
 ///
 /// Memory layout: per axis, on its first use (Prepare), two bits of state per leaf and a
 /// pointer per brick of 2 x 2 x 2 leaves; a brick's eight records are allocated, in chunks of
@@ -44,6 +45,21 @@ public:
   /// Leaf `leaf`'s record along `axis`, to write; the caller claimed it.
   std::uint8_t* Record(int axis, std::size_t leaf) const;
   void Publish(int axis, std::size_t leaf);
+  /// Leaf `leaf`'s record along `axis`, whichever walk builds it: the published record; or,
+  /// for the one caller that claims it, the record that `build()` writes (through Record or
+  /// the derived class's stores) and this then publishes; or, for the others, the record
+  /// that the claimer publishes (Await).
+  template <class Build>
+  const std::uint8_t* Obtain(int axis, std::size_t leaf, Build&& build)
+  {
+    if (const std::uint8_t* ready = this->Ready(axis, leaf))
+      return ready;
+    if (!this->Claim(axis, leaf))
+      return this->Await(axis, leaf);
+    build();
+    this->Publish(axis, leaf);
+    return this->Ready(axis, leaf);
+  }
   /// Bytes held: the state, the bricks' pointers and the chunks of records, of every axis.
   std::size_t Bytes() const;
   std::size_t RecordBytes() const { return this->Size; }

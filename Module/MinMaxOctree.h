@@ -206,7 +206,7 @@ private:
 /// is. The ranges depend on the data only, so a transfer-function edit keeps them.
 ///
 /// Built lazily, leaf by leaf and axis by axis, by the first walk that renders the leaf
-/// along that axis (LeafRecords' protocol, which it inherits: Claim, Store, Publish, Await).
+/// along that axis (LeafRecords' protocol, which it inherits: Obtain, with Store for the build).
 /// Memory layout: LeafRecords' of LeafSize + 2 bytes a record, so that the leaves no walk along the
 /// axis reaches take 1.25 bytes each, not 11.25. A record is the union of the leaf's slice ranges
 /// in 256 steps of the table, then each slice's range in 16 steps of that union, 4 bits for its

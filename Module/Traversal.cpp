@@ -695,12 +695,15 @@ private:
   // between, the cells with a visible entry on either.
   const std::uint8_t* LeafCells(int ru0, int ru1, int rv0, int rv1)
   {
+    return this->Scene.VisibleCells().Obtain(
+      this->View.Axis(), this->CurrentLeaf, [&] { this->BuildLeafCells(ru0, ru1, rv0, rv1); });
+  }
+
+  // LeafCells' record of the current leaf, written; the caller claimed it.
+  void BuildLeafCells(int ru0, int ru1, int rv0, int rv1)
+  {
     LeafVisibleCells& cells = this->Scene.VisibleCells();
     const int a = this->View.Axis();
-    if (const std::uint8_t* ready = cells.Ready(a, this->CurrentLeaf))
-      return ready;
-    if (!cells.Claim(a, this->CurrentLeaf))
-      return cells.Await(a, this->CurrentLeaf);
     const int L = this->Tree.LeafSize(), c0 = this->CurrentLo[a];
     const int w = ru1 - ru0 + 1, h = rv1 - rv0 + 1;
     assert(w <= CellGrid && h <= CellGrid);
@@ -730,8 +733,6 @@ private:
       if (p < L)
         cells.StoreSlice(a, this->CurrentLeaf, p, slice);
     }
-    cells.Publish(a, this->CurrentLeaf);
-    return cells.Ready(a, this->CurrentLeaf);
   }
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
@@ -766,12 +767,15 @@ private:
   // awaited from the thread that is building them).
   const std::uint8_t* LeafSlices(std::size_t leaf)
   {
+    return this->Scene.SliceEmptiness().Obtain(
+      this->View.Axis(), leaf, [&] { this->BuildLeafSlices(leaf); });
+  }
+
+  // LeafSlices' record of leaf `leaf`, written; the caller claimed it.
+  void BuildLeafSlices(std::size_t leaf)
+  {
     LeafSliceRanges& ranges = this->Scene.SliceEmptiness();
     const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
-    if (const std::uint8_t* ready = ranges.Ready(a, leaf))
-      return ready;
-    if (!ranges.Claim(a, leaf))
-      return ranges.Await(a, leaf);
     // The leaf's index and box: slices [c0, c0 + L) along a, and its closed box widened by
     // one voxel in the slice's plane (NodeStretch's margin of 1) along u and v.
     const int L = this->Tree.LeafSize();
@@ -795,8 +799,6 @@ private:
       slices[q] = slice.Entries(mapping);
     }
     ranges.Store(a, leaf, slices);
-    ranges.Publish(a, leaf);
-    return ranges.Ready(a, leaf);
   }
 
   // The compositor of samples between slices for the frame: lit or not, pre-integrated or

@@ -348,6 +348,47 @@ TEST(LeafSliceRanges, AwaitReturnsOnlyOncePublished)
   EXPECT_EQ(ranges.Ready(1, leaf), awaited);
 }
 
+// Obtain, as the walks call it: of threads that all need a leaf at once, exactly one builds it,
+// and every one of them reads what that one stored; later calls build nothing.
+TEST(LeafSliceRanges, ObtainBuildsEachLeafOnceForAllThreads)
+{
+  LeafSliceRanges ranges;
+  const EntryRange slices[2] = { { 10, 20 }, { 30, 40 } };
+  for (int round = 0; round < 50; ++round)
+  {
+    ranges.Reset({ 4, 1, 1 }, 2, 256);
+    ranges.Prepare(0);
+    std::atomic<int> builds[4] = {};
+    const std::uint8_t* seen[4][4] = {};
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k)
+      threads.emplace_back([&, k] {
+        for (int leaf = 0; leaf < 4; ++leaf)
+          seen[k][leaf] = ranges.Obtain(0, std::size_t(leaf), [&] {
+            ++builds[leaf];
+            ranges.Store(0, std::size_t(leaf), slices);
+          });
+      });
+    for (std::thread& thread : threads)
+      thread.join();
+    for (int leaf = 0; leaf < 4; ++leaf)
+    {
+      EXPECT_EQ(builds[leaf], 1) << "round " << round << ", leaf " << leaf;
+      const std::uint8_t* ready = ranges.Ready(0, std::size_t(leaf));
+      ASSERT_NE(ready, nullptr);
+      for (int k = 0; k < 4; ++k)
+        EXPECT_EQ(seen[k][leaf], ready) << "round " << round << ", thread " << k;
+      // What Store wrote, widened to the record's steps.
+      EXPECT_LE(ranges.SliceEntries(ready, 1).Lo, 30);
+      EXPECT_GE(ranges.SliceEntries(ready, 1).Hi, 40);
+      EXPECT_GT(ranges.SliceEntries(ready, 1).Lo, 20);
+    }
+  }
+  int again = 0;
+  EXPECT_EQ(ranges.Obtain(0, 2, [&] { ++again; }), ranges.Ready(0, 2));
+  EXPECT_EQ(again, 0);
+}
+
 // Four leaves share a byte of state: claiming or publishing one leaves the other three as they
 // were, and threads claiming all of them at once get each leaf exactly once.
 TEST(LeafSliceRanges, LeavesSharingAStateByteStayApart)
