@@ -736,8 +736,11 @@ private:
   }
 
   // Whether every sample of the current leaf's slice c is transparent: its range, and with
-  // samples between slices the range of slice c - dir, in this leaf or in the next one along
-  // the axis, whose range for that slice covers the same widened box (LeafSliceRanges).
+  // samples between slices the range from the least entry of slice c and slice c - dir to the
+  // greatest, slice c - dir's in this leaf or in the next one along the axis, whose range for
+  // that slice covers the same widened box (LeafSliceRanges). A sample between the slices
+  // interpolates voxels of both, so it may take any entry between theirs: a step from air on
+  // one slice to bone on the next crosses the skin's entries, which neither slice holds.
   bool TransparentSlice(int c, int dir)
   {
     if (!this->CurrentSlices)
@@ -751,16 +754,22 @@ private:
     if (!this->Between)
       return true;
     const int p = q - dir;
-    if (p >= 0 && p < L)
-      return ranges.IsTransparent(empty, this->CurrentSlices, p);
-    // The slice before is the last (or first) of the neighbouring leaf; a ray that enters the
-    // volume at slice c has no samples before it.
-    if (c - dir < 0 || c - dir >= this->Dims[this->View.Axis()])
-      return false;
-    const std::size_t axisStep = this->Tree.LeafStep(this->View.Axis());
-    const std::size_t neighbour =
-      dir > 0 ? this->CurrentLeaf - axisStep : this->CurrentLeaf + axisStep;
-    return ranges.IsTransparent(empty, this->LeafSlices(neighbour), p < 0 ? L - 1 : 0);
+    const std::uint8_t* before = this->CurrentSlices;
+    if (p < 0 || p >= L)
+    {
+      // The slice before is the last (or first) of the neighbouring leaf; a ray that enters
+      // the volume at slice c has no samples before it.
+      if (c - dir < 0 || c - dir >= this->Dims[this->View.Axis()])
+        return false;
+      const std::size_t axisStep = this->Tree.LeafStep(this->View.Axis());
+      before =
+        this->LeafSlices(dir > 0 ? this->CurrentLeaf - axisStep : this->CurrentLeaf + axisStep);
+    }
+    const EntryRange here = ranges.SliceEntries(this->CurrentSlices, q);
+    const EntryRange there = ranges.SliceEntries(before, p < 0 ? L - 1 : (p >= L ? 0 : p));
+    if (here.Lo > here.Hi || there.Lo > there.Hi) // a slice of NaN voxels alone
+      return there.Lo > there.Hi || empty.IsTransparent(there.Lo, there.Hi);
+    return empty.IsTransparent(std::min(here.Lo, there.Lo), std::max(here.Hi, there.Hi));
   }
 
   // Leaf `leaf`'s slice ranges along the view's axis, built here on their first use (or

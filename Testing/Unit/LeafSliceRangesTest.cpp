@@ -554,3 +554,47 @@ TEST(LeafSliceRanges, RecordsOnlyForTheBricksClaimed)
   EXPECT_EQ(ranges.Ready(0, same[0]), nullptr);
   EXPECT_EQ(ranges.Bytes(), prepared + 2 * oneChunk + prepared);
 }
+
+// A step between two slices of a leaf, air (0) below and 200 above, whose values on either side
+// are transparent, under a transfer function visible only in the middle of the range (a thin
+// shell, as a CT head's skin between air and bone): each slice's range is transparent, but
+// the samples between the two slices, and a pre-integrated segment from one to the other,
+// cross the visible entries. The walk must not skip that slice (it did when it tested each
+// slice's range alone: differences of 0.13 from the per-ray walk), and still skips the slices
+// of air.
+TEST(LeafSliceRanges, StepBetweenTransparentSlicesIsNotSkipped)
+{
+  OwnedVolume vol;
+  const int n = 24;
+  vol.View.Type = ScalarType::UInt8;
+  vol.View.Dimensions = { n, n, n };
+  vol.Bytes.resize(std::size_t(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        vol.Bytes[(std::size_t(k) * n + j) * n + i] = k < 12 ? 0 : 200;
+  vol.View.Scalars = vol.Bytes.data();
+  VolumeScene scene;
+  ASSERT_TRUE(scene.SetVolume(vol.View, 8));
+  TransferFunction tf = MakeTransferFunction(scene.Mapping(), 9u, false);
+  const int entries = tf.Size();
+  for (int e = 0; e < entries; ++e)
+    tf.Opacity[e] = e > entries * 0.4 && e < entries * 0.6 ? 0.5f : 0.0f;
+  ASSERT_TRUE(scene.SetTransferFunction(tf));
+  for (bool parallel : { true, false })
+    for (double distance : { 0.25, 1.0 })
+      for (bool preIntegrate : { false, true })
+      {
+        RenderSettings settings;
+        settings.SampleDistance = distance;
+        settings.PreIntegrate = preIntegrate;
+        // Along z, a little oblique: the rays cross the step between slices 11 and 12.
+        const Camera cam =
+          MakeCamera(WorldCentre(vol.View), { 0.1, 0.15, 1.0 }, 60.0, parallel, 120, 110);
+        const std::string what = std::string(parallel ? "parallel" : "perspective") + " distance " +
+          std::to_string(distance) + (preIntegrate ? " pre-integrated" : "");
+        FrameCounters counters;
+        ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
+        EXPECT_GT(counters.SegmentsSkippedEmpty, 0u) << what;
+      }
+}
