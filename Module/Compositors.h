@@ -289,8 +289,11 @@ public:
     {
       const int s = first + i;
       const int perSlice = Perspective ? pixelSamples[s] : frameSamples;
-      const float* weights =
-        Perspective && !Two && perSlice != frameSamples ? BetweenWeights(perSlice) : frameWeights;
+      // (A run whose rays share their N has its weights already: a call a pixel was 6 % of
+      // a perspective frame's instructions at SampleDistance 1.)
+      const float* weights = shared                       ? sharedWeights
+        : Perspective && !Two && perSlice != frameSamples ? BetweenWeights(perSlice)
+                                                          : frameWeights;
       bool hasPrevious;
       // Segments: the entry the ray's next segment starts from (-1: none, a sample alone).
       int front = -1;
