@@ -5,7 +5,7 @@
 namespace slicecast
 {
 
-const std::array<FrameCounters::Field, 17> FrameCounters::Fields = { {
+const std::array<FrameCounters::Field, 19> FrameCounters::Fields = { {
   { "nodes_visited", &FrameCounters::NodesVisited },
   { "skipped_empty", &FrameCounters::NodesSkippedEmpty },
   { "skipped_opaque", &FrameCounters::NodesSkippedOpaque },
@@ -17,6 +17,8 @@ const std::array<FrameCounters::Field, 17> FrameCounters::Fields = { {
   { "slice_segments", &FrameCounters::SliceSegments },
   { "segments_skipped_empty", &FrameCounters::SegmentsSkippedEmpty },
   { "segments_narrowed", &FrameCounters::SegmentsNarrowed },
+  { "segments_merged", &FrameCounters::SegmentsMerged },
+  { "scanlines_closed", &FrameCounters::ScanlinesClosed },
   { "scanlines", &FrameCounters::Scanlines },
   { "scanlines_opaque", &FrameCounters::ScanlinesOpaque },
   { "samples", &FrameCounters::Samples },
@@ -26,7 +28,7 @@ const std::array<FrameCounters::Field, 17> FrameCounters::Fields = { {
 } };
 // A counter added to the struct but not to the list would be neither summed nor reported.
 static_assert(
-  sizeof(FrameCounters) == 17 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
+  sizeof(FrameCounters) == 19 * sizeof(std::uint64_t), "every counter is in FrameCounters::Fields");
 
 std::string FrameCounters::ToString() const
 {

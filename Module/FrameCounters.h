@@ -24,12 +24,14 @@ struct FrameCounters
   std::uint64_t SliceSegments = 0;
   std::uint64_t SegmentsSkippedEmpty = 0; // a leaf's slices whose samples are all transparent
   std::uint64_t SegmentsNarrowed = 0;     // of the others, those cut to their pixels that may show
-  std::uint64_t Scanlines = 0;            // rows of slice segments with at least one pixel
-  std::uint64_t ScanlinesOpaque = 0;      // of those, rows whose pixels were all opaque already
-  std::uint64_t Samples = 0;              // resampling points interpolated
-  std::uint64_t SamplesTransparent = 0;   // of those, samples whose opacity is zero
-  std::uint64_t PixelsTerminated = 0;     // rays stopped early
-  std::uint64_t PixelsAtGeometry = 0;     // rays stopped by opaque geometry (DepthLimits)
+  std::uint64_t SegmentsMerged = 0;     // slice segments drawn for several leaves' (RenderLeafNode)
+  std::uint64_t ScanlinesClosed = 0;    // rows of segments passed over: their columns all closed
+  std::uint64_t Scanlines = 0;          // other rows of slice segments with at least one pixel
+  std::uint64_t ScanlinesOpaque = 0;    // of those, rows whose pixels were all opaque already
+  std::uint64_t Samples = 0;            // resampling points interpolated
+  std::uint64_t SamplesTransparent = 0; // of those, samples whose opacity is zero
+  std::uint64_t PixelsTerminated = 0;   // rays stopped early
+  std::uint64_t PixelsAtGeometry = 0;   // rays stopped by opaque geometry (DepthLimits)
 
   /// Every counter, in the order above, with the name reports give it (ToString, the
   /// benchmark's JSON): the one list that sums, prints and exports them.
@@ -38,7 +40,7 @@ struct FrameCounters
     const char* Name;
     std::uint64_t FrameCounters::*Member;
   };
-  static const std::array<Field, 17> Fields;
+  static const std::array<Field, 19> Fields;
 
   /// "name=value" for every field, separated by spaces.
   std::string ToString() const;

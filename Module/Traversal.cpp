@@ -88,6 +88,8 @@ public:
     this->Narrowing = this->SkipSlices && !frame.PreIntegrated;
     if (this->Narrowing)
       scene.VisibleCells().Prepare(frame.View.Axis());
+    // Merged segments (RenderLeafNode): not with cropping, whose regions cut the leaves.
+    this->MergeLeaves = this->SkipSlices && !settings.Crop.On;
   }
 
   void Run()
@@ -97,6 +99,22 @@ public:
   }
 
 private:
+  // A slice segment before its scanlines: its rectangle of slice c, narrowed, and the rows
+  // of the image it may cover (all rows, not the band's), depth inside as SegmentRows says.
+  struct Segment
+  {
+    double U0, U1, V0, V1;
+    int T0, T1;
+    bool DepthInside;
+  };
+
+  // What RenderLeafNode weighs in deciding whether to draw segments as one, in units of a
+  // pixel's samples on a slice: a segment's set-up, a scanline's, and the pixels a unit of
+  // the slice's area covers (at the node's centre).
+  struct MergeCost
+  {
+    double Segment, Row, PixelsPerArea;
+  };
   // OSRayCasting(node, level): skip empty nodes, stop at opaque footprints, recurse front
   // to back, render leaves.
   void Visit(int level, int i, int j, int k)
@@ -105,58 +123,12 @@ private:
     if (checkpoint.Stop)
       return;
     FrameCounters& count = this->B.Count;
-    ++count.NodesVisited;
-    const EntryRange range = this->Tree.Node(level, i, j, k);
-    // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
-    // average take every sample.
-    // For maximum intensity a node is skipped when every entry up to its largest is
-    // transparent: a ray whose maximum lies in it is transparent, and so is any smaller
-    // maximum that skipping it leaves; for minimum intensity, every entry from its smallest up.
-    const BlendMode blend = this->Settings.Blend;
-    const OpacityRangeTable& empty = this->Scene.Emptiness();
-    if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
-          (this->Multi ? this->Scene.IsTransparent(level, i, j, k)
-                       : empty.IsTransparent(range.Lo, range.Hi))) ||
-      (this->Leaping && blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
-      (this->Leaping && blend == BlendMode::Minimum &&
-        empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
-    {
-      ++count.NodesSkippedEmpty;
+    EntryRange range;
+    glm::ivec3 lo;
+    PixelRect footprint;
+    if (this->Test(level, i, j, k, range, lo, footprint) != Fate::Kept || this->Covered(footprint))
       return;
-    }
     const int size = this->Tree.NodeSize(level);
-    const glm::ivec3 lo(i * size, j * size, k * size);
-    IndexBox box;
-    for (int a = 0; a < 3; ++a)
-    {
-      box.Lo[a] = lo[a];
-      box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
-    }
-    if (this->WhollyClipped(box))
-    {
-      ++count.NodesClipped;
-      return;
-    }
-    PixelRect footprint = this->View.Footprint(box);
-    footprint.Y0 = std::max(footprint.Y0, this->B.Y0) - this->B.Y0; // band rows
-    footprint.Y1 = std::min(footprint.Y1, this->B.Y1) - this->B.Y0;
-    if (footprint.IsEmpty())
-    {
-      ++count.NodesCulled;
-      return;
-    }
-    // Line (B), asked of leaves too: about a fifth of the leaves of a head behind its skin
-    // are wholly covered by the time the walk reaches them, and a query costs far less than
-    // scanning their slices' rows to find every pixel closed.
-    if (this->Settings.EarlyTermination || this->Settings.DepthLimits)
-    {
-      ++count.RangeQueries;
-      if (this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
-      {
-        ++count.NodesSkippedOpaque;
-        return;
-      }
-    }
     // Maximum and minimum: nothing in the node goes beyond what its footprint's rays have.
     if (this->Projection.IsExtreme() && this->Leaping &&
       this->B.Extremes.CannotChange(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1,
@@ -180,6 +152,16 @@ private:
       this->CurrentCells = nullptr;
       this->RenderBlock(lo, size);
       return;
+    }
+    // A node of leaves: slice by slice across them, neighbouring leaves' segments merged.
+    if (level == 1 && this->MergeLeaves)
+    {
+      const MergeCost cost = this->MergeCostOf(lo, size);
+      if (cost.PixelsPerArea >= MergeFromPixels)
+      {
+        this->RenderLeafNode(i, j, k, lo, size, cost);
+        return;
+      }
     }
     // Children front to back: per axis, the side of the split the rays enter first.
     const int half = size / 2;
@@ -208,6 +190,303 @@ private:
           }
         }
       }
+    }
+  }
+
+  // Visit's tests of node (level, i, j, k) that need no rendering done before it: skipped
+  // as empty or wholly clipped, or outside the band (each counted). Gives its range and first
+  // voxel, and unless skipped its footprint in band rows.
+  enum class Fate
+  {
+    Kept,
+    Skipped, // empty or clipped: in no band
+    Outside  // outside this band
+  };
+  Fate Test(int level, int i, int j, int k, EntryRange& range, glm::ivec3& lo, PixelRect& footprint)
+  {
+    FrameCounters& count = this->B.Count;
+    ++count.NodesVisited;
+    range = this->Tree.Node(level, i, j, k);
+    // Transparent samples add nothing to a composite or additive ray; maximum, minimum and
+    // average take every sample.
+    // For maximum intensity a node is skipped when every entry up to its largest is
+    // transparent: a ray whose maximum lies in it is transparent, and so is any smaller
+    // maximum that skipping it leaves; for minimum intensity, every entry from its smallest up.
+    const BlendMode blend = this->Settings.Blend;
+    const OpacityRangeTable& empty = this->Scene.Emptiness();
+    if (((blend == BlendMode::Composite || blend == BlendMode::Additive) &&
+          (this->Multi ? this->Scene.IsTransparent(level, i, j, k)
+                       : empty.IsTransparent(range.Lo, range.Hi))) ||
+      (this->Leaping && blend == BlendMode::Maximum && empty.IsTransparent(0, range.Hi)) ||
+      (this->Leaping && blend == BlendMode::Minimum &&
+        empty.IsTransparent(range.Lo, this->Scene.Mapping().TableSize - 1)))
+    {
+      ++count.NodesSkippedEmpty;
+      return Fate::Skipped;
+    }
+    const int size = this->Tree.NodeSize(level);
+    lo = glm::ivec3(i * size, j * size, k * size);
+    IndexBox box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Lo[a] = lo[a];
+      box.Hi[a] = std::min(lo[a] + size, this->Dims[a] - 1);
+    }
+    if (this->WhollyClipped(box))
+    {
+      ++count.NodesClipped;
+      return Fate::Skipped;
+    }
+    footprint = this->View.Footprint(box);
+    footprint.Y0 = std::max(footprint.Y0, this->B.Y0) - this->B.Y0; // band rows
+    footprint.Y1 = std::min(footprint.Y1, this->B.Y1) - this->B.Y0;
+    if (footprint.IsEmpty())
+    {
+      ++count.NodesCulled;
+      return Fate::Outside;
+    }
+    return Fate::Kept;
+  }
+
+  // Line (B), asked of leaves too: about a fifth of the leaves of a head behind its skin
+  // are wholly covered by the time the walk reaches them, and a query costs far less than
+  // scanning their slices' rows to find every pixel closed.
+  bool Covered(const PixelRect& footprint)
+  {
+    if (!(this->Settings.EarlyTermination || this->Settings.DepthLimits))
+      return false;
+    FrameCounters& count = this->B.Count;
+    ++count.RangeQueries;
+    if (!this->B.Opaque.IsOpaque(footprint.X0, footprint.Y0, footprint.X1, footprint.Y1))
+      return false;
+    ++count.NodesSkippedOpaque;
+    return true;
+  }
+
+  // A node of leaves (level 1) neither skipped nor solid, rendered slice by slice across its
+  // leaves, as a solid block is: every ray meets the node's slices in order. On each slice,
+  // each leaf's segment is found as the leaf's own walk finds it (skipped when transparent,
+  // narrowed), and neighbouring leaves' segments are drawn as one, their bounding rectangle,
+  // where the segment and the scanlines that saves cost more than the pixels it adds
+  // (MergeCost). The pixels added lie in a leaf whose samples there are transparent (skipped
+  // or narrowed away, as the Guide's Emptiness inside a leaf says), and each pixel of the
+  // slice lies in one leaf: the image is the one the leaves' walks draw one by one.
+  //
+  // What is drawn as one depends on the leaves' segments only, not on the band: a leaf
+  // outside the band, or whose footprint is covered (asked at its first slice, once the
+  // slices before it in the node are drawn, as the walk asks the leaves it reaches), still
+  // has its segments found and merged, though not drawn alone; its pixels in a merged
+  // segment are outside the band or closed. So the samples do not depend on the bands.
+  void RenderLeafNode(int i, int j, int k, const glm::ivec3& lo, int size, const MergeCost& cost)
+  {
+    const int L = this->Tree.LeafSize();
+    const int a = this->View.Axis(), au = this->View.AxisU(), av = this->View.AxisV();
+    struct Leaf
+    {
+      std::size_t Index;
+      glm::ivec3 Lo;
+      PixelRect Footprint;
+      int Cell; // its place in the node's slice: u + 2 v, each 0 or 1
+      double U0, U1, V0, V1;
+      bool Inside; // in the band
+      bool Drawn;  // in the band, not covered
+      const std::uint8_t* Slices;
+      const std::uint8_t* Cells;
+    };
+    // The node's leaves that are neither empty nor clipped, by their half along the axis, in
+    // the walk's order.
+    Leaf leaves[2][4];
+    int counts[2] = { 0, 0 };
+    bool started[2] = { false, false };
+    const int node[3] = { i, j, k };
+    const std::array<int, 3>& childDims = this->Tree.LevelDimensions(0);
+    int first[3];
+    for (int d = 0; d < 3; ++d)
+      first[d] = this->View.LowerFirst(d, lo[d] + L) ? 0 : 1;
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx)
+        {
+          const int child[3] = { 2 * i + (dx ^ first[0]), 2 * j + (dy ^ first[1]),
+            2 * k + (dz ^ first[2]) };
+          if (child[0] >= childDims[0] || child[1] >= childDims[1] || child[2] >= childDims[2])
+            continue;
+          EntryRange range;
+          glm::ivec3 leafLo;
+          PixelRect footprint;
+          const Fate fate = this->Test(0, child[0], child[1], child[2], range, leafLo, footprint);
+          const double u0 = leafLo[au], u1 = std::min(leafLo[au] + L, this->Dims[au] - 1);
+          const double v0 = leafLo[av], v1 = std::min(leafLo[av] + L, this->Dims[av] - 1);
+          if (fate == Fate::Skipped || !(u0 < u1 && v0 < v1))
+            continue;
+          const int h = child[a] - 2 * node[a];
+          leaves[h][counts[h]++] = { this->Tree.LeafIndex(child[0], child[1], child[2]), leafLo,
+            footprint, (child[au] - 2 * node[au]) + 2 * (child[av] - 2 * node[av]), u0, u1, v0, v1,
+            fate == Fate::Kept, false, nullptr, nullptr };
+        }
+    if (counts[0] + counts[1] == 0)
+      return;
+    const int c0 = lo[a], c1 = std::min(lo[a] + size, this->Dims[a]);
+    auto slice = [&](int c, int dir) {
+      const int h = (c - c0) / L;
+      if (!started[h])
+      {
+        started[h] = true;
+        for (int n = 0; n < counts[h]; ++n)
+        {
+          Leaf& leaf = leaves[h][n];
+          leaf.Drawn = leaf.Inside && !this->Covered(leaf.Footprint);
+          if (leaf.Drawn)
+          {
+            ++this->B.Count.LeavesRendered;
+            this->Prefetch(leaf.Lo, L);
+          }
+        }
+      }
+      Segment segments[4];
+      bool found[4] = { false, false, false, false }, drawn[4] = { false, false, false, false };
+      for (int n = 0; n < counts[h]; ++n)
+      {
+        Leaf& leaf = leaves[h][n];
+        this->CurrentLeaf = leaf.Index;
+        this->CurrentLo = leaf.Lo;
+        this->CurrentSlices = leaf.Slices;
+        this->CurrentCells = leaf.Cells;
+        found[leaf.Cell] =
+          this->FindSegment(c, dir, leaf.U0, leaf.U1, leaf.V0, leaf.V1, segments[leaf.Cell]);
+        drawn[leaf.Cell] = leaf.Drawn;
+        leaf.Slices = this->CurrentSlices;
+        leaf.Cells = this->CurrentCells;
+      }
+      this->DrawMerged(c, dir, segments, found, drawn, cost);
+    };
+    const int stride = this->Stride;
+    auto up = [stride](int c) { return (c + stride - 1) / stride * stride; };      // c >= 0
+    auto down = [stride](int c) { return c < 0 ? -stride : c / stride * stride; }; // c >= -1
+    int split; // slices [split, c1) front to back upwards, then [c0, split) downwards
+    if (!Perspective)
+      split = this->View.Direction()[a] > 0.0 ? c0 : c1;
+    else
+      split = static_cast<int>(std::clamp(std::ceil(this->View.Eye()[a]), double(c0), double(c1)));
+    for (int c = up(split); c < c1; c += stride)
+      slice(c, 1);
+    for (int c = down(split - 1); c >= c0; c -= stride)
+      slice(c, -1);
+  }
+
+  static constexpr double SegmentSetUp = 40.0, RowSetUp = 8.0; // against a slice sample's 1
+  // Nodes whose slices cover fewer pixels than their area in voxels are walked leaf by leaf:
+  // there a segment holds a few pixels, and finding what to merge cost more than it saved
+  // (the phantom, minified to a third of a pixel a voxel).
+  static constexpr double MergeFromPixels = 1.0;
+
+  // The costs for a node of `size` voxels from `lo`: its slices' pixels per unit of area from
+  // the projection of the node's centre and its steps along u and v; a pixel's samples, and
+  // so the set-ups against them, by the frame's samples a spacing.
+  MergeCost MergeCostOf(const glm::ivec3& lo, int size) const
+  {
+    const int au = this->View.AxisU(), av = this->View.AxisV();
+    glm::dvec4 centre(0.0, 0.0, 0.0, 1.0);
+    for (int d = 0; d < 3; ++d)
+      centre[d] = lo[d] + 0.5 * size;
+    const glm::dmat4& P = this->View.IndexToDisplay();
+    auto pixel = [&](const glm::dvec4& q) {
+      const glm::dvec4 p = P * q;
+      return glm::dvec2(p.x / p.w, p.y / p.w);
+    };
+    glm::dvec4 alongU = centre, alongV = centre;
+    alongU[au] += 1.0;
+    alongV[av] += 1.0;
+    const glm::dvec2 o = pixel(centre), eu = pixel(alongU) - o, ev = pixel(alongV) - o;
+    double area = std::abs(eu.x * ev.y - eu.y * ev.x);
+    if (!std::isfinite(area))
+      area = 0.0;
+    const double samples = this->Between ? this->F.SamplesPerSlice : 1.0;
+    return { SegmentSetUp / samples, RowSetUp / samples, area };
+  }
+
+  // Draws slice c's segments of a node's four leaves (by their cell, u + 2 v; those found),
+  // neighbours along u, along v or all four as one where that costs less. A segment is
+  // drawn alone only when its leaf is drawn, one of several when any of theirs is.
+  void DrawMerged(int c, int dir, const Segment* segments, const bool* found, const bool* drawn,
+    const MergeCost& cost)
+  {
+    auto costOf = [&](const Segment& s) {
+      return cost.Segment + cost.Row * (s.T1 - s.T0) +
+        cost.PixelsPerArea * (s.U1 - s.U0) * (s.V1 - s.V0);
+    };
+    struct Group
+    {
+      Segment Bound; // of its found segments
+      int Found = 0;
+      bool Drawn = false;    // any of theirs
+      double Separate = 0.0; // their costs, drawn one by one
+    };
+    auto group = [&](std::initializer_list<int> cells) {
+      Group g;
+      for (const int cell : cells)
+      {
+        if (!found[cell])
+          continue;
+        const Segment& s = segments[cell];
+        g.Separate += costOf(s);
+        g.Drawn = g.Drawn || drawn[cell];
+        if (g.Found++ == 0)
+          g.Bound = s;
+        else
+          g.Bound.U0 = std::min(g.Bound.U0, s.U0), g.Bound.U1 = std::max(g.Bound.U1, s.U1),
+          g.Bound.V0 = std::min(g.Bound.V0, s.V0), g.Bound.V1 = std::max(g.Bound.V1, s.V1);
+      }
+      if (g.Found > 1)
+        g.Bound.DepthInside = this->View.SegmentRows(
+          c, g.Bound.U0, g.Bound.U1, g.Bound.V0, g.Bound.V1, g.Bound.T0, g.Bound.T1);
+      return g;
+    };
+    auto draw = [&](const Segment& s, bool isDrawn, bool merged = false) {
+      if (isDrawn && this->ScanSegment(c, dir, s) && merged)
+        ++this->B.Count.SegmentsMerged;
+    };
+    const Group all = group({ 0, 1, 2, 3 });
+    if (all.Found == 0)
+      return;
+    if (all.Found == 1)
+    {
+      for (int cell = 0; cell < 4; ++cell)
+        if (found[cell])
+          draw(segments[cell], drawn[cell]);
+      return;
+    }
+    // Pairs along u ({0, 1}, {2, 3}) or along v ({0, 2}, {1, 3}), each merged or not.
+    const std::initializer_list<int> cells[2][2] = { { { 0, 1 }, { 2, 3 } },
+      { { 0, 2 }, { 1, 3 } } };
+    Group pairs[2][2];
+    bool merge[2][2];
+    double total[2] = { 0.0, 0.0 };
+    for (int way = 0; way < 2; ++way)
+      for (int g = 0; g < 2; ++g)
+      {
+        pairs[way][g] = group(cells[way][g]);
+        const Group& p = pairs[way][g];
+        merge[way][g] = p.Found > 1 && costOf(p.Bound) < p.Separate;
+        total[way] += merge[way][g] ? costOf(p.Bound) : p.Separate;
+      }
+    const double whole = costOf(all.Bound);
+    if (all.Found > 2 && whole < total[0] && whole < total[1])
+    {
+      draw(all.Bound, all.Drawn, true);
+      return;
+    }
+    const int way = total[0] <= total[1] ? 0 : 1;
+    for (int g = 0; g < 2; ++g)
+    {
+      if (merge[way][g])
+      {
+        draw(pairs[way][g].Bound, pairs[way][g].Drawn, true);
+        continue;
+      }
+      for (const int cell : cells[way][g])
+        if (found[cell])
+          draw(segments[cell], drawn[cell]);
     }
   }
 
@@ -379,11 +658,21 @@ private:
   // time with AVX2), then classification and compositing pixel by pixel.
   void RenderSegment(int c, int dir, double u0, double u1, double v0, double v1)
   {
+    Segment segment;
+    if (this->FindSegment(c, dir, u0, u1, v0, v1, segment))
+      this->ScanSegment(c, dir, segment);
+  }
+
+  // The current block's segment [u0, u1) x [v0, v1) of slice c, false when it is skipped
+  // as transparent (counted): a leaf's slice that LeafSliceRanges finds transparent, or
+  // whose narrowing leaves nothing.
+  bool FindSegment(int c, int dir, double u0, double u1, double v0, double v1, Segment& out)
+  {
     FrameCounters& count = this->B.Count;
     if (this->SkipSlices && this->CurrentLeaf != NoLeaf && this->TransparentSlice(c, dir))
     {
       ++count.SegmentsSkippedEmpty;
-      return;
+      return false;
     }
     int t0, t1;
     bool depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
@@ -395,7 +684,7 @@ private:
       if (!this->NarrowToVisible(c, dir, u0, u1, v0, v1))
       {
         ++count.SegmentsSkippedEmpty;
-        return;
+        return false;
       }
       if (u0 != whole[0] || u1 != whole[1] || v0 != whole[2] || v1 != whole[3])
       {
@@ -403,10 +692,19 @@ private:
         depthInside = this->View.SegmentRows(c, u0, u1, v0, v1, t0, t1);
       }
     }
-    t0 = std::max(t0, this->B.Y0);
-    t1 = std::min(t1, this->B.Y1);
+    out = { u0, u1, v0, v1, t0, t1, depthInside };
+    return true;
+  }
+
+  // The segment's scanlines in the band; false when it has no rows there.
+  bool ScanSegment(int c, int dir, const Segment& segment)
+  {
+    FrameCounters& count = this->B.Count;
+    const double u0 = segment.U0, u1 = segment.U1, v0 = segment.V0, v1 = segment.V1;
+    const bool depthInside = segment.DepthInside;
+    const int t0 = std::max(segment.T0, this->B.Y0), t1 = std::min(segment.T1, this->B.Y1);
     if (t0 >= t1)
-      return;
+      return false;
     ++count.SliceSegments;
     const SliceMap& slice = this->View.Slice(c);
     const T* plane = this->Data + c * this->SliceStride;
@@ -430,8 +728,22 @@ private:
     RunSamples& samples = this->Compose.Samples;
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->F.Planes, c));
+    // Rows whose pixels in the segment's columns are all closed are passed over before the
+    // scanner's interval is found: a third of the rows of the CT head's solid blocks, behind
+    // its skin, are.
+    // (Not for segments of a few rows, as under minification, where finding the columns cost
+    // more than the rows it passes over.)
+    const bool passOver = closing && t1 - t0 >= PassOverFromRows;
+    int x0 = 0, x1 = width;
+    if (passOver)
+      this->View.SegmentColumns(c, u0, u1, v0, v1, x0, x1);
     for (int t = t0; t < t1; ++t)
     {
+      if (passOver && this->B.Runs.NextOpen(x0, t - this->B.Y0) >= x1)
+      {
+        ++count.ScanlinesClosed;
+        continue;
+      }
       int s0, s1;
       scanner.Interval(t, s0, s1);
       if (s0 >= s1)
@@ -489,6 +801,7 @@ private:
         s = end < s1 ? this->B.Runs.NextOpen(end, bandRow) : s1;
       }
     }
+    return true;
   }
 
   // The table entries that the samples of each cell of a slice can take: per cell
@@ -500,6 +813,7 @@ private:
   // Segments of fewer rows are not narrowed: under about a pixel a voxel the scan of their
   // cells cost more than their samples (measured when every frame scanned them).
   static constexpr int NarrowFromRows = 10;
+  static constexpr int PassOverFromRows = 4; // ScanSegment's closed rows
   struct SliceCells
   {
     std::size_t Leaf = NoLeaf;
@@ -876,7 +1190,8 @@ private:
   // NarrowToVisible: the cells of the last two slices it scanned, the next to fill.
   SliceCells Cells[2];
   int CellsNext = 0;
-  bool Narrowing = false; // NarrowToVisible applies
+  bool Narrowing = false;   // NarrowToVisible applies
+  bool MergeLeaves = false; // RenderLeafNode applies
   std::size_t CurrentLeaf = NoLeaf;
   glm::ivec3 CurrentLo{ 0 }; // its first voxel
   const std::uint8_t* CurrentSlices = nullptr;

@@ -246,6 +246,36 @@ bool ViewSetup::SegmentRows(
   return depthInside;
 }
 
+void ViewSetup::SegmentColumns(
+  int c, double u0, double u1, double v0, double v1, int& s0, int& s1) const
+{
+  // SegmentRows' corners, their x.
+  const glm::dvec4 origin = this->P[3] + double(c) * this->P[this->Principal];
+  const glm::dvec4& alongU = this->P[this->AxisU()];
+  const glm::dvec4& alongV = this->P[this->AxisV()];
+  const double us[2] = { u0, u1 }, vs[2] = { v0, v1 };
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  for (const double v : vs)
+  {
+    const double rx = origin.x + v * alongV.x, rw = origin.w + v * alongV.w;
+    for (const double u : us)
+    {
+      const double w = rw + u * alongU.w;
+      if (!(w > 0.0))
+      {
+        s0 = 0;
+        s1 = this->W;
+        return;
+      }
+      const double x = (rx + u * alongU.x) / w;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+    }
+  }
+  s0 = Floor(x0 - 0.5, 0, this->W);
+  s1 = Floor(x1 + 1.5, 0, this->W);
+}
+
 std::vector<glm::dvec4> ViewSetup::SlicePlanes(
   const Volume& volume, const std::vector<glm::dvec4>& world) const
 {

@@ -136,6 +136,11 @@ public:
   /// when the whole rectangle lies in front of the eye and between the near and far planes.
   bool SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
 
+  /// Columns [s0, s1) of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1], with
+  /// a pixel of margin (Footprint's); every column when part of the segment lies behind the
+  /// eye.
+  void SegmentColumns(int c, double u0, double u1, double v0, double v1, int& s0, int& s1) const;
+
   const glm::dmat4& IndexToDisplay() const { return this->P; }
 
   /// Clipping planes given in world space (a plane P keeps the points x with dot(P.xyz, x) +

@@ -192,6 +192,46 @@ TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
   }
 }
 
+// A node of leaves is drawn slice by slice across them, neighbouring leaves' segments of a
+// slice as one (Traversal's RenderLeafNode): the image is the one the per-ray walk draws, with
+// samples between slices, lit, with a slice stride, both projections; segments are merged; and
+// what is merged, and so the samples taken, do not depend on how the image is cut into bands.
+TEST(LeafSliceRanges, MergedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
+{
+  const OwnedVolume vol = MakeSmoothVolume({ 45, 39, 33 });
+  VolumeScene scene;
+  ASSERT_TRUE(MakeBlobScene(vol.View, scene));
+  const struct
+  {
+    double Distance;
+    bool Shade;
+    int Stride;
+  } cases[] = { { 0.6, false, 1 }, { 0.0, false, 1 }, { 0.6, true, 1 }, { 0.0, false, 2 } };
+  for (const auto& k : cases)
+    for (bool parallel : { true, false })
+    {
+      RenderSettings settings;
+      settings.SampleDistance = k.Distance;
+      settings.SliceStride = k.Stride;
+      settings.Light.Shade = k.Shade;
+      settings.Light.Lights.push_back(DirectionalLight{});
+      const Camera cam =
+        MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
+      const std::string what = std::string(parallel ? "parallel" : "perspective") + " distance " +
+        std::to_string(k.Distance) + (k.Shade ? " lit" : "") + " stride " +
+        std::to_string(k.Stride);
+      FrameCounters one;
+      const RGBAImage image = ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &one);
+      EXPECT_GT(one.SegmentsMerged, 0u) << what;
+      settings.Threads = 3;
+      RGBAImage banded;
+      ObjectOrderRenderer renderer;
+      ASSERT_TRUE(renderer.Render(scene, cam, settings, banded)) << what;
+      EXPECT_TRUE(banded.Pixels == image.Pixels) << what;
+      EXPECT_EQ(renderer.Counters().Samples, one.Samples) << what;
+    }
+}
+
 // The narrowed segments' rectangles (LeafVisibleCells) are built by the first frame that
 // narrows a leaf and depend on which entries are transparent: a transfer-function edit that
 // makes other entries transparent drops them, and the frames after it (whose rectangles are
