@@ -729,14 +729,17 @@ private:
     const SegmentScanner<Perspective> scanner(
       slice, width, u0, u1, v0, v1, depthInside, SliceClipping::Of(this->F.Planes, c));
     // Rows whose pixels in the segment's columns are all closed are passed over before the
-    // scanner's interval is found: a third of the rows of the CT head's solid blocks, behind
-    // its skin, are.
+    // scanner's interval is found: a fifth of a frame's rows on the CT head, most of them in
+    // solid blocks behind its skin.
     // (Not for segments of a few rows, as under minification, where finding the columns cost
     // more than the rows it passes over.)
     const bool passOver = closing && t1 - t0 >= PassOverFromRows;
     int x0 = 0, x1 = width;
     if (passOver)
-      this->View.SegmentColumns(c, u0, u1, v0, v1, x0, x1);
+    {
+      int rows[2];
+      this->View.SegmentRows(c, u0, u1, v0, v1, rows[0], rows[1], &x0, &x1);
+    }
     for (int t = t0; t < t1; ++t)
     {
       if (passOver && this->B.Runs.NextOpen(x0, t - this->B.Y0) >= x1)

@@ -202,7 +202,7 @@ PixelRect ViewSetup::Footprint(const IndexBox& box) const
 }
 
 bool ViewSetup::SegmentRows(
-  int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const
+  int c, double u0, double u1, double v0, double v1, int& t0, int& t1, int* s0, int* s1) const
 {
   // The segment is flat: its four corners bound its projection, and its depth, a
   // linear-fractional function of the point, takes its extremes there too. A corner's
@@ -216,8 +216,9 @@ bool ViewSetup::SegmentRows(
   const glm::dvec4& alongV = this->P[this->AxisV()];
   const double us[2] = { u0, u1 }, vs[2] = { v0, v1 };
   const double margin = 1e-9;
-  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0, x0 = y0, x1 = -y0;
   bool depthInside = true;
+  const bool columns = s0 && s1;
   for (const double v : vs)
   {
     const double ry = origin.y + v * alongV.y, rz = origin.z + v * alongV.z,
@@ -229,13 +230,26 @@ bool ViewSetup::SegmentRows(
       {
         t0 = 0; // part of the segment is behind the eye
         t1 = this->H;
+        if (columns)
+          *s0 = 0, *s1 = this->W;
         return false;
       }
       const double y = (ry + u * alongU.y) / w;
       y0 = std::min(y0, y);
       y1 = std::max(y1, y);
       depthInside = depthInside && std::abs((rz + u * alongU.z) / w) < 1.0 - margin;
+      if (columns)
+      {
+        const double x = (origin.x + v * alongV.x + u * alongU.x) / w;
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+      }
     }
+  }
+  if (columns)
+  {
+    *s0 = Floor(x0 - 0.5, 0, this->W);
+    *s1 = Floor(x1 + 1.5, 0, this->W);
   }
   // The rows whose centres t + 1/2 lie in [y0, y1], widened by RowMargin against round-off
   // (more would add rows that the scanner finds empty: on a minified volume, where a segment
@@ -244,36 +258,6 @@ bool ViewSetup::SegmentRows(
   t0 = Ceil(y0 - 0.5 - RowMargin, 0, this->H);
   t1 = Floor(y1 - 0.5 + RowMargin, -1, this->H - 1) + 1;
   return depthInside;
-}
-
-void ViewSetup::SegmentColumns(
-  int c, double u0, double u1, double v0, double v1, int& s0, int& s1) const
-{
-  // SegmentRows' corners, their x.
-  const glm::dvec4 origin = this->P[3] + double(c) * this->P[this->Principal];
-  const glm::dvec4& alongU = this->P[this->AxisU()];
-  const glm::dvec4& alongV = this->P[this->AxisV()];
-  const double us[2] = { u0, u1 }, vs[2] = { v0, v1 };
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
-  for (const double v : vs)
-  {
-    const double rx = origin.x + v * alongV.x, rw = origin.w + v * alongV.w;
-    for (const double u : us)
-    {
-      const double w = rw + u * alongU.w;
-      if (!(w > 0.0))
-      {
-        s0 = 0;
-        s1 = this->W;
-        return;
-      }
-      const double x = (rx + u * alongU.x) / w;
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-    }
-  }
-  s0 = Floor(x0 - 0.5, 0, this->W);
-  s1 = Floor(x1 + 1.5, 0, this->W);
 }
 
 std::vector<glm::dvec4> ViewSetup::SlicePlanes(

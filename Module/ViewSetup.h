@@ -134,12 +134,10 @@ public:
 
   /// Rows of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1]. Returns true
   /// when the whole rectangle lies in front of the eye and between the near and far planes.
-  bool SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1) const;
-
-  /// Columns [s0, s1) of pixels whose rays may meet slice c inside [u0, u1] x [v0, v1], with
-  /// a pixel of margin (Footprint's); every column when part of the segment lies behind the
-  /// eye.
-  void SegmentColumns(int c, double u0, double u1, double v0, double v1, int& s0, int& s1) const;
+  /// When `s0` and `s1` are given, the columns [s0, s1) too, with a pixel of margin
+  /// (Footprint's); every row and column when part of the segment lies behind the eye.
+  bool SegmentRows(int c, double u0, double u1, double v0, double v1, int& t0, int& t1,
+    int* s0 = nullptr, int* s1 = nullptr) const;
 
   const glm::dmat4& IndexToDisplay() const { return this->P; }
 

@@ -230,14 +230,17 @@ namespace
 {
 
 // Every row with a pixel of the segment (slice c, [u0, u1] x [v0, v1]) lies in SegmentRows'
-// [t0, t1), and the rows there are those whose centres lie in the projected span of the
-// segment's corners, widened by no more than a thousandth of a pixel.
+// [t0, t1), and every such pixel in its columns [x0, x1) (the same rows given with them); the
+// rows there are those whose centres lie in the projected span of the segment's corners,
+// widened by no more than a thousandth of a pixel.
 template <bool Perspective>
 void CheckSegmentRows(const ViewSetup& view, int width, int height, int c, double u0, double u1,
   double v0, double v1, int& rowsWithPixels)
 {
-  int t0, t1;
+  int t0, t1, again[2], x0, x1;
   const bool depthInside = view.SegmentRows(c, u0, u1, v0, v1, t0, t1);
+  EXPECT_EQ(view.SegmentRows(c, u0, u1, v0, v1, again[0], again[1], &x0, &x1), depthInside);
+  EXPECT_TRUE(again[0] == t0 && again[1] == t1);
   const SegmentScanner<Perspective> scanner(view.Slice(c), width, u0, u1, v0, v1, depthInside);
   for (int t = 0; t < height; ++t)
   {
@@ -248,6 +251,8 @@ void CheckSegmentRows(const ViewSetup& view, int width, int height, int c, doubl
       ++rowsWithPixels;
       EXPECT_TRUE(t >= t0 && t < t1)
         << "slice " << c << " row " << t << " has pixels, rows [" << t0 << ", " << t1 << ")";
+      EXPECT_TRUE(s0 >= x0 && s1 <= x1) << "slice " << c << " row " << t << " has pixels [" << s0
+                                        << ", " << s1 << "), columns [" << x0 << ", " << x1 << ")";
     }
   }
   double y0 = HUGE_VAL, y1 = -HUGE_VAL;
