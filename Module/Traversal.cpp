@@ -360,18 +360,7 @@ private:
       }
       this->DrawMerged(c, dir, segments, found, drawn, cost);
     };
-    const int stride = this->Stride;
-    auto up = [stride](int c) { return (c + stride - 1) / stride * stride; };      // c >= 0
-    auto down = [stride](int c) { return c < 0 ? -stride : c / stride * stride; }; // c >= -1
-    int split; // slices [split, c1) front to back upwards, then [c0, split) downwards
-    if (!Perspective)
-      split = this->View.Direction()[a] > 0.0 ? c0 : c1;
-    else
-      split = static_cast<int>(std::clamp(std::ceil(this->View.Eye()[a]), double(c0), double(c1)));
-    for (int c = up(split); c < c1; c += stride)
-      slice(c, 1);
-    for (int c = down(split - 1); c >= c0; c -= stride)
-      slice(c, -1);
+    this->ForSlices(c0, c1, slice);
   }
 
   static constexpr double SegmentSetUp = 40.0, RowSetUp = 8.0; // against a slice sample's 1
@@ -422,10 +411,12 @@ private:
       bool Drawn = false;    // any of theirs
       double Separate = 0.0; // their costs, drawn one by one
     };
-    auto group = [&](std::initializer_list<int> cells) {
+    // The group of the cells listed (a pair, or all four).
+    auto group = [&](const int* cells, int count) {
       Group g;
-      for (const int cell : cells)
+      for (int n = 0; n < count; ++n)
       {
+        const int cell = cells[n];
         if (!found[cell])
           continue;
         const Segment& s = segments[cell];
@@ -446,7 +437,8 @@ private:
       if (isDrawn && this->ScanSegment(c, dir, s) && merged)
         ++this->B.Count.SegmentsMerged;
     };
-    const Group all = group({ 0, 1, 2, 3 });
+    static constexpr int four[4] = { 0, 1, 2, 3 };
+    const Group all = group(four, 4);
     if (all.Found == 0)
       return;
     if (all.Found == 1)
@@ -457,15 +449,14 @@ private:
       return;
     }
     // Pairs along u ({0, 1}, {2, 3}) or along v ({0, 2}, {1, 3}), each merged or not.
-    const std::initializer_list<int> cells[2][2] = { { { 0, 1 }, { 2, 3 } },
-      { { 0, 2 }, { 1, 3 } } };
+    static constexpr int cells[2][2][2] = { { { 0, 1 }, { 2, 3 } }, { { 0, 2 }, { 1, 3 } } };
     Group pairs[2][2];
     bool merge[2][2];
     double total[2] = { 0.0, 0.0 };
     for (int way = 0; way < 2; ++way)
       for (int g = 0; g < 2; ++g)
       {
-        pairs[way][g] = group(cells[way][g]);
+        pairs[way][g] = group(cells[way][g], 2);
         const Group& p = pairs[way][g];
         merge[way][g] = p.Found > 1 && costOf(p.Bound) < p.Separate;
         total[way] += merge[way][g] ? costOf(p.Bound) : p.Separate;
@@ -555,33 +546,35 @@ private:
         }
   }
 
-  // The slice segments of a box: slices [c0, c1), [u0, u1) x [v0, v1) on each, front to back.
+  // The slice segments of a box: slices [c0, c1), [u0, u1) x [v0, v1) on each, front to back
+  // (ForSlices).
+  void RenderBox(int c0, int c1, double u0, double u1, double v0, double v1)
+  {
+    this->ForSlices(c0, c1, [&](int c, int dir) { this->RenderSegment(c, dir, u0, u1, v0, v1); });
+  }
+
+  // Calls slice(c, dir) for slices [c0, c1) front to back, dir the side the rays come from.
   // For perspective the slices on the far side of the eye plane go outward from it in both
   // directions; each ray meets only one side. With a slice stride k, only the slices that are
   // multiples of k.
-  void RenderBox(int c0, int c1, double u0, double u1, double v0, double v1)
+  template <class Slice>
+  void ForSlices(int c0, int c1, Slice&& slice)
   {
     const int a = this->View.Axis();
     const int k = this->Stride;
     auto up = [k](int c) { return (c + k - 1) / k * k; };      // c >= 0
     auto down = [k](int c) { return c < 0 ? -k : c / k * k; }; // c >= -1
+    // Slices [split, c1) go up, then [c0, split) down: for perspective, split is the first
+    // slice at or beyond the eye plane (clamped in double: the eye may be far away).
+    int split;
     if (!Perspective)
-    {
-      if (this->View.Direction()[a] > 0.0)
-        for (int c = up(c0); c < c1; c += k)
-          this->RenderSegment(c, 1, u0, u1, v0, v1);
-      else
-        for (int c = down(c1 - 1); c >= c0; c -= k)
-          this->RenderSegment(c, -1, u0, u1, v0, v1);
-      return;
-    }
-    const double eye = this->View.Eye()[a];
-    // The first slice at or beyond the eye plane (clamped in double: the eye may be far away).
-    const int split = static_cast<int>(std::clamp(std::ceil(eye), double(c0), double(c1)));
+      split = this->View.Direction()[a] > 0.0 ? c0 : c1;
+    else
+      split = static_cast<int>(std::clamp(std::ceil(this->View.Eye()[a]), double(c0), double(c1)));
     for (int c = up(split); c < c1; c += k)
-      this->RenderSegment(c, 1, u0, u1, v0, v1);
+      slice(c, 1);
     for (int c = down(split - 1); c >= c0; c -= k)
-      this->RenderSegment(c, -1, u0, u1, v0, v1);
+      slice(c, -1);
   }
 
   // Whether the box lies wholly outside one clipping plane: the plane's largest value over
