@@ -504,6 +504,28 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
   return rows;
 }
 
+// --tables-from: bench.md and bench.svg of an earlier run, from its bench.jsonl.
+int WriteTablesFrom(const std::string& jsonl, const std::string& output)
+{
+  std::ifstream in(jsonl);
+  BenchRun run;
+  std::string error;
+  if (!in || !ReadBenchRun(in, run, error))
+  {
+    std::fprintf(stderr, "bench --tables-from %s: %s\n", jsonl.c_str(),
+      in ? error.c_str() : "cannot be read");
+    return 1;
+  }
+  std::filesystem::create_directories(output);
+  WriteBenchTable(output + "/bench.md", run.Rows, run.Threads, run.Orbit);
+  WriteBenchSVG(output + "/bench.svg", run.Rows, run.Renderers);
+  WriteQualityMatchedTable(std::cout, run.Rows, run.Threads, run.Orbit);
+  WriteSamplingFloorTable(std::cout, run.Rows, run.Threads);
+  std::printf("wrote %s/bench.md, bench.svg from %zu rows of %s\n", output.c_str(),
+    run.Rows.size(), jsonl.c_str());
+  return 0;
+}
+
 } // namespace
 
 void AddBenchOptions(CLI::App& c, BenchOptions& o)
@@ -547,6 +569,10 @@ void AddBenchOptions(CLI::App& c, BenchOptions& o)
     "instead of the cases: the scale and latency table (a CT-sized volume and the phantom, "
     "each mapper from fresh: first frame, frames, first frame after an edit, memory), in "
     "scale.md and scale.jsonl");
+  c.add_option("--tables-from", o.TablesFrom,
+     "render nothing: write bench.md and bench.svg into the output folder from this "
+     "bench.jsonl (an earlier run's), and print its quality-matched and five-times tables")
+    ->check(CLI::ExistingFile);
   c.add_option("--phantom-shrink", o.PhantomShrink,
      "the Visible-Human-sized phantom (and --scale's CT) divided by N")
     ->check(CLI::Range(1, 360))
@@ -577,6 +603,8 @@ int RunBench(const BenchOptions& o)
 {
   if (o.Scale)
     return RunScaleTable(o);
+  if (!o.TablesFrom.empty())
+    return WriteTablesFrom(o.TablesFrom, o.Output);
   std::filesystem::create_directories(o.Output);
   std::ofstream jsonl(o.Output + "/bench.jsonl");
   std::vector<BenchRow> rows;
@@ -622,6 +650,7 @@ int RunBench(const BenchOptions& o)
   WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, orbit);
   WriteBenchSVG(o.Output + "/bench.svg", rows, renderers);
   WriteQualityMatchedTable(std::cout, rows, o.Threads, orbit);
+  WriteSamplingFloorTable(std::cout, rows, o.Threads);
   std::printf("wrote %s/bench.jsonl, bench.md, bench.svg\n", o.Output.c_str());
   return 0;
 }

@@ -26,6 +26,7 @@ struct BenchOptions
   int PhantomShrink = 1;              // the Visible-Human-sized phantom divided by this
   bool Scale = false;       // the scale and latency table instead of the cases (BenchScale.h)
   bool Perspective = false; // a perspective orbit, VTK's default camera (VolPack left out)
+  std::string TablesFrom;   // a bench.jsonl: only its tables and picture, rendering nothing
 };
 
 /// Declares the command's options on `command` (CLI11), each with its help text and its

@@ -30,6 +30,50 @@ nlohmann::ordered_json RowJson(
     { "view_psnr", r.ViewPSNR }, { "ssim", r.SSIM }, { "counters", r.Counters } };
 }
 
+bool ReadBenchRun(std::istream& in, BenchRun& run, std::string& error)
+{
+  run = BenchRun();
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number)
+  {
+    if (line.empty())
+      continue;
+    try
+    {
+      const nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
+      auto quality = [&](const char* key) {
+        return j.at(key).is_null() ? std::nan("") : j.at(key).get<double>();
+      };
+      BenchRow r;
+      r.Case = j.at("case").get<std::string>();
+      r.Volume = j.at("volume").get<std::string>();
+      r.Image = j.at("image").get<std::string>();
+      r.Renderer = j.at("renderer").get<std::string>();
+      r.Threads = j.at("threads").get<int>();
+      r.MedianMs = j.at("median_ms").get<double>();
+      r.PSNR = quality("psnr");
+      r.SSIM = quality("ssim");
+      for (const nlohmann::ordered_json& v : j.at("view_psnr"))
+        r.ViewPSNR.push_back(v.is_null() ? std::nan("") : v.get<double>());
+      r.Counters = j.at("counters");
+      if (run.Rows.empty())
+        run.Orbit = std::to_string(j.at("views").get<int>()) + " " +
+          j.at("projection").get<std::string>() + " views";
+      if (std::find(run.Threads.begin(), run.Threads.end(), r.Threads) == run.Threads.end())
+        run.Threads.push_back(r.Threads);
+      if (std::find(run.Renderers.begin(), run.Renderers.end(), r.Renderer) == run.Renderers.end())
+        run.Renderers.push_back(r.Renderer);
+      run.Rows.push_back(std::move(r));
+    }
+    catch (const nlohmann::json::exception& e)
+    {
+      error = "line " + std::to_string(number) + ": " + e.what();
+      return false;
+    }
+  }
+  return true;
+}
+
 const std::vector<std::string>& QualityLadder()
 {
   static const std::vector<std::string> ladder = { "slicecast-slices", "slicecast-pi-slices",
@@ -118,6 +162,7 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
   }
 
   WriteQualityMatchedTable(md, rows, threads, orbit);
+  WriteSamplingFloorTable(md, rows, threads);
 }
 
 void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& rows,
@@ -151,6 +196,60 @@ void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& ro
           "| %s | %s | %d | %.1f | %.1f | none matched | - | - | - |\n", fixed.Case.c_str(),
           fixed.Image.c_str(), t, fixed.MedianMs, fixed.PSNR);
       out << line;
+    }
+}
+
+void WriteSamplingFloorTable(
+  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads)
+{
+  out << "\n### What five times asks\n\nThe fixed-point mapper's time over five against "
+         "SliceCast's cheapest sampling, one sample per slice (the floor: the time over the "
+         "budget; above 1, one sample per slice is already too slow), with that sampling's PSNR "
+         "against the reference; and a regular lattice of samples 1 world unit apart along every "
+         "ray (octree-3D's, the fixed-point mapper's default step), its PSNR and its samples over "
+         "SliceCast's at SampleDistance 1 (counters of the first view). Octree-3D has no "
+         "shading or gradient opacity: on cases that have them its PSNR is not the "
+         "lattice's.\n\n";
+  out << "| data | image | threads | fixed point ms | PSNR | budget ms | one sample per slice ms "
+         "| floor over budget | PSNR | lattice PSNR | lattice samples over SampleDistance 1's "
+         "|\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto find = [&](const BenchRow& like, const char* renderer) -> const BenchRow* {
+    for (const BenchRow& r : rows)
+      if (r.Case == like.Case && r.Image == like.Image && r.Threads == like.Threads &&
+        r.Renderer == renderer)
+        return &r;
+    return nullptr;
+  };
+  auto text = [](bool known, const char* format, double value) {
+    char t[32] = "-";
+    if (known && std::isfinite(value))
+      std::snprintf(t, sizeof t, format, value);
+    return std::string(t);
+  };
+  auto samples = [](const BenchRow* r) {
+    return r && r->Counters.is_object() && r->Counters.contains("samples")
+      ? r->Counters.at("samples").get<double>()
+      : 0.0;
+  };
+  for (int t : threads)
+    for (const BenchRow& fixed : rows)
+    {
+      if (fixed.Renderer != "fixedpoint" || fixed.Threads != t)
+        continue;
+      const double budget = fixed.MedianMs / 5.0;
+      const BenchRow *slices = find(fixed, "slicecast-slices"),
+                     *lattice = find(fixed, "octree3d"), *nogl = find(fixed, "slicecast-nogl");
+      const double ours = samples(nogl), theirs = samples(lattice);
+      out << "| " << fixed.Case << " | " << fixed.Image << " | " << t << " | "
+          << text(true, "%.1f", fixed.MedianMs) << " | " << text(true, "%.1f", fixed.PSNR)
+          << " | " << text(true, "%.1f", budget) << " | "
+          << text(slices, "%.1f", slices ? slices->MedianMs : 0.0) << " | "
+          << text(slices && budget > 0.0, "%.2f", slices ? slices->MedianMs / budget : 0.0)
+          << " | " << text(slices, "%.1f", slices ? slices->PSNR : 0.0) << " | "
+          << text(lattice, "%.1f", lattice ? lattice->PSNR : 0.0) << " | "
+          << text(ours > 0.0 && theirs > 0.0, "%.2f", ours > 0.0 ? theirs / ours : 0.0)
+          << " |\n";
     }
 }
 

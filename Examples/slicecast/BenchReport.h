@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -45,10 +46,26 @@ nlohmann::ordered_json CountersJson(
 nlohmann::ordered_json RowJson(
   const BenchRow& row, int views, int rounds, const std::string& projection);
 
+/// What a bench.jsonl holds: its rows, in the file's order, and the orbit they were timed over
+/// ("12 parallel views", from the first line's `views` and `projection`).
+struct BenchRun
+{
+  std::vector<BenchRow> Rows;
+  std::string Orbit;
+  std::vector<int> Threads;           // the thread counts, in their first rows' order
+  std::vector<std::string> Renderers; // likewise
+};
+
+/// Reads the lines of a bench.jsonl (RowJson's objects; null quality is NaN). Returns false,
+/// with `error` (the line's number and what is wrong with it), at the first line that is not
+/// such an object.
+bool ReadBenchRun(std::istream& in, BenchRun& run, std::string& error);
+
 /// bench.md: per thread count, one row per case and image size with every renderer's time,
 /// the speed-ups and the PSNRs; then the quality-matched table: per case, image size and
 /// thread count, SliceCast at QualityMatched's settings against the fixed-point mapper at
-/// its defaults. `orbit` says what the medians are over ("12 parallel views").
+/// its defaults; then WriteSamplingFloorTable. `orbit` says what the medians are over ("12
+/// parallel views").
 void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
   const std::vector<int>& threads, const std::string& orbit);
 
@@ -56,6 +73,15 @@ void WriteBenchTable(const std::string& path, const std::vector<BenchRow>& rows,
 /// fixed-point mapper has a compared view of, SliceCast at QualityMatched's settings.
 void WriteQualityMatchedTable(std::ostream& out, const std::vector<BenchRow>& rows,
   const std::vector<int>& threads, const std::string& orbit);
+
+/// What five times the fixed-point mapper's speed asks (Markdown): per thread count, case and
+/// image size the fixed-point mapper was timed on, its time over five against SliceCast's
+/// cheapest sampling, one sample per slice (slicecast-slices), with that sampling's PSNR; and
+/// octree-3D's samples, a regular lattice at 1 world unit along every ray (the fixed-point
+/// mapper's default step), with its PSNR and its sample count over SliceCast's at
+/// SampleDistance 1 (slicecast-nogl), from their counters of the first view.
+void WriteSamplingFloorTable(
+  std::ostream& out, const std::vector<BenchRow>& rows, const std::vector<int>& threads);
 
 /// bench.svg: median ms per frame per case and renderer (log scale), and ms against PSNR.
 void WriteBenchSVG(const std::string& path, const std::vector<BenchRow>& rows,

@@ -54,6 +54,29 @@ foreach (line IN LISTS lines)
   endif ()
 endforeach ()
 
+# The five-times table, in bench.md and on the output: the case's row, every column known
+# (every renderer ran).
+foreach (text IN ITEMS "${md}" "${out}")
+  if (NOT text MATCHES "### What five times asks" OR
+      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
+    message(FATAL_ERROR "no five-times row for BB:\n${text}")
+  endif ()
+endforeach ()
+# The tables again from the run's bench.jsonl alone (--tables-from): the same bench.md and
+# bench.svg, byte for byte.
+execute_process(COMMAND ${TOOL} bench --tables-from ${OUT}/bench.jsonl -o ${OUT}/again
+  RESULT_VARIABLE rc OUTPUT_VARIABLE again ERROR_VARIABLE errors)
+if (NOT rc EQUAL 0 OR NOT again MATCHES "### Quality-matched speed-up")
+  message(FATAL_ERROR "slicecast bench --tables-from failed: ${rc}\n${again}${errors}")
+endif ()
+foreach (file IN ITEMS bench.md bench.svg)
+  file(READ ${OUT}/${file} first)
+  file(READ ${OUT}/again/${file} second)
+  if (NOT first STREQUAL second)
+    message(FATAL_ERROR "${file} from --tables-from differs from the run's:\n${first}\n${second}")
+  endif ()
+endforeach ()
+
 run_bench(--renderers bench.jsonl --cases BB --sizes 64 --threads 1 --views 2
   --reference-views 0 --rounds 1 --renderers slicecast-nogl)
 if (NOT count EQUAL 1)

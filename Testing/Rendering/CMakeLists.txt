@@ -177,7 +177,9 @@ if (TARGET slicecast)
       "MissingInput|1|cannot read|render;/nonexistent/volume.nii;-o;x.png"
       "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat"
       "ConvertNotVti|2|the output must end in .vti|convert;x.nii;x.png"
-      "ConvertMissingInput|1|cannot read|convert;/nonexistent/volume.nii;x.vti")
+      "ConvertMissingInput|1|cannot read|convert;/nonexistent/volume.nii;x.vti"
+      "TablesFromMissing|2|File does not exist|bench;--tables-from;/nonexistent/bench.jsonl"
+      "TablesFromNotARun|1|line 1: |bench;--tables-from;${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 label)
     list(GET fields 1 rc)
