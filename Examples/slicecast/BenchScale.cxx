@@ -4,6 +4,7 @@
 #include "BenchScale.h"
 
 #include "BenchCommand.h"
+#include "ConvertCommand.h"
 #include "SceneSetup.h"
 #include "Statistics.h"
 #include "VolumeReaders.h"
@@ -17,8 +18,6 @@
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkImageInterpolator.h>
-#include <vtkImageResize.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -199,14 +198,10 @@ vtkSmartPointer<vtkImageData> CTSized(int shrink, std::string& error)
     ReadVolume("/usr/share/doc/invesalius-examples/examples/Cranium.inv3", error);
   if (!head)
     return nullptr;
-  auto resize = vtkSmartPointer<vtkImageResize>::New();
-  resize->SetInputData(head);
-  resize->SetOutputDimensions(512 / shrink, 512 / shrink, 432 / shrink);
-  auto linear = vtkSmartPointer<vtkImageInterpolator>::New();
-  linear->SetInterpolationModeToLinear();
-  resize->SetInterpolator(linear);
-  resize->Update();
-  vtkSmartPointer<vtkImageData> out = resize->GetOutput();
+  vtkSmartPointer<vtkImageData> out =
+    ResizedLinearly(head, { 512 / shrink, 512 / shrink, 432 / shrink });
+  if (!out)
+    error = "out of memory resampling it";
   return out;
 }
 

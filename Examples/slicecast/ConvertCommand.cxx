@@ -6,13 +6,62 @@
 #include <CLI/CLI.hpp>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkImageInterpolator.h>
+#include <vtkImageResize.h>
 #include <vtkPointData.h>
 #include <vtkXMLImageDataWriter.h>
 
 #include <cstdio>
+#include <new>
 
 namespace slicecast
 {
+
+namespace
+{
+
+// "WxHxD", each 1 to 4096.
+bool ParseDimensions(const std::string& text, std::array<int, 3>& dimensions)
+{
+  int d[3] = { 0, 0, 0 };
+  char x[2] = { 0, 0 };
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c%d%c", &d[0], &x[0], &d[1], &x[1], &d[2], &rest) != 5 ||
+    x[0] != 'x' || x[1] != 'x')
+    return false;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (d[k] < 1 || d[k] > 4096)
+      return false;
+    dimensions[k] = d[k];
+  }
+  return true;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkImageData> ResizedLinearly(
+  vtkImageData* image, const std::array<int, 3>& dimensions)
+{
+  auto resize = vtkSmartPointer<vtkImageResize>::New();
+  resize->SetInputData(image);
+  resize->SetOutputDimensions(dimensions[0], dimensions[1], dimensions[2]);
+  auto linear = vtkSmartPointer<vtkImageInterpolator>::New();
+  linear->SetInterpolationModeToLinear();
+  resize->SetInterpolator(linear);
+  try
+  {
+    resize->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    return nullptr;
+  }
+  vtkImageData* out = resize->GetOutput();
+  if (!out->GetPointData()->GetScalars())
+    return nullptr;
+  return out;
+}
 
 void AddConvertOptions(CLI::App& command, ConvertOptions& options)
 {
@@ -25,6 +74,19 @@ void AddConvertOptions(CLI::App& command, ConvertOptions& options)
         ? std::string()
         : std::string("the output must end in .vti");
     });
+  command
+    .add_option_function<std::string>(
+      "--dimensions",
+      [&options](const std::string& text) { ParseDimensions(text, options.Dimensions); },
+      "resample linearly to WxHxD voxels over the same bounds first (as `bench --scale` makes "
+      "its CT-sized volume of the CT head: 512x512x432)")
+    ->check(
+      [](const std::string& text) {
+        std::array<int, 3> d;
+        return ParseDimensions(text, d) ? std::string()
+                                        : "bad dimensions '" + text + "' (WxHxD, 1 to 4096)";
+      },
+      "WxHxD");
 }
 
 int RunConvert(const ConvertOptions& options)
@@ -39,6 +101,17 @@ int RunConvert(const ConvertOptions& options)
     std::fprintf(
       stderr, "slicecast convert: cannot read %s: %s\n", options.Input.c_str(), error.c_str());
     return 1;
+  }
+  if (options.Dimensions[0] > 0)
+  {
+    image = ResizedLinearly(image, options.Dimensions);
+    if (!image)
+    {
+      std::fprintf(stderr, "slicecast convert: cannot resample %s to %dx%dx%d: out of memory\n",
+        options.Input.c_str(), options.Dimensions[0], options.Dimensions[1],
+        options.Dimensions[2]);
+      return 1;
+    }
   }
   auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
   writer->SetInputData(image);

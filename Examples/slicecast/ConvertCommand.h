@@ -4,6 +4,10 @@
 #ifndef SliceCast_ConvertCommand_h
 #define SliceCast_ConvertCommand_h
 
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
 #include <string>
 
 namespace CLI
@@ -18,7 +22,14 @@ struct ConvertOptions
 {
   std::string Input;
   std::string Output;
+  std::array<int, 3> Dimensions{ 0, 0, 0 }; // resampled to these first; 0: as read
 };
+
+/// `image` resampled linearly (vtkImageResize with a linear vtkImageInterpolator) to
+/// `dimensions` voxels over the same bounds, so the spacing changes; null when VTK cannot
+/// allocate it.
+vtkSmartPointer<vtkImageData> ResizedLinearly(
+  vtkImageData* image, const std::array<int, 3>& dimensions);
 
 /// Declares the command's options on `command` (CLI11), writing into `options`.
 void AddConvertOptions(CLI::App& command, ConvertOptions& options);

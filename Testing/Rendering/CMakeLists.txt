@@ -178,6 +178,8 @@ if (TARGET slicecast)
       "UnknownImageFormat|2|cannot write x.nosuchformat|render;/nonexistent/volume.nii;-o;x.nosuchformat"
       "ConvertNotVti|2|the output must end in .vti|convert;x.nii;x.png"
       "ConvertMissingInput|1|cannot read|convert;/nonexistent/volume.nii;x.vti"
+      "ConvertBadDimensions|2|bad dimensions '0x5x5'|convert;x.nii;x.vti;--dimensions;0x5x5"
+      "ConvertDimensionsNotThree|2|bad dimensions '5x5'|convert;x.nii;x.vti;--dimensions;5x5"
       "TablesFromMissing|2|File does not exist|bench;--tables-from;/nonexistent/bench.jsonl"
       "TablesFromNotARun|1|line 1: |bench;--tables-from;${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
     string(REPLACE "|" ";" fields "${case}")
@@ -190,6 +192,11 @@ if (TARGET slicecast)
       COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> "-DARGS=${arguments}" -DRC=${rc}
         "-DTEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
   endforeach ()
+  # convert --dimensions: the volume resampled to them, as the tool says.
+  add_test(NAME SliceCast.Tool.ConvertDimensions
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast>
+      "-DARGS=convert,${SLICECAST_COLIN27},${CMAKE_CURRENT_BINARY_DIR}/Temporary/resized.vti,--dimensions,20x24x16"
+      -DRC=0 "-DTEXT=20x24x16 " -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectToolFailure.cmake)
   add_test(NAME SliceCast.Tool.Failures
     COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:slicecast> -DDATA=${SLICECAST_COLIN27}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Temporary/tool-failures

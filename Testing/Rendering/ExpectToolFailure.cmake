@@ -1,4 +1,5 @@
-# Runs the tool with ARGS (comma-separated) and requires exit code RC and TEXT in its output.
+# Runs the tool with ARGS (comma-separated) and requires exit code RC and TEXT in its output
+# (a failure's, or with RC 0 a success's).
 string(REPLACE "," ";" arguments "${ARGS}")
 execute_process(COMMAND ${TOOL} ${arguments} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "exit ${rc}: ${out}${err}")
