@@ -512,8 +512,8 @@ int WriteTablesFrom(const std::string& jsonl, const std::string& output)
   std::string error;
   if (!in || !ReadBenchRun(in, run, error))
   {
-    std::fprintf(stderr, "bench --tables-from %s: %s\n", jsonl.c_str(),
-      in ? error.c_str() : "cannot be read");
+    std::fprintf(
+      stderr, "bench --tables-from %s: %s\n", jsonl.c_str(), in ? error.c_str() : "cannot be read");
     return 1;
   }
   std::filesystem::create_directories(output);
@@ -521,8 +521,8 @@ int WriteTablesFrom(const std::string& jsonl, const std::string& output)
   WriteBenchSVG(output + "/bench.svg", run.Rows, run.Renderers);
   WriteQualityMatchedTable(std::cout, run.Rows, run.Threads, run.Orbit);
   WriteSamplingFloorTable(std::cout, run.Rows, run.Threads);
-  std::printf("wrote %s/bench.md, bench.svg from %zu rows of %s\n", output.c_str(),
-    run.Rows.size(), jsonl.c_str());
+  std::printf("wrote %s/bench.md, bench.svg from %zu rows of %s\n", output.c_str(), run.Rows.size(),
+    jsonl.c_str());
   return 0;
 }
 

@@ -238,18 +238,17 @@ void WriteSamplingFloorTable(
       if (fixed.Renderer != "fixedpoint" || fixed.Threads != t)
         continue;
       const double budget = fixed.MedianMs / 5.0;
-      const BenchRow *slices = find(fixed, "slicecast-slices"),
-                     *lattice = find(fixed, "octree3d"), *nogl = find(fixed, "slicecast-nogl");
+      const BenchRow *slices = find(fixed, "slicecast-slices"), *lattice = find(fixed, "octree3d"),
+                     *nogl = find(fixed, "slicecast-nogl");
       const double ours = samples(nogl), theirs = samples(lattice);
       out << "| " << fixed.Case << " | " << fixed.Image << " | " << t << " | "
-          << text(true, "%.1f", fixed.MedianMs) << " | " << text(true, "%.1f", fixed.PSNR)
-          << " | " << text(true, "%.1f", budget) << " | "
+          << text(true, "%.1f", fixed.MedianMs) << " | " << text(true, "%.1f", fixed.PSNR) << " | "
+          << text(true, "%.1f", budget) << " | "
           << text(slices, "%.1f", slices ? slices->MedianMs : 0.0) << " | "
-          << text(slices && budget > 0.0, "%.2f", slices ? slices->MedianMs / budget : 0.0)
-          << " | " << text(slices, "%.1f", slices ? slices->PSNR : 0.0) << " | "
+          << text(slices && budget > 0.0, "%.2f", slices ? slices->MedianMs / budget : 0.0) << " | "
+          << text(slices, "%.1f", slices ? slices->PSNR : 0.0) << " | "
           << text(lattice, "%.1f", lattice ? lattice->PSNR : 0.0) << " | "
-          << text(ours > 0.0 && theirs > 0.0, "%.2f", ours > 0.0 ? theirs / ours : 0.0)
-          << " |\n";
+          << text(ours > 0.0 && theirs > 0.0, "%.2f", ours > 0.0 ? theirs / ours : 0.0) << " |\n";
     }
 }
 

@@ -108,8 +108,7 @@ int RunConvert(const ConvertOptions& options)
     if (!image)
     {
       std::fprintf(stderr, "slicecast convert: cannot resample %s to %dx%dx%d: out of memory\n",
-        options.Input.c_str(), options.Dimensions[0], options.Dimensions[1],
-        options.Dimensions[2]);
+        options.Input.c_str(), options.Dimensions[0], options.Dimensions[1], options.Dimensions[2]);
       return 1;
     }
   }
