@@ -760,36 +760,39 @@ private:
         for (int first = s; first < end; first += RunSamples::Chunk)
         {
           const int n = std::min(RunSamples::Chunk, end - first);
+          // A run of a few pixels, as most are under minification, takes the scalar kernel
+          // (the same bits): the vector one gathers eight lanes whatever n is.
+          const SampleRunFunction<T, I, Perspective> run =
+            n < VectorFromPixels ? &SampleRun<T, I, Perspective> : sampleRun;
+          const SampleBetweenRunFunction<T, I, Perspective> between =
+            n < VectorFromPixels ? &SampleBetweenRun<T, I, Perspective> : betweenRun;
           switch (this->Path)
           {
             case SamplePath::Plain:
-              sampleRun(
-                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              run(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
               this->Compose.template Composite<false>(first, n, pixels, units, bandRow, points, 0);
               break;
             case SamplePath::Lit:
-              sampleRun(
-                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              run(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
               this->Compose.template Composite<true>(
                 first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
             case SamplePath::Between:
-              sampleRun(
-                this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
-              this->BetweenSlices(c, dir, t, first, n, pixels, units, bandRow, points, betweenRun);
+              run(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries, nullptr);
+              this->BetweenSlices(c, dir, t, first, n, pixels, units, bandRow, points, between);
               break;
             case SamplePath::Channels:
-              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->SampleChannels(run, plane, points, first, n);
               this->Compose.Channels(
                 first, n, pixels, units, bandRow, points, c * this->SliceStride);
               break;
             case SamplePath::Projection:
-              sampleRun(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
+              run(this->Resampler, this->Lookup, plane, points, first, n, samples.Entries,
                 samples.Values);
               this->Compose.Project(first, n, t, units, bandRow);
               break;
             case SamplePath::ChannelExtremes:
-              this->SampleChannels(sampleRun, plane, points, first, n);
+              this->SampleChannels(run, plane, points, first, n);
               this->Compose.ProjectChannels(first, n, t, bandRow);
               break;
           }
@@ -810,6 +813,9 @@ private:
   // cells cost more than their samples (measured when every frame scanned them).
   static constexpr int NarrowFromRows = 10;
   static constexpr int PassOverFromRows = 4; // ScanSegment's closed rows
+  // Runs of fewer pixels take the scalar kernels (ScanSegment): a vector group costs about
+  // four scalar samples, whatever number of its eight lanes are used.
+  static constexpr int VectorFromPixels = 4;
   struct SliceCells
   {
     std::size_t Leaf = NoLeaf;
