@@ -40,12 +40,16 @@ foreach (renderer IN ITEMS slicecast slicecast-nogl slicecast-slices slicecast-p
   endif ()
 endforeach ()
 # The quality-matched table, in bench.md and on the output: a row for the case, with either
-# SliceCast's chosen settings and a speed-up or "none matched".
+# SliceCast's chosen settings and a speed-up or "none matched". The five-times table: the
+# case's row, every column known (every renderer ran).
 file(READ ${OUT}/bench.md md)
+set(number "[0-9.]+ \\|")
 foreach (text IN ITEMS "${md}" "${out}")
   if (NOT text MATCHES "### Quality-matched speed-up" OR
-      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| (slicecast-[a-z0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+|none matched \\| - \\| - \\| -) \\|")
-    message(FATAL_ERROR "no quality-matched row for BB:\n${text}")
+      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| (slicecast-[a-z0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+|none matched \\| - \\| - \\| -) \\|" OR
+      NOT text MATCHES "### What five times asks" OR
+      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| ${number} ${number} ${number} ${number} ${number} ${number} ${number} ${number}")
+    message(FATAL_ERROR "no quality-matched or five-times row for BB:\n${text}")
   endif ()
 endforeach ()
 foreach (line IN LISTS lines)
@@ -54,14 +58,6 @@ foreach (line IN LISTS lines)
   endif ()
 endforeach ()
 
-# The five-times table, in bench.md and on the output: the case's row, every column known
-# (every renderer ran).
-foreach (text IN ITEMS "${md}" "${out}")
-  if (NOT text MATCHES "### What five times asks" OR
-      NOT text MATCHES "\\| BB \\| 64x64 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
-    message(FATAL_ERROR "no five-times row for BB:\n${text}")
-  endif ()
-endforeach ()
 # The tables again from the run's bench.jsonl alone (--tables-from): the same bench.md and
 # bench.svg, byte for byte.
 execute_process(COMMAND ${TOOL} bench --tables-from ${OUT}/bench.jsonl -o ${OUT}/again
