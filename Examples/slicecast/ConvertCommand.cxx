@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <new>
 
+#include <unistd.h>
+
 namespace slicecast
 {
 
@@ -43,6 +45,16 @@ bool ParseDimensions(const std::string& text, std::array<int, 3>& dimensions)
 vtkSmartPointer<vtkImageData> ResizedLinearly(
   vtkImageData* image, const std::array<int, 3>& dimensions)
 {
+  // VTK does not survive an output it cannot allocate: refuse one of more than half of this
+  // machine's memory first.
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars)
+    return nullptr;
+  const double bytes = double(dimensions[0]) * dimensions[1] * dimensions[2] *
+    scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
+  const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (bytes > 0.5 * memory)
+    return nullptr;
   auto resize = vtkSmartPointer<vtkImageResize>::New();
   resize->SetInputData(image);
   resize->SetOutputDimensions(dimensions[0], dimensions[1], dimensions[2]);
@@ -107,7 +119,8 @@ int RunConvert(const ConvertOptions& options)
     image = ResizedLinearly(image, options.Dimensions);
     if (!image)
     {
-      std::fprintf(stderr, "slicecast convert: cannot resample %s to %dx%dx%d: out of memory\n",
+      std::fprintf(stderr,
+        "slicecast convert: cannot resample %s to %dx%dx%d: more than half of the memory\n",
         options.Input.c_str(), options.Dimensions[0], options.Dimensions[1], options.Dimensions[2]);
       return 1;
     }

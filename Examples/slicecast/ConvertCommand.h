@@ -26,8 +26,9 @@ struct ConvertOptions
 };
 
 /// `image` resampled linearly (vtkImageResize with a linear vtkImageInterpolator) to
-/// `dimensions` voxels over the same bounds, so the spacing changes; null when VTK cannot
-/// allocate it.
+/// `dimensions` voxels over the same bounds, so the spacing changes; null when it has no
+/// scalars, or the result would take more than half of the machine's memory or cannot be
+/// allocated.
 vtkSmartPointer<vtkImageData> ResizedLinearly(
   vtkImageData* image, const std::array<int, 3>& dimensions);
 

@@ -180,6 +180,7 @@ if (TARGET slicecast)
       "ConvertMissingInput|1|cannot read|convert;/nonexistent/volume.nii;x.vti"
       "ConvertBadDimensions|2|bad dimensions '0x5x5'|convert;x.nii;x.vti;--dimensions;0x5x5"
       "ConvertDimensionsNotThree|2|bad dimensions '5x5'|convert;x.nii;x.vti;--dimensions;5x5"
+      "ConvertTooLarge|1|more than half of the memory|convert;${SLICECAST_COLIN27};x.vti;--dimensions;4096x4096x4096"
       "TablesFromMissing|2|File does not exist|bench;--tables-from;/nonexistent/bench.jsonl"
       "TablesFromNotARun|1|line 1: |bench;--tables-from;${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
     string(REPLACE "|" ";" fields "${case}")
