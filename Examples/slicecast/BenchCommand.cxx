@@ -504,6 +504,18 @@ std::vector<BenchRow> MeasureSize(CaseSetup& c, const SizeSetup& size, const Ben
   return rows;
 }
 
+// What a run writes at its end, and --tables-from from an earlier run's lines: bench.md and
+// bench.svg into `output`, and the quality-matched and five-times tables on the output.
+void WriteTables(const std::string& output, const std::vector<BenchRow>& rows,
+  const std::vector<int>& threads, const std::vector<std::string>& renderers,
+  const std::string& orbit)
+{
+  WriteBenchTable(output + "/bench.md", rows, threads, orbit);
+  WriteBenchSVG(output + "/bench.svg", rows, renderers);
+  WriteQualityMatchedTable(std::cout, rows, threads, orbit);
+  WriteSamplingFloorTable(std::cout, rows, threads);
+}
+
 // --tables-from: bench.md and bench.svg of an earlier run, from its bench.jsonl.
 int WriteTablesFrom(const std::string& jsonl, const std::string& output)
 {
@@ -517,10 +529,7 @@ int WriteTablesFrom(const std::string& jsonl, const std::string& output)
     return 1;
   }
   std::filesystem::create_directories(output);
-  WriteBenchTable(output + "/bench.md", run.Rows, run.Threads, run.Orbit);
-  WriteBenchSVG(output + "/bench.svg", run.Rows, run.Renderers);
-  WriteQualityMatchedTable(std::cout, run.Rows, run.Threads, run.Orbit);
-  WriteSamplingFloorTable(std::cout, run.Rows, run.Threads);
+  WriteTables(output, run.Rows, run.Threads, run.Renderers, run.Orbit);
   std::printf("wrote %s/bench.md, bench.svg from %zu rows of %s\n", output.c_str(), run.Rows.size(),
     jsonl.c_str());
   return 0;
@@ -647,10 +656,7 @@ int RunBench(const BenchOptions& o)
     }
   }
   const std::string orbit = std::to_string(o.Views) + " " + Projection(o) + " views";
-  WriteBenchTable(o.Output + "/bench.md", rows, o.Threads, orbit);
-  WriteBenchSVG(o.Output + "/bench.svg", rows, renderers);
-  WriteQualityMatchedTable(std::cout, rows, o.Threads, orbit);
-  WriteSamplingFloorTable(std::cout, rows, o.Threads);
+  WriteTables(o.Output, rows, o.Threads, renderers, orbit);
   std::printf("wrote %s/bench.jsonl, bench.md, bench.svg\n", o.Output.c_str());
   return 0;
 }
