@@ -43,6 +43,47 @@ bool MakeBlobScene(const Volume& volume, VolumeScene& scene)
   return scene.SetTransferFunction(tf);
 }
 
+// The settings of a comparison with the per-ray walk below: SampleDistance, pre-integration,
+// shading (under one directional light, there unlit too), the closest voxel instead of linear
+// interpolation, and a slice stride.
+struct WalkCase
+{
+  double Distance;
+  bool PreIntegrate, Shade, Nearest;
+  int Stride;
+
+  RenderSettings Settings() const
+  {
+    RenderSettings settings;
+    settings.SampleDistance = this->Distance;
+    settings.PreIntegrate = this->PreIntegrate;
+    settings.SliceStride = this->Stride;
+    if (this->Nearest)
+    {
+      settings.Interpolate = Interpolation::Nearest;
+      settings.Nearest = NearestVoxel::Closest;
+    }
+    settings.Light.Shade = this->Shade;
+    settings.Light.Lights.push_back(DirectionalLight{});
+    return settings;
+  }
+
+  // The case as the tests' messages name it.
+  std::string Name(bool parallel) const
+  {
+    return std::string(parallel ? "parallel" : "perspective") + " distance " +
+      std::to_string(this->Distance) + (this->PreIntegrate ? " pre-integrated" : "") +
+      (this->Shade ? " lit" : "") + (this->Nearest ? " nearest" : "") + " stride " +
+      std::to_string(this->Stride);
+  }
+};
+
+// The oblique view of these tests, width x height pixels.
+Camera ObliqueCamera(const Volume& volume, bool parallel, int width, int height)
+{
+  return MakeCamera(WorldCentre(volume), { 0.45, -0.6, 0.4 }, 70.0, parallel, width, height);
+}
+
 } // namespace
 
 // Every leaf slice that a walk built holds the entries of every voxel of the slice's part of
@@ -117,29 +158,16 @@ TEST(LeafSliceRanges, SkippedSlicesLeaveTheImageAsThePerRayWalkDrawsIt)
   const OwnedVolume vol = MakeSmoothVolume({ 45, 39, 33 });
   VolumeScene scene;
   ASSERT_TRUE(MakeBlobScene(vol.View, scene));
-  const struct
-  {
-    double Distance;
-    bool PreIntegrate, Shade;
-    int Stride;
-  } cases[] = { { 0.0, false, false, 1 }, { 0.6, false, true, 1 }, { 0.35, false, false, 1 },
-    { 0.0, true, false, 1 }, { 0.6, true, true, 1 }, { 0.0, false, false, 2 } };
-  for (const auto& k : cases)
+  const WalkCase cases[] = { { 0.0, false, false, false, 1 }, { 0.6, false, true, false, 1 },
+    { 0.35, false, false, false, 1 }, { 0.0, true, false, false, 1 }, { 0.6, true, true, false, 1 },
+    { 0.0, false, false, false, 2 } };
+  for (const WalkCase& k : cases)
     for (bool parallel : { true, false })
     {
-      RenderSettings settings;
-      settings.SampleDistance = k.Distance;
-      settings.PreIntegrate = k.PreIntegrate;
-      settings.SliceStride = k.Stride;
-      settings.Light.Shade = k.Shade;
-      settings.Light.Lights.push_back(DirectionalLight{});
-      const Camera cam =
-        MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 59, 53);
-      const std::string what = std::string(parallel ? "parallel" : "perspective") + " distance " +
-        std::to_string(k.Distance) + (k.PreIntegrate ? " pre-integrated" : "") +
-        (k.Shade ? " lit" : "") + " stride " + std::to_string(k.Stride);
+      const std::string what = k.Name(parallel);
       FrameCounters counters;
-      ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
+      ExpectMatchesPerRayWalk(
+        scene, ObliqueCamera(vol.View, parallel, 59, 53), k.Settings(), what, 1e-5f, 10, &counters);
       EXPECT_GT(counters.SegmentsSkippedEmpty, 0u) << what;
     }
 }
@@ -156,37 +184,20 @@ TEST(LeafSliceRanges, NarrowedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
   {
     VolumeScene scene;
     ASSERT_TRUE(MakeBlobScene(vol->View, scene));
-    const struct
-    {
-      double Distance;
-      bool Shade, Nearest;
-      int Stride;
-    } cases[] = { { 0.6, false, false, 1 }, { 0.35, false, false, 1 }, { 0.6, true, false, 1 },
-      { 0.6, false, true, 1 }, { 0.0, false, false, 1 }, { 0.0, true, false, 1 },
-      { 0.0, false, true, 1 }, { 0.0, false, false, 2 } };
-    for (const auto& k : cases)
+    const WalkCase cases[] = { { 0.6, false, false, false, 1 }, { 0.35, false, false, false, 1 },
+      { 0.6, false, true, false, 1 }, { 0.6, false, false, true, 1 },
+      { 0.0, false, false, false, 1 }, { 0.0, false, true, false, 1 },
+      { 0.0, false, false, true, 1 }, { 0.0, false, false, false, 2 } };
+    for (const WalkCase& k : cases)
       for (bool parallel : { true, false })
       {
-        RenderSettings settings;
-        settings.SampleDistance = k.Distance;
-        settings.SliceStride = k.Stride;
-        if (k.Nearest)
-        {
-          settings.Interpolate = Interpolation::Nearest;
-          settings.Nearest = NearestVoxel::Closest;
-        }
-        settings.Light.Shade = k.Shade;
-        settings.Light.Lights.push_back(DirectionalLight{});
+        const std::string what =
+          std::string(vol == &smooth ? "smooth " : "noisy ") + k.Name(parallel);
         // An image large enough for the leaves' segments to span the rows that narrowing
         // asks for (Traversal's NarrowFromRows), which the count below confirms.
-        const Camera cam =
-          MakeCamera(WorldCentre(vol->View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
-        const std::string what = std::string(vol == &smooth ? "smooth " : "noisy ") +
-          (parallel ? "parallel" : "perspective") + " distance " + std::to_string(k.Distance) +
-          (k.Shade ? " lit" : "") + (k.Nearest ? " nearest" : "") + " stride " +
-          std::to_string(k.Stride);
         FrameCounters counters;
-        ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &counters);
+        ExpectMatchesPerRayWalk(scene, ObliqueCamera(vol->View, parallel, 230, 210), k.Settings(),
+          what, 1e-5f, 10, &counters);
         EXPECT_GT(counters.SegmentsNarrowed, 0u) << what;
       }
   }
@@ -201,25 +212,14 @@ TEST(LeafSliceRanges, MergedSegmentsLeaveTheImageAsThePerRayWalkDrawsIt)
   const OwnedVolume vol = MakeSmoothVolume({ 45, 39, 33 });
   VolumeScene scene;
   ASSERT_TRUE(MakeBlobScene(vol.View, scene));
-  const struct
-  {
-    double Distance;
-    bool Shade;
-    int Stride;
-  } cases[] = { { 0.6, false, 1 }, { 0.0, false, 1 }, { 0.6, true, 1 }, { 0.0, false, 2 } };
-  for (const auto& k : cases)
+  const WalkCase cases[] = { { 0.6, false, false, false, 1 }, { 0.0, false, false, false, 1 },
+    { 0.6, false, true, false, 1 }, { 0.0, false, false, false, 2 } };
+  for (const WalkCase& k : cases)
     for (bool parallel : { true, false })
     {
-      RenderSettings settings;
-      settings.SampleDistance = k.Distance;
-      settings.SliceStride = k.Stride;
-      settings.Light.Shade = k.Shade;
-      settings.Light.Lights.push_back(DirectionalLight{});
-      const Camera cam =
-        MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, parallel, 230, 210);
-      const std::string what = std::string(parallel ? "parallel" : "perspective") + " distance " +
-        std::to_string(k.Distance) + (k.Shade ? " lit" : "") + " stride " +
-        std::to_string(k.Stride);
+      RenderSettings settings = k.Settings();
+      const Camera cam = ObliqueCamera(vol.View, parallel, 230, 210);
+      const std::string what = k.Name(parallel);
       FrameCounters one;
       const RGBAImage image = ExpectMatchesPerRayWalk(scene, cam, settings, what, 1e-5f, 10, &one);
       EXPECT_GT(one.SegmentsMerged, 0u) << what;
@@ -245,7 +245,7 @@ TEST(LeafSliceRanges, VisibleCellsFollowTheTransferFunction)
   ASSERT_TRUE(MakeBlobScene(vol.View, scene));
   RenderSettings settings;
   settings.SampleDistance = 0.6;
-  const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, true, 230, 210);
+  const Camera cam = ObliqueCamera(vol.View, true, 230, 210);
   FrameCounters counters;
   ExpectMatchesPerRayWalk(scene, cam, settings, "first function", 1e-5f, 10, &counters);
   ASSERT_GT(counters.SegmentsNarrowed, 0u);
@@ -327,7 +327,7 @@ TEST(LeafSliceRanges, VisibleCellsKeepEachRectangle)
 TEST(LeafSliceRanges, ThreadsSkipTheSameWhateverTheirTiming)
 {
   const OwnedVolume vol = MakeSmoothVolume({ 121, 113, 97 });
-  const Camera cam = MakeCamera(WorldCentre(vol.View), { 0.45, -0.6, 0.4 }, 70.0, false, 160, 150);
+  const Camera cam = ObliqueCamera(vol.View, false, 160, 150);
   auto render = [&](int threads, FrameCounters& counters, RGBAImage& image) {
     VolumeScene scene;
     ASSERT_TRUE(MakeBlobScene(vol.View, scene));
