@@ -12,7 +12,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace slicecast
 {
@@ -230,10 +235,22 @@ struct LightFactors
   }
   /// The premultiplied sample lit: opacity times the factor, then colour times the diffuse
   /// factor plus opacity times the specular light (ShadingTable).
+  /// With SSE2 as four-float operations (opacity: times 1 plus times 0): the same bits.
   glm::vec4 Apply(const glm::vec4& premultiplied) const
   {
+#if defined(__SSE2__)
+    const __m128 p = _mm_mul_ps(_mm_loadu_ps(&premultiplied.x), _mm_set1_ps(this->Opacity));
+    const __m128 diffuse = _mm_setr_ps(this->Diffuse.x, this->Diffuse.y, this->Diffuse.z, 1.0f);
+    const __m128 specular = _mm_setr_ps(this->Specular.x, this->Specular.y, this->Specular.z, 0.0f);
+    const __m128 lit = _mm_add_ps(
+      _mm_mul_ps(p, diffuse), _mm_mul_ps(_mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)), specular));
+    glm::vec4 out;
+    _mm_storeu_ps(&out.x, lit);
+    return out;
+#else
     const glm::vec4 p = premultiplied * this->Opacity;
     return glm::vec4(glm::vec3(p) * this->Diffuse + p.a * this->Specular, p.a);
+#endif
   }
 };
 
@@ -250,7 +267,6 @@ struct SampleLight
   int Components = 1; // the volume's: element offsets into the scalars over voxel offsets
 
   bool IsOn() const { return this->Shades || this->GradientOpacity; }
-
   /// At point (u, v) of the slice whose voxel (0, 0) is at `sliceOffset`.
   template <class T, Interpolation I>
   LightFactors At(
@@ -258,41 +274,83 @@ struct SampleLight
   {
     float fu, fv;
     const std::ptrdiff_t element = sliceOffset + resampler.Stencil(u, v, fu, fv);
-    const std::ptrdiff_t p = this->Components == 1 ? element : element / this->Components;
-    LightFactors f;
     if (I == Interpolation::Nearest)
+      return this->OfVoxel(this->VoxelOf(element));
+    return this->Interpolated(this->VoxelOf(element), this->CornersOf(resampler, fu, fv));
+  }
+
+  /// At point (u, v) of two slices (their voxels (0, 0) at element offsets `earlier` and
+  /// `later`), interpolated by w (LightFactors::Lerp): the same bits as At on each, with the
+  /// point's stencil and weights found once.
+  template <class T>
+  LightFactors AtBoth(const SliceResampler<T, Interpolation::Linear>& resampler,
+    std::ptrdiff_t earlier, std::ptrdiff_t later, float u, float v, float w) const
+  {
+    float fu, fv;
+    const std::ptrdiff_t stencil = resampler.Stencil(u, v, fu, fv);
+    const Corners corners = this->CornersOf(resampler, fu, fv);
+    return this->Interpolated(this->VoxelOf(earlier + stencil), corners)
+      .Lerp(this->Interpolated(this->VoxelOf(later + stencil), corners), w);
+  }
+
+private:
+  /// The four voxels around a point, as offsets from the first, and their bilinear weights.
+  struct Corners
+  {
+    std::ptrdiff_t Offset[4];
+    float Weight[4];
+  };
+
+  /// The voxel of a scalar element (the volume's components share their voxel's gradient).
+  std::ptrdiff_t VoxelOf(std::ptrdiff_t element) const
+  {
+    return this->Components == 1 ? element : element / this->Components;
+  }
+
+  template <class T, Interpolation I>
+  Corners CornersOf(const SliceResampler<T, I>& resampler, float fu, float fv) const
+  {
+    // Divided only for several components: two integer divisions a light were a tenth of its
+    // instructions.
+    const std::ptrdiff_t su =
+      this->Components == 1 ? resampler.StrideOfU() : resampler.StrideOfU() / this->Components;
+    const std::ptrdiff_t sv =
+      this->Components == 1 ? resampler.StrideOfV() : resampler.StrideOfV() / this->Components;
+    return { { 0, su, sv, su + sv },
+      { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv } };
+  }
+
+  /// The factors of voxel p alone (nearest sampling).
+  LightFactors OfVoxel(std::ptrdiff_t p) const
+  {
+    LightFactors f;
+    if (this->GradientOpacity)
+      f.Opacity = this->GradientOpacity[this->Magnitudes[p]];
+    if (this->Shades)
     {
-      if (this->GradientOpacity)
-        f.Opacity = this->GradientOpacity[this->Magnitudes[p]];
-      if (this->Shades)
-      {
-        const ShadingTable::Entry e = this->Shades->At(this->Normals[p]);
-        f.Diffuse = e.Diffuse;
-        f.Specular = e.Specular;
-      }
-      return f;
+      const ShadingTable::Entry e = this->Shades->At(this->Normals[p]);
+      f.Diffuse = e.Diffuse;
+      f.Specular = e.Specular;
     }
-    const std::ptrdiff_t su = resampler.StrideOfU() / this->Components,
-                         sv = resampler.StrideOfV() / this->Components;
-    const std::ptrdiff_t q[4] = { p, p + su, p + sv, p + su + sv };
-    const float w[4] = { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv };
+    return f;
+  }
+
+  /// The factors of the voxels p + c.Offset[k] interpolated by c.Weight[k], summed in k's
+  /// order.
+  LightFactors Interpolated(std::ptrdiff_t p, const Corners& c) const
+  {
+    LightFactors f;
     if (this->GradientOpacity)
     {
       float m = 0.0f;
       for (int k = 0; k < 4; ++k)
-        m += w[k] * static_cast<float>(this->Magnitudes[q[k]]);
+        m += c.Weight[k] * static_cast<float>(this->Magnitudes[p + c.Offset[k]]);
       f.Opacity = this->GradientOpacity[std::min(255, static_cast<int>(m + 0.5f))];
     }
     if (this->Shades && this->Shades->Monochrome)
     {
-      const ShadingTable::GrayEntry* gray = this->Shades->Gray.data();
-      float d = 0.0f, s = 0.0f;
-      for (int k = 0; k < 4; ++k)
-      {
-        const ShadingTable::GrayEntry& e = gray[this->Normals[q[k]]];
-        d += w[k] * static_cast<float>(e.Diffuse);
-        s += w[k] * static_cast<float>(e.Specular);
-      }
+      float d, s;
+      this->GrayInterpolated(p, c, d, s);
       f.Diffuse = glm::vec3(d * (1.0f / ShadingTable::GrayScale));
       f.Specular = glm::vec3(s * (1.0f / ShadingTable::GrayScale));
     }
@@ -301,12 +359,47 @@ struct SampleLight
       f.Diffuse = glm::vec3(0.0f);
       for (int k = 0; k < 4; ++k)
       {
-        const ShadingTable::Entry& e = (*this->Shades)[this->Normals[q[k]]];
-        f.Diffuse += w[k] * e.Diffuse;
-        f.Specular += w[k] * e.Specular;
+        const ShadingTable::Entry& e = (*this->Shades)[this->Normals[p + c.Offset[k]]];
+        f.Diffuse += c.Weight[k] * e.Diffuse;
+        f.Specular += c.Weight[k] * e.Specular;
       }
     }
     return f;
+  }
+
+  /// Monochrome shading: the weighted sums of the four voxels' diffuse and specular codes,
+  /// 0 + w0 e0 + w1 e1 + w2 e2 + w3 e3 in that order. With SSE2 the eight conversions and
+  /// products take four operations and the two sums run side by side: the same bits.
+  void GrayInterpolated(std::ptrdiff_t p, const Corners& c, float& d, float& s) const
+  {
+    const ShadingTable::GrayEntry* gray = this->Shades->Gray.data();
+#if defined(__SSE2__)
+    static_assert(sizeof(ShadingTable::GrayEntry) == 4, "a gray entry is two 16-bit codes");
+    std::int32_t e[4];
+    for (int k = 0; k < 4; ++k)
+      std::memcpy(&e[k], &gray[this->Normals[p + c.Offset[k]]], 4);
+    const __m128i codes = _mm_setr_epi32(e[0], e[1], e[2], e[3]);
+    const __m128 w = _mm_loadu_ps(c.Weight);
+    // GrayEntry is { Diffuse, Specular }: the low half of each lane is the diffuse code.
+    const __m128 pd = _mm_mul_ps(w, _mm_cvtepi32_ps(_mm_and_si128(codes, _mm_set1_epi32(0xffff))));
+    const __m128 ps = _mm_mul_ps(w, _mm_cvtepi32_ps(_mm_srli_epi32(codes, 16)));
+    // Lanes (d, s) of k = 0 and 1 in `low`, of 2 and 3 in `high`; each add is one k.
+    const __m128 low = _mm_unpacklo_ps(pd, ps), high = _mm_unpackhi_ps(pd, ps);
+    __m128 sum = _mm_add_ps(_mm_setzero_ps(), low);
+    sum = _mm_add_ps(sum, _mm_movehl_ps(low, low));
+    sum = _mm_add_ps(sum, high);
+    sum = _mm_add_ps(sum, _mm_movehl_ps(high, high));
+    d = _mm_cvtss_f32(sum);
+    s = _mm_cvtss_f32(_mm_shuffle_ps(sum, sum, _MM_SHUFFLE(1, 1, 1, 1)));
+#else
+    d = s = 0.0f;
+    for (int k = 0; k < 4; ++k)
+    {
+      const ShadingTable::GrayEntry& e = gray[this->Normals[p + c.Offset[k]]];
+      d += c.Weight[k] * static_cast<float>(e.Diffuse);
+      s += c.Weight[k] * static_cast<float>(e.Specular);
+    }
+#endif
   }
 };
 
@@ -363,9 +456,10 @@ template <class T, Interpolation I>
 inline LightFactors LightBetween(const SampleLight& light, const SliceResampler<T, I>& resampler,
   std::ptrdiff_t earlier, std::ptrdiff_t later, int dir, float u, float v, float w)
 {
-  if (I == Interpolation::Nearest)
+  if constexpr (I == Interpolation::Nearest)
     return light.At(resampler, NearestIsLater(resampler, dir, w) ? later : earlier, u, v);
-  return light.At(resampler, earlier, u, v).Lerp(light.At(resampler, later, u, v), w);
+  else
+    return light.AtBoth(resampler, earlier, later, u, v, w);
 }
 
 /// Composites a sample already classified (`sample`, premultiplied: Classify) into a pixel,

@@ -121,7 +121,8 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
 
 // Whole frames are the same bytes with the AVX2 kernels and without them: every scalar type
 // (those without a kernel fall back), all six principal axes, both projections and
-// interpolations, samples between slices, pre-integration (half the views), NaN voxels, and
+// interpolations, samples between slices, pre-integration (half the views), shading under a
+// white light (the gray-light kernels; the views from the positive side), NaN voxels, and
 // the slices at the volume's end.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
@@ -153,6 +154,8 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 settings.Interpolate = interpolation;
                 settings.SampleDistance = distance;
                 settings.PreIntegrate = (axis + (sign > 0)) % 2 == 1; // half the views
+                settings.Light.Shade = sign > 0;
+                settings.Light.Lights.push_back(DirectionalLight{});
                 settings.Instructions = k == 0 ? InstructionSet::Scalar : InstructionSet::AVX2;
                 ObjectOrderRenderer renderer;
                 ASSERT_TRUE(renderer.Render(scene, cam, settings, images[k]));
@@ -162,7 +165,8 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 (parallel ? " parallel" : " perspective") +
                 (interpolation == Interpolation::Linear ? " linear" : " nearest") + " axis " +
                 std::to_string(axis) + (sign > 0 ? "+" : "-") + " distance " +
-                std::to_string(distance) + ((axis + (sign > 0)) % 2 == 1 ? " pre-integrated" : "");
+                std::to_string(distance) + ((axis + (sign > 0)) % 2 == 1 ? " pre-integrated" : "") +
+                (sign > 0 ? " shaded" : "");
               EXPECT_GT(CoveredPixels(images[0]), cam.Width * cam.Height / 10) << what;
               EXPECT_EQ(0,
                 std::memcmp(images[0].Pixels.data(), images[1].Pixels.data(),
