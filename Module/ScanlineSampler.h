@@ -234,8 +234,8 @@ struct LightFactors
       this->Specular * v + o.Specular * w };
   }
   /// The premultiplied sample lit: opacity times the factor, then colour times the diffuse
-  /// factor plus opacity times the specular light (ShadingTable).
-  /// With SSE2 as four-float operations (opacity: times 1 plus times 0): the same bits.
+  /// factor plus opacity times the specular light (ShadingTable). With SSE2 as four-float
+  /// operations (the opacity times 1 plus times 0): the same bits.
   glm::vec4 Apply(const glm::vec4& premultiplied) const
   {
 #if defined(__SSE2__)
@@ -267,6 +267,7 @@ struct SampleLight
   int Components = 1; // the volume's: element offsets into the scalars over voxel offsets
 
   bool IsOn() const { return this->Shades || this->GradientOpacity; }
+
   /// At point (u, v) of the slice whose voxel (0, 0) is at `sliceOffset`.
   template <class T, Interpolation I>
   LightFactors At(

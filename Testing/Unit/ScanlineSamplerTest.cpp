@@ -1,8 +1,10 @@
 // The AVX2 kernel against the scalar code it repeats lane by lane.
+#include "ScanlineSampler.h"
 #include "EngineTestData.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -122,7 +124,7 @@ TEST(ScanlineSampler, AVX2KernelGivesTheScalarEntries)
 // Whole frames are the same bytes with the AVX2 kernels and without them: every scalar type
 // (those without a kernel fall back), all six principal axes, both projections and
 // interpolations, samples between slices, pre-integration (half the views), shading under a
-// white light (the gray-light kernels; the views from the positive side), NaN voxels, and
+// white light (the views from the positive side), NaN voxels, and
 // the slices at the volume's end.
 TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
 {
@@ -174,6 +176,85 @@ TEST(ObjectOrderRenderer, ImageIsBitIdenticalWithAndWithoutAVX2)
                 << what;
               EXPECT_EQ(counters[0].Samples, counters[1].Samples) << what;
             }
+  }
+}
+
+// A sample's light is its four voxels' factors weighted bilinearly and summed in their order,
+// and a sample between slices that of both slices interpolated by w: SampleLight's SSE2 sums
+// and LightFactors::Apply give the bits of the plain formulas, for gray and coloured tables.
+TEST(SampleLight, LightsAreTheFourVoxelsWeightedInOrder)
+{
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> code(0, NormalCode::Count - 1), word(0, 65535);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  ShadingTable gray, colour;
+  gray.Monochrome = true;
+  gray.Gray.resize(NormalCode::Count);
+  for (ShadingTable::GrayEntry& e : gray.Gray)
+    e = { static_cast<std::uint16_t>(word(rng)), static_cast<std::uint16_t>(word(rng)) };
+  colour.Entries.resize(NormalCode::Count);
+  for (ShadingTable::Entry& e : colour.Entries)
+    e = { { unit(rng), unit(rng), unit(rng) }, { unit(rng), unit(rng), unit(rng) } };
+  // Two slices of 6x5 voxels, u along x, v along y.
+  const int nu = 6, nv = 5;
+  std::vector<std::uint16_t> normals(2 * nu * nv);
+  for (std::uint16_t& n : normals)
+    n = static_cast<std::uint16_t>(code(rng));
+  const SliceResampler<std::int16_t, Interpolation::Linear> resampler(1, nu, nu, nv);
+  const std::ptrdiff_t second = nu * nv;
+  for (const ShadingTable* table : { &gray, &colour })
+  {
+    SampleLight light;
+    light.Shades = table;
+    light.Normals = normals.data();
+    // The plain formula at (u, v) on the slice whose voxel (0, 0) is at `slice`.
+    auto expected = [&](std::ptrdiff_t slice, float u, float v) {
+      const int iu = std::clamp(static_cast<int>(u), 0, nu - 2);
+      const int iv = std::clamp(static_cast<int>(v), 0, nv - 2);
+      const float fu = u - static_cast<float>(iu), fv = v - static_cast<float>(iv);
+      const float w[4] = { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv };
+      const std::ptrdiff_t p = slice + iu + std::ptrdiff_t(iv) * nu;
+      const std::ptrdiff_t q[4] = { p, p + 1, p + nu, p + 1 + nu };
+      LightFactors f;
+      if (table->Monochrome)
+      {
+        float d = 0.0f, s = 0.0f;
+        for (int k = 0; k < 4; ++k)
+        {
+          d += w[k] * static_cast<float>(table->Gray[normals[q[k]]].Diffuse);
+          s += w[k] * static_cast<float>(table->Gray[normals[q[k]]].Specular);
+        }
+        f.Diffuse = glm::vec3(d * (1.0f / ShadingTable::GrayScale));
+        f.Specular = glm::vec3(s * (1.0f / ShadingTable::GrayScale));
+        return f;
+      }
+      f.Diffuse = glm::vec3(0.0f);
+      for (int k = 0; k < 4; ++k)
+      {
+        f.Diffuse += w[k] * table->Entries[normals[q[k]]].Diffuse;
+        f.Specular += w[k] * table->Entries[normals[q[k]]].Specular;
+      }
+      return f;
+    };
+    auto same = [](const LightFactors& a, const LightFactors& b) {
+      return a.Opacity == b.Opacity && a.Diffuse == b.Diffuse && a.Specular == b.Specular;
+    };
+    for (int i = 0; i < 2000; ++i)
+    {
+      const float u = unit(rng) * (nu - 1), v = unit(rng) * (nv - 1);
+      const float w = i % 2 ? 0.5f : unit(rng);
+      const LightFactors at = light.At(resampler, second, u, v);
+      ASSERT_TRUE(same(at, expected(second, u, v))) << u << " " << v;
+      const LightFactors both = LightBetween(light, resampler, 0, second, 1, u, v, w);
+      ASSERT_TRUE(same(both, expected(0, u, v).Lerp(expected(second, u, v), w))) << w;
+      // Apply: opacity times the factor, colour times diffuse plus opacity times specular.
+      const float a = unit(rng);
+      const glm::vec4 premultiplied(unit(rng) * a, unit(rng) * a, unit(rng) * a, a);
+      const glm::vec4 p = premultiplied * both.Opacity;
+      const glm::vec4 plain(glm::vec3(p) * both.Diffuse + p.a * both.Specular, p.a);
+      const glm::vec4 lit = both.Apply(premultiplied);
+      ASSERT_EQ(0, std::memcmp(&lit, &plain, sizeof(lit)));
+    }
   }
 }
 
