@@ -276,8 +276,8 @@ struct SampleLight
     float fu, fv;
     const std::ptrdiff_t element = sliceOffset + resampler.Stencil(u, v, fu, fv);
     if (I == Interpolation::Nearest)
-      return this->OfVoxel(this->VoxelOf(element));
-    return this->Interpolated(this->VoxelOf(element), this->CornersOf(resampler, fu, fv));
+      return this->OfVoxel(this->InVoxels(element));
+    return this->Interpolated(this->InVoxels(element), this->CornersOf(resampler, fu, fv));
   }
 
   /// At point (u, v) of two slices (their voxels (0, 0) at element offsets `earlier` and
@@ -290,8 +290,8 @@ struct SampleLight
     float fu, fv;
     const std::ptrdiff_t stencil = resampler.Stencil(u, v, fu, fv);
     const Corners corners = this->CornersOf(resampler, fu, fv);
-    return this->Interpolated(this->VoxelOf(earlier + stencil), corners)
-      .Lerp(this->Interpolated(this->VoxelOf(later + stencil), corners), w);
+    return this->Interpolated(this->InVoxels(earlier + stencil), corners)
+      .Lerp(this->Interpolated(this->InVoxels(later + stencil), corners), w);
   }
 
 private:
@@ -302,21 +302,19 @@ private:
     float Weight[4];
   };
 
-  /// The voxel of a scalar element (the volume's components share their voxel's gradient).
-  std::ptrdiff_t VoxelOf(std::ptrdiff_t element) const
+  /// An element offset or stride of the scalars in voxels (the volume's components share
+  /// their voxel's gradient). Divided only for several components: two integer divisions a
+  /// light were a tenth of its instructions.
+  std::ptrdiff_t InVoxels(std::ptrdiff_t elements) const
   {
-    return this->Components == 1 ? element : element / this->Components;
+    return this->Components == 1 ? elements : elements / this->Components;
   }
 
   template <class T, Interpolation I>
   Corners CornersOf(const SliceResampler<T, I>& resampler, float fu, float fv) const
   {
-    // Divided only for several components: two integer divisions a light were a tenth of its
-    // instructions.
-    const std::ptrdiff_t su =
-      this->Components == 1 ? resampler.StrideOfU() : resampler.StrideOfU() / this->Components;
-    const std::ptrdiff_t sv =
-      this->Components == 1 ? resampler.StrideOfV() : resampler.StrideOfV() / this->Components;
+    const std::ptrdiff_t su = this->InVoxels(resampler.StrideOfU());
+    const std::ptrdiff_t sv = this->InVoxels(resampler.StrideOfV());
     return { { 0, su, sv, su + sv },
       { (1.0f - fu) * (1.0f - fv), fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv } };
   }
